@@ -1,0 +1,1 @@
+// Vitest setup: custom matchers shared by the unit tests (see tests/unit/matchers.ts).

@@ -1,0 +1,24 @@
+import { defineConfig } from 'vitest/config';
+import { lecturePlugin } from './build/lecture-plugin';
+import { exercisesPlugin } from './build/exercises-plugin';
+
+// Relative base: the built site works from any static host and any sub-path (e.g. GitHub Pages).
+export default defineConfig({
+  base: './',
+  plugins: [lecturePlugin(), exercisesPlugin()],
+  build: {
+    target: 'es2022',
+    outDir: 'dist',
+    assetsInlineLimit: 0,
+    chunkSizeWarningLimit: 800,
+  },
+  server: { port: 5173, strictPort: false },
+  preview: { port: 4173, strictPort: false },
+  test: {
+    include: ['tests/unit/**/*.test.ts'],
+    setupFiles: ['tests/unit/setup.ts'],
+    environment: 'node',
+    benchmark: { include: ['tests/bench/**/*.bench.ts'] },
+    testTimeout: 20000,
+  },
+});
