@@ -4,6 +4,8 @@ import { findChromium, CHROMIUM_ARGS } from './scripts/browser.mjs';
 
 const browser = findChromium() as { path: string } | undefined;
 const PORT = Number(process.env.E2E_PORT ?? 4317);
+// E2E_DIST lets several working copies of the build be tested side by side (default: dist/).
+const DIST = process.env.E2E_DIST ?? 'dist';
 
 export default defineConfig({
   testDir: 'tests/e2e',
@@ -25,7 +27,7 @@ export default defineConfig({
   },
   // The tests run against the built site (npm run build), served as a static host would.
   webServer: {
-    command: `npx vite preview --port ${PORT} --strictPort --host 127.0.0.1`,
+    command: `npx vite preview --outDir ${DIST} --port ${PORT} --strictPort --host 127.0.0.1`,
     url: `http://127.0.0.1:${PORT}/`,
     reuseExistingServer: !process.env.CI,
     timeout: 60_000,

@@ -1,0 +1,164 @@
+/**
+ * The data model shared by the exercise file format (build/exercises-plugin.ts, the schema), the
+ * graders (src/exercises/grading) and the widget. An exercise file is validated into `Exercise`;
+ * the graders read `AnswerPart`s and return `Verdict`s; the widget shows them.
+ *
+ * Text fields ending in `Html` were rendered at build time from the file's Markdown + KaTeX and are
+ * trusted (they come from the repository, never from a student).
+ */
+
+/** The kinds of answer an exercise part can ask for (exercises issue, "Answer kinds"). */
+export type AnswerKind = 'quaternion' | 'vector' | 'number' | 'choice' | 'explain' | 'orientation';
+
+/** Numeric tolerance: an answer is close if within `abs` OR within `rel` × |expected|. */
+export interface Tolerance {
+  readonly abs?: number;
+  readonly rel?: number;
+}
+
+/** "If the answer is (or matches) this → say that", written by the instructor. */
+export interface Misconception {
+  /** An answer in the answer language; matches when the student's value equals it (the part's equivalence and tolerance). */
+  readonly equals?: string;
+  /** Or a regular expression tested on the student's input with white space removed. */
+  readonly pattern?: string;
+  /** Markdown feedback, rendered at build time. */
+  readonly feedbackHtml: string;
+}
+
+interface PartBase {
+  /** Unique within the exercise; `answer` when the exercise has one part. */
+  readonly id: string;
+  /** Shown before the field and in its accessible name (`Answer (a)`), if the exercise has several parts. */
+  readonly label?: string;
+  readonly misconceptions: readonly Misconception[];
+}
+
+/** A quaternion typed in quaternion algebra (`(1 + j)/sqrt(2)`) or as labelled components. */
+export interface QuaternionPart extends PartBase {
+  readonly kind: 'quaternion';
+  /** The expected value, in the answer language; may use the exercise's parameters and variables. */
+  readonly expected: string;
+  /** `rotation`: q and −q are both right; `exact`: only q. */
+  readonly equivalence: 'exact' | 'rotation';
+  /** Per component; default 1e-6 absolute. */
+  readonly tolerance: Tolerance;
+  /** Symbols the student may use (e.g. x, y, z for a point); compared at random values, fixed seed. */
+  readonly variables: readonly string[];
+  /** True when the answer must be a unit quaternion (a rotation), for the "normalize" feedback. */
+  readonly unit: boolean;
+}
+
+/** A 3D vector `(a, b, c)` (or a pure quaternion `a i + b j + c k`), numeric or symbolic in `variables`. */
+export interface VectorPart extends PartBase {
+  readonly kind: 'vector';
+  readonly expected: string;
+  readonly tolerance: Tolerance;
+  readonly variables: readonly string[];
+}
+
+/** A number, optionally an angle with a unit. */
+export interface NumberPart extends PartBase {
+  readonly kind: 'number';
+  readonly expected: string;
+  readonly tolerance: Tolerance;
+  /** For angles: the unit the answer is expected in (`45°` or `45 deg` typed explicitly always counts as degrees). */
+  readonly unit?: 'deg' | 'rad';
+}
+
+/** One option of a choice part. */
+export interface Choice {
+  readonly id: string;
+  readonly labelHtml: string;
+  readonly correct: boolean;
+  readonly feedbackHtml?: string;
+}
+
+/** Single (radio buttons) or multiple (checkboxes) choice. */
+export interface ChoicePart extends PartBase {
+  readonly kind: 'choice';
+  readonly multiple: boolean;
+  readonly choices: readonly Choice[];
+}
+
+/** Free text, compared by the student with a model answer they reveal: self-assessed, never auto-graded. */
+export interface ExplainPart extends PartBase {
+  readonly kind: 'explain';
+  readonly modelHtml: string;
+}
+
+/** The student turns a model until it matches a ghost target; graded by the angle between rotations. */
+export interface OrientationPart extends PartBase {
+  readonly kind: 'orientation';
+  /** Target rotation, in the answer language (a quaternion expression). */
+  readonly expected: string;
+  /** Largest accepted angle between the student's rotation and the target, in degrees. */
+  readonly toleranceDeg: number;
+  /** Where the model starts (default identity). */
+  readonly start?: string;
+}
+
+export type AnswerPart = QuaternionPart | VectorPart | NumberPart | ChoicePart | ExplainPart | OrientationPart;
+
+/** What the student gave for one part. */
+export type StudentAnswer =
+  | { readonly kind: 'text'; readonly text: string }
+  | { readonly kind: 'choices'; readonly selected: readonly string[] }
+  | { readonly kind: 'rotation'; readonly q: { x: number; y: number; z: number; w: number } };
+
+/** Values of the exercise's parameters for one variant (numbers; angles in the unit the file says). */
+export type Params = Readonly<Record<string, number>>;
+
+/** What a grader needs besides the part and the answer. */
+export interface GradeContext {
+  readonly params: Params;
+  /** Seed of the variant; also seeds the random points used to compare symbolic answers. */
+  readonly seed: number;
+}
+
+/** One piece of feedback. `html` is trusted (from an exercise file); `text` is plain (from the engine). */
+export interface FeedbackItem {
+  /** Which rule produced it: `exercise` for the file's own misconceptions, else the built-in rule's name. */
+  readonly rule: string;
+  readonly html?: string;
+  readonly text?: string;
+}
+
+/**
+ * The result of grading one part. `unreadable` is not a wrong answer: it counts no attempt and says
+ * what could not be read and where (1-based character position).
+ */
+export type Verdict =
+  | { readonly status: 'correct'; readonly feedback: readonly FeedbackItem[] }
+  | { readonly status: 'incorrect'; readonly feedback: readonly FeedbackItem[] }
+  | { readonly status: 'unreadable'; readonly message: string; readonly position?: number }
+  | { readonly status: 'self-assessed' };
+
+/** An exercise's metadata, as in its file. */
+export interface ExerciseMeta {
+  readonly id: string;
+  readonly title: string;
+  readonly slide?: number;
+  readonly tags: readonly string[];
+  readonly difficulty: 'easy' | 'medium' | 'hard';
+  readonly minutes?: number;
+}
+
+/** One variant of an exercise, ready to show: parameters drawn for `seed`, text rendered with them. */
+export interface ExerciseVariant {
+  readonly seed: number;
+  readonly params: Params;
+  readonly promptHtml: string;
+  readonly hintsHtml: readonly string[];
+  readonly solutionHtml: string;
+  readonly parts: readonly AnswerPart[];
+  /** `#/demo/<name>?…` link for "verify it in the demo", if the file names one. */
+  readonly verifyDemo?: string;
+}
+
+/** A whole exercise: metadata plus its variants (one if it has no parameters). */
+export interface Exercise extends ExerciseMeta {
+  /** The source file, relative to the repository, for messages. */
+  readonly file: string;
+  readonly variants: readonly ExerciseVariant[];
+}
