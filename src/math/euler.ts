@@ -1,0 +1,262 @@
+/**
+ * Euler angles: three angles about three axes in a named sequence (slides 62,
+ * 69, 72–73). Names follow SciPy's `Rotation.from_euler` (DESIGN.md):
+ *
+ * - upper case is **intrinsic** (each turn about the axes of the already
+ *   turned frame): `'XYZ'` with angles [a, b, c] is Rx(a)·Ry(b)·Rz(c), the
+ *   same as three.js `Euler(a, b, c, 'XYZ')`;
+ * - lower case is **extrinsic** (each turn about the fixed world axes, first
+ *   angle first): `'xyz'` with [a, b, c] is Rz(c)·Ry(b)·Rx(a).
+ *
+ * 6 Tait–Bryan sequences (three different axes, e.g. `'XYZ'`) and 6 proper
+ * Euler sequences (first axis repeated, e.g. `'ZXZ'`), each intrinsic or
+ * extrinsic: 24 in all.
+ *
+ * This file holds the sequence helpers and the numeric cores; the user-facing
+ * API is `Quaternion.fromEuler` / `Quaternion.toEuler`.
+ *
+ * @module
+ */
+
+/** Intrinsic Euler sequences (upper case, SciPy): 'XYZ' = Rx·Ry·Rz. */
+export type IntrinsicEulerSequence =
+  | 'XYZ' | 'XZY' | 'YXZ' | 'YZX' | 'ZXY' | 'ZYX'
+  | 'XYX' | 'XZX' | 'YXY' | 'YZY' | 'ZXZ' | 'ZYZ';
+
+/** Extrinsic Euler sequences (lower case, SciPy): 'xyz' = Rz·Ry·Rx (x applied first). */
+export type ExtrinsicEulerSequence =
+  | 'xyz' | 'xzy' | 'yxz' | 'yzx' | 'zxy' | 'zyx'
+  | 'xyx' | 'xzx' | 'yxy' | 'yzy' | 'zxz' | 'zyz';
+
+/** Any of the 24 SciPy-style Euler sequences. */
+export type EulerSequence = IntrinsicEulerSequence | ExtrinsicEulerSequence;
+
+/** All 24 sequences: 12 intrinsic (Tait–Bryan then proper), then the same 12 extrinsic. */
+export const EULER_SEQUENCES: readonly EulerSequence[] = Object.freeze([
+  'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX',
+  'XYX', 'XZX', 'YXY', 'YZY', 'ZXZ', 'ZYZ',
+  'xyz', 'xzy', 'yxz', 'yzx', 'zxy', 'zyx',
+  'xyx', 'xzx', 'yxy', 'yzy', 'zxz', 'zyz',
+] as const);
+
+/** Three angles in radians, in the order of the sequence's letters. */
+export type EulerAngles = [number, number, number];
+
+/** The result of `Quaternion.toEuler`. */
+export interface EulerResult {
+  /**
+   * The angles in radians, in the order of the sequence's letters. First and
+   * third in (−π, π]; middle in [−π/2, π/2] (Tait–Bryan) or [0, π] (proper).
+   */
+  angles: EulerAngles;
+  /**
+   * True when the middle angle is within `GIMBAL_LOCK_TOLERANCE_RAD` of its
+   * singular value (±π/2 for Tait–Bryan, 0 or π for proper Euler): the first
+   * and third axes (nearly) coincide, so only their sum or difference is
+   * determined (gimbal lock, slide 62). The angles still reproduce the rotation.
+   */
+  gimbalLock: boolean;
+}
+
+/** How close (radians) the middle angle must be to its singular value to report gimbal lock (SciPy uses 1e-7). */
+export const GIMBAL_LOCK_TOLERANCE_RAD = 1e-7;
+
+/**
+ * Below this ratio of the two half-angle magnitudes the rotation is at the
+ * singularity to rounding: the third angle is then set to 0 (SciPy's
+ * convention) and the first carries the whole turn, still exactly.
+ */
+const EXACT_LOCK_RATIO = 1e-15;
+
+/** Parsed form of a sequence, precomputed for all 24. */
+interface SequenceInfo {
+  /** Axes (0 = x, 1 = y, 2 = z) of q = e_p(α)·e_q(β)·e_r(γ) where (α, β, γ) are `angles[a0], angles[1], angles[a2]`. */
+  readonly p: number;
+  readonly q: number;
+  readonly r: number;
+  /** True for proper Euler (first axis = third axis). */
+  readonly proper: boolean;
+  /** True for intrinsic (upper case). */
+  readonly intrinsic: boolean;
+  /** Parity ε of (p, q, r) (Tait–Bryan) or (p, q, third axis) (proper): +1 even, −1 odd. */
+  readonly parity: number;
+  /** The axis not used by a proper sequence (unused for Tait–Bryan). */
+  readonly m: number;
+}
+
+const AXIS_INDEX: Readonly<Record<string, number>> = { x: 0, y: 1, z: 2, X: 0, Y: 1, Z: 2 };
+
+/** Parity of the permutation (a, b, third axis) of (0, 1, 2): +1 for (0,1,2), (1,2,0), (2,0,1), else −1. */
+function parity(a: number, b: number): number {
+  return (b - a + 3) % 3 === 1 ? 1 : -1;
+}
+
+const INFO: Readonly<Record<string, SequenceInfo>> = (() => {
+  const table: Record<string, SequenceInfo> = {};
+  for (const seq of EULER_SEQUENCES) {
+    const intrinsic = seq === seq.toUpperCase();
+    const a = AXIS_INDEX[seq[0]], b = AXIS_INDEX[seq[1]], c = AXIS_INDEX[seq[2]];
+    // Extrinsic 'abc' with [α, β, γ] is Rc(γ)·Rb(β)·Ra(α): intrinsic 'CBA' with the angles reversed.
+    const [p, q, r] = intrinsic ? [a, b, c] : [c, b, a];
+    const proper = p === r;
+    const m = 3 - p - q;
+    table[seq] = Object.freeze({ p, q, r, proper, intrinsic, parity: parity(p, q), m });
+  }
+  return Object.freeze(table);
+})();
+
+function info(seq: string): SequenceInfo {
+  const s = typeof seq === 'string' ? INFO[seq] : undefined;
+  if (s === undefined) {
+    throw new RangeError(
+      `Unknown Euler sequence ${JSON.stringify(seq)}: expected three axis letters such as 'XYZ' (intrinsic, upper case) ` +
+        `or 'zxz' (extrinsic, lower case), no letter twice in a row and not mixing cases`,
+    );
+  }
+  return s;
+}
+
+/** True when `seq` is one of the 24 sequences in `EULER_SEQUENCES`. */
+export function isEulerSequence(seq: unknown): seq is EulerSequence {
+  return typeof seq === 'string' && Object.prototype.hasOwnProperty.call(INFO, seq);
+}
+
+/** True for a proper Euler sequence (first axis repeated as third, e.g. 'ZXZ'); false for Tait–Bryan ('XYZ'). */
+export function isProperEuler(seq: EulerSequence): boolean {
+  return info(seq).proper;
+}
+
+/** True for an intrinsic (upper-case) sequence. */
+export function isIntrinsic(seq: EulerSequence): boolean {
+  return info(seq).intrinsic;
+}
+
+/**
+ * The singular value of the middle angle for `seq` (where gimbal lock
+ * happens): π/2 for Tait–Bryan (also −π/2), 0 for proper Euler (also π).
+ */
+export function gimbalLockMiddleAngle(seq: EulerSequence): number {
+  return info(seq).proper ? 0 : Math.PI / 2;
+}
+
+/** Writable quaternion components, the shape the numeric cores read and write. */
+export interface QuatOut {
+  x: number;
+  y: number;
+  z: number;
+  w: number;
+}
+
+/**
+ * out = the quaternion of the Euler angles (a0, a1, a2) in `seq`, computed in
+ * closed form (the product of three axis–angle quaternions, slides 54–55, expanded).
+ * Returns `out`. Internal core of `Quaternion.fromEuler`.
+ */
+export function eulerToQuatInto<T extends QuatOut>(out: T, a0: number, a1: number, a2: number, seq: EulerSequence): T {
+  const s = info(seq);
+  if (a0 - a0 !== 0 || a1 - a1 !== 0 || a2 - a2 !== 0) {
+    throw new RangeError(`Quaternion.fromEuler: angles must be finite numbers, got [${a0}, ${a1}, ${a2}]`);
+  }
+  // Intrinsic form: q = e_p(alpha) e_q(beta) e_r(gamma).
+  const alpha = s.intrinsic ? a0 : a2;
+  const beta = a1;
+  const gamma = s.intrinsic ? a2 : a0;
+  const e = s.parity;
+  let w: number, vp: number, vq: number, vr: number;
+  if (s.proper) {
+    // (ca + sa e_p)(cb + sb e_q)(cc + sc e_p) = cb·cos(Σ) + cb·sin(Σ) e_p + sb·cos(Δ) e_q + ε sb·sin(Δ) e_m,
+    // with Σ = (α + γ)/2, Δ = (α − γ)/2.
+    const hb = 0.5 * beta, sum = 0.5 * (alpha + gamma), dif = 0.5 * (alpha - gamma);
+    const cb = Math.cos(hb), sb = Math.sin(hb);
+    w = cb * Math.cos(sum);
+    vp = cb * Math.sin(sum);
+    vq = sb * Math.cos(dif);
+    vr = e * sb * Math.sin(dif); // component on the third axis m
+    out.w = w;
+    out.x = s.p === 0 ? vp : s.q === 0 ? vq : vr;
+    out.y = s.p === 1 ? vp : s.q === 1 ? vq : vr;
+    out.z = s.p === 2 ? vp : s.q === 2 ? vq : vr;
+    return out;
+  }
+  const ha = 0.5 * alpha, hb = 0.5 * beta, hc = 0.5 * gamma;
+  const ca = Math.cos(ha), sa = Math.sin(ha);
+  const cb = Math.cos(hb), sb = Math.sin(hb);
+  const cc = Math.cos(hc), sc = Math.sin(hc);
+  const cacb = ca * cb, sasb = sa * sb, casb = ca * sb, sacb = sa * cb;
+  // (ca + sa e_p)(cb + sb e_q)(cc + sc e_r) with e_p e_q = ε e_r.
+  w = cacb * cc - e * sasb * sc;
+  vp = sacb * cc + e * casb * sc;
+  vq = casb * cc - e * sacb * sc;
+  vr = cacb * sc + e * sasb * cc;
+  out.w = w;
+  out.x = s.p === 0 ? vp : s.q === 0 ? vq : vr;
+  out.y = s.p === 1 ? vp : s.q === 1 ? vq : vr;
+  out.z = s.p === 2 ? vp : s.q === 2 ? vq : vr;
+  return out;
+}
+
+function wrapPi(a: number): number {
+  // Into (−π, π]; inputs are within (−3π, 3π).
+  if (a > Math.PI) return a - 2 * Math.PI;
+  if (a <= -Math.PI) return a + 2 * Math.PI;
+  return a;
+}
+
+/**
+ * The Euler angles of the rotation q (any non-zero scale) in `seq`, directly
+ * from the quaternion (Bernardes & Viollet 2022, "Quaternion to Euler angles
+ * conversion: a direct, general and computationally efficient method", the
+ * algorithm SciPy uses): the middle angle from `atan2` of two `hypot`s, never
+ * `acos`/`asin`, so it is exact near gimbal lock too. `RangeError` for a zero
+ * or non-finite quaternion.
+ */
+export function quatToEuler(q: Readonly<QuatOut>, seq: EulerSequence): EulerResult {
+  const s = info(seq);
+  // The algorithm is stated for extrinsic sequences (i, j, k); an intrinsic
+  // 'PQR' is the extrinsic 'rqp' with the angles reversed.
+  // In both cases the extrinsic letters are (r, q, p) of the intrinsic form q = e_p·e_q·e_r.
+  const i = s.r;
+  const j = s.q;
+  const k = s.p;
+  const reversed = s.intrinsic;
+  const qw = q.w;
+  const qi = i === 0 ? q.x : i === 1 ? q.y : q.z;
+  const qj = j === 0 ? q.x : j === 1 ? q.y : q.z;
+  let a: number, b: number, c: number, d: number, sign: number;
+  if (s.proper) {
+    const m = 3 - i - j;
+    sign = parity(i, j);
+    const qm = m === 0 ? q.x : m === 1 ? q.y : q.z;
+    a = qw; b = qi; c = qj; d = sign * qm;
+  } else {
+    sign = parity(i, j);
+    const qk = k === 0 ? q.x : k === 1 ? q.y : q.z;
+    // Rotating the frame by 45° about j turns a Tait–Bryan sequence into a proper one (paper, §3).
+    a = qw - qj; b = qi + sign * qk; c = qj + qw; d = sign * qk - qi;
+  }
+  const hab = Math.sqrt(a * a + b * b);
+  const hcd = Math.sqrt(c * c + d * d);
+  if (!(hab + hcd > 0 && hab + hcd < Infinity)) {
+    throw new RangeError(`Quaternion.toEuler: the quaternion must be finite and non-zero, got (${q.x}, ${q.y}, ${q.z}, ${q.w})`);
+  }
+  const mid = 2 * Math.atan2(hcd, hab); // in [0, π]
+  const halfSum = Math.atan2(b, a);
+  const halfDiff = Math.atan2(d, c);
+  const thirdSign = s.proper ? 1 : sign;
+  let e0: number, e2: number;
+  if (hcd <= EXACT_LOCK_RATIO * hab) {
+    // Middle (raw) angle 0: only the half sum is determined. Put it all on the user's first angle.
+    if (reversed) { e0 = 0; e2 = thirdSign * 2 * halfSum; } else { e0 = 2 * halfSum; e2 = 0; }
+  } else if (hab <= EXACT_LOCK_RATIO * hcd) {
+    // Middle (raw) angle π: only the half difference is determined.
+    if (reversed) { e0 = 0; e2 = thirdSign * 2 * halfDiff; } else { e0 = -2 * halfDiff; e2 = 0; }
+  } else {
+    e0 = halfSum - halfDiff;
+    e2 = thirdSign * (halfSum + halfDiff);
+  }
+  const gimbalLock = mid <= GIMBAL_LOCK_TOLERANCE_RAD || Math.PI - mid <= GIMBAL_LOCK_TOLERANCE_RAD;
+  const e1 = s.proper ? mid : mid - Math.PI / 2;
+  e0 = wrapPi(e0);
+  e2 = wrapPi(e2);
+  return { angles: reversed ? [e2, e1, e0] : [e0, e1, e2], gimbalLock };
+}

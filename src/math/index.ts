@@ -1,0 +1,28 @@
+/**
+ * The rotation math of the lecture (slides 40–74): vectors, complex numbers,
+ * quaternions, 3×3 matrices, Euler angles and interpolation. No DOM, no
+ * three.js, no dependencies. Conventions: DESIGN.md (right-handed, Y up,
+ * q = x i + y j + z k + w, Hamilton product, SciPy-style Euler names).
+ *
+ * @module
+ */
+
+export { degToRad, radToDeg, wrapAngle } from './angle';
+export { Complex } from './complex';
+export {
+  EULER_SEQUENCES,
+  GIMBAL_LOCK_TOLERANCE_RAD,
+  gimbalLockMiddleAngle,
+  isEulerSequence,
+  isIntrinsic,
+  isProperEuler,
+  type EulerAngles,
+  type EulerResult,
+  type EulerSequence,
+  type ExtrinsicEulerSequence,
+  type IntrinsicEulerSequence,
+} from './euler';
+export { lerp, nlerp, slerp, slerpAngle, slerpInto, type InterpolationOptions } from './interpolate';
+export { Mat3, ORTHONORMAL_TOLERANCE } from './mat3';
+export { Quaternion, type AxisAngle, type QuaternionLike } from './quaternion';
+export { length3, Vec3, type Vec3Like } from './vec3';
