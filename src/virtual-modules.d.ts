@@ -15,7 +15,9 @@ declare module 'virtual:slides-index' {
 }
 
 declare module 'virtual:exercises-index' {
-  /** Light metadata of one exercise, enough for lists and slide links. */
+  import type { CustomGrader, Exercise } from './exercises/types';
+
+  /** Light metadata of one exercise, enough for lists and slide links (no prompts, no answers). */
   export interface ExerciseInfo {
     readonly id: string;
     readonly title: string;
@@ -23,7 +25,32 @@ declare module 'virtual:exercises-index' {
     readonly tags: readonly string[];
     readonly difficulty: string;
     readonly minutes?: number;
+    /** The source file, relative to the repository (`exercises/quaternions/left-90.md`). */
+    readonly file: string;
+    /** How many variants (seeds 1..variants); 1 unless the exercise has parameters. */
+    readonly variants: number;
+    /** The answer kinds of its parts, in order. */
+    readonly kinds: readonly string[];
+    /**
+     * Only in development: the file is malformed and this says why (`answer.kind must be …`).
+     * Such an entry has no loadable data; a production build fails instead of shipping one.
+     */
+    readonly error?: string;
   }
+
+  /** What `loadExercise` resolves to: the exercise data and its custom grader, if it has one. */
+  export interface LoadedExercise {
+    readonly exercise: Exercise;
+    /** From `exercises/<id>.grader.ts`; grade with `gradeAnswer` from src/exercises/format/grade.ts. */
+    readonly grader?: CustomGrader;
+  }
+
   const exercises: readonly ExerciseInfo[];
   export default exercises;
+
+  /**
+   * Loads one exercise's full data (its own lazy chunk). Resolves `undefined` for an unknown id;
+   * rejects with the file's error message for a malformed file (development only).
+   */
+  export function loadExercise(id: string): Promise<LoadedExercise | undefined>;
 }

@@ -134,6 +134,19 @@ export type Verdict =
   | { readonly status: 'unreadable'; readonly message: string; readonly position?: number }
   | { readonly status: 'self-assessed' };
 
+/**
+ * The TypeScript escape hatch: `exercises/<id>.grader.ts` beside an exercise file default-exports one
+ * of these (see exercises/README.md). It is called instead of the built-in grader for every part of
+ * that exercise; `builtin` is the built-in `gradePart`, so a custom grader can delegate or refine.
+ * Returning `undefined` means "use the built-in verdict".
+ */
+export type CustomGrader = (
+  part: AnswerPart,
+  answer: StudentAnswer,
+  ctx: GradeContext,
+  builtin: (part: AnswerPart, answer: StudentAnswer, ctx: GradeContext) => Verdict,
+) => Verdict | undefined;
+
 /** An exercise's metadata, as in its file. */
 export interface ExerciseMeta {
   readonly id: string;
