@@ -1,11 +1,12 @@
 import { defineConfig } from 'vitest/config';
-import { lecturePlugin } from './build/lecture-plugin';
-import { exercisesPlugin } from './build/exercises-plugin';
+import { lecturePlugin } from './build/lecture-plugin.ts';
+import { exercisesPlugin } from './build/exercises-plugin.ts';
+import { offlinePlugin } from './build/offline-plugin.ts';
 
 // Relative base: the built site works from any static host and any sub-path (e.g. GitHub Pages).
 export default defineConfig({
   base: './',
-  plugins: [lecturePlugin(), exercisesPlugin()],
+  plugins: [lecturePlugin(), exercisesPlugin(), offlinePlugin()],
   build: {
     target: 'es2022',
     outDir: 'dist',

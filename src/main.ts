@@ -1,4 +1,7 @@
 import './ui/styles.css';
 import { startApp } from './ui/app';
+import { startOfflineSupport } from './ui/offline';
 
-startApp(document.getElementById('app')!);
+const root = document.getElementById('app')!;
+startApp(root);
+startOfflineSupport(document.body);
