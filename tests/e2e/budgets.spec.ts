@@ -1,0 +1,73 @@
+/**
+ * Bundle budgets (hardening issue): what a student's browser actually downloads, gzipped, per page kind.
+ * Measured from the network responses of the built site, so lazy loading is what is checked.
+ */
+import { gzipSync } from 'node:zlib';
+import type { Page } from '@playwright/test';
+import { DEMO_NAMES } from '../../src/demos/names';
+import { test, expect, openRoute } from './fixtures';
+
+const KB = 1024;
+const BUDGET = { textSlideJs: 80 * KB, demoPage: 250 * KB, css: 40 * KB };
+
+interface Loaded {
+  js: number;
+  css: number;
+  fonts: number;
+  threeJs: boolean;
+  foreign: string[];
+}
+
+async function measure(page: Page, hash: string, settle: () => Promise<void>): Promise<Loaded> {
+  const loaded: Loaded = { js: 0, css: 0, fonts: 0, threeJs: false, foreign: [] };
+  const pending: Promise<void>[] = [];
+  page.on('response', (response) => {
+    const url = new URL(response.url());
+    if (url.origin !== new URL(page.url() || 'http://127.0.0.1').origin && !url.protocol.startsWith('data')) loaded.foreign.push(url.href);
+    pending.push(
+      response
+        .body()
+        .then((body) => {
+          const gz = gzipSync(body).length;
+          if (/\.m?js$/.test(url.pathname)) {
+            loaded.js += gz;
+            if (body.includes('WebGLRenderer')) loaded.threeJs = true;
+          } else if (url.pathname.endsWith('.css')) loaded.css += gz;
+          else if (/\.(woff2?|ttf)$/.test(url.pathname)) loaded.fonts += body.length;
+        })
+        .catch(() => undefined),
+    );
+  });
+  await openRoute(page, hash);
+  await settle();
+  await page.waitForLoadState('networkidle');
+  await Promise.all(pending);
+  return loaded;
+}
+
+const kb = (n: number) => `${(n / KB).toFixed(1)} KB`;
+
+test('a text slide loads at most 80 KB of JavaScript gzipped, without three.js', async ({ page }) => {
+  for (const slide of [40, 47, 60]) {
+    const loaded = await measure(page, `#/slide/${slide}`, async () => {
+      await expect(page.getByRole('heading', { level: 1 }).first()).toBeVisible();
+    });
+    console.log(`budget: slide ${slide}: JS ${kb(loaded.js)} gzipped, CSS ${kb(loaded.css)}, fonts ${kb(loaded.fonts)}`);
+    expect(loaded.foreign, 'everything is served by the site itself').toEqual([]);
+    expect(loaded.threeJs, 'three.js is not loaded by a text slide').toBe(false);
+    expect(loaded.js).toBeLessThanOrEqual(BUDGET.textSlideJs);
+    expect(loaded.css).toBeLessThanOrEqual(BUDGET.css);
+  }
+});
+
+for (const name of DEMO_NAMES) {
+  test(`the demo page ${name} loads at most 250 KB gzipped in all`, async ({ page }) => {
+    const loaded = await measure(page, `#/demo/${name}`, async () => {
+      await expect(page.locator('canvas, svg').first()).toBeVisible();
+    });
+    console.log(`budget: demo ${name}: JS ${kb(loaded.js)} + CSS ${kb(loaded.css)} gzipped = ${kb(loaded.js + loaded.css)}`);
+    expect(loaded.foreign).toEqual([]);
+    expect(loaded.js + loaded.css).toBeLessThanOrEqual(BUDGET.demoPage);
+    expect(loaded.css).toBeLessThanOrEqual(BUDGET.css);
+  });
+}
