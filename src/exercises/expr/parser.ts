@@ -1,0 +1,381 @@
+/**
+ * Parser of the answer language: a recursive-descent parser over the tokens that builds only the
+ * whitelisted nodes of ./ast. Grammar (lowest precedence first):
+ *
+ *   sum     := product (('+' | '-') product)*
+ *   product := unary (('*' | '/')? unary)*         (juxtaposition is multiplication: `2j`, `(1 + j)(1 - j)`)
+ *   unary   := ('-' | '+') unary | power
+ *   power   := postfix ('^' unary)?                 (right associative: `2^3^2` = 2^9; `-2^2` = -4)
+ *   postfix := primary ('°' | 'deg')*
+ *   primary := number | name | function '(' args ')' | '(' sum ')' | '(' sum ',' … ')' | '(' label ':' sum ',' … ')'
+ */
+import { CONSTANTS, FUNCTIONS, UNITS, type ComponentLabel, type FunctionName, type Node } from './ast';
+import { ExprError, LIMITS, quote } from './errors';
+import { tokenize, type Token } from './tokenizer';
+
+/** What the parser needs to know about the field. */
+export interface ParseOptions {
+  /** Names of the variables this answer may use (e.g. x, y, z for a point). */
+  readonly variables?: readonly string[];
+}
+
+/** Result of parsing: a tree, or a positioned error. */
+export type ParseResult = { readonly ok: true; readonly node: Node } | { readonly ok: false; readonly error: ExprError };
+
+/** Parses `input` into a syntax tree; never throws for any string. */
+export function parse(input: string, options: ParseOptions = {}): ParseResult {
+  try {
+    return { ok: true, node: parseOrThrow(input, options) };
+  } catch (error) {
+    if (error instanceof ExprError) return { ok: false, error };
+    // A RangeError from the JavaScript stack would be a bug in the depth limit; still no stack trace for the student.
+    return { ok: false, error: new ExprError('the answer could not be read (it is too complex)', 1) };
+  }
+}
+
+/** Like `parse` but throws `ExprError`. */
+export function parseOrThrow(input: string, options: ParseOptions = {}): Node {
+  const tokens = tokenize(input);
+  if (tokens.length === 1) throw new ExprError('the answer is empty', 1);
+  return new Parser(tokens, options.variables ?? []).parseAll();
+}
+
+const FUNCTION_NAMES = Object.keys(FUNCTIONS) as FunctionName[];
+const LABELS: readonly ComponentLabel[] = ['x', 'y', 'z', 'w'];
+
+/** Describes a token for a message: `")"`, `the end`, `the number 2`. */
+function describeToken(t: Token): string {
+  if (t.type === 'end') return 'the end of the answer';
+  if (t.type === 'num') return `the number ${t.text}`;
+  return quote(t.text);
+}
+
+function editDistanceAtMostOne(a: string, b: string): boolean {
+  if (Math.abs(a.length - b.length) > 1) return false;
+  let i = 0;
+  let j = 0;
+  let edits = 0;
+  while (i < a.length && j < b.length) {
+    if (a[i] === b[j]) {
+      i++;
+      j++;
+      continue;
+    }
+    if (++edits > 1) return false;
+    if (a.length > b.length) i++;
+    else if (b.length > a.length) j++;
+    else {
+      i++;
+      j++;
+    }
+  }
+  return edits + (a.length - i) + (b.length - j) <= 1;
+}
+
+class Parser {
+  private pos = 0;
+  private depth = 0;
+  private readonly variables: ReadonlySet<string>;
+
+  constructor(
+    private readonly tokens: Token[],
+    variables: readonly string[],
+  ) {
+    this.variables = new Set(variables);
+  }
+
+  parseAll(): Node {
+    const node = this.parseSum();
+    const t = this.peek();
+    if (t.type !== 'end') {
+      if (t.type === 'rparen') throw this.error(`unexpected ${quote(t.text)} at character ${t.start + 1}: there is no matching opening bracket`, t);
+      if (t.type === 'comma') throw this.error(`unexpected "," at character ${t.start + 1}: put a vector's components in brackets, e.g. (1, 2, 3)`, t);
+      throw this.error(`unexpected ${describeToken(t)} at character ${t.start + 1}`, t);
+    }
+    return node;
+  }
+
+  private peek(offset = 0): Token {
+    return this.tokens[Math.min(this.pos + offset, this.tokens.length - 1)];
+  }
+
+  private next(): Token {
+    const t = this.peek();
+    if (t.type !== 'end') this.pos++;
+    return t;
+  }
+
+  private error(message: string, t: Token): ExprError {
+    return new ExprError(message, t.start + 1, Math.max(t.end, t.start + 1) + 1);
+  }
+
+  /** Guards the recursion: every nested construct passes through here. */
+  private enter(t: Token): void {
+    if (++this.depth > LIMITS.maxDepth) {
+      throw this.error(`the answer is nested too deeply at character ${t.start + 1} (at most ${LIMITS.maxDepth} levels)`, t);
+    }
+  }
+
+  private leave(): void {
+    this.depth--;
+  }
+
+  private parseSum(): Node {
+    let left = this.parseProduct();
+    for (;;) {
+      const t = this.peek();
+      if (t.type !== 'op' || (t.text !== '+' && t.text !== '-')) return left;
+      this.next();
+      const right = this.parseProduct();
+      left = { type: 'bin', op: t.text, left, right, start: left.start, end: right.end, opAt: t.start };
+    }
+  }
+
+  /** True if `t` can start an operand, so that juxtaposition means multiplication. */
+  private startsOperand(t: Token): boolean {
+    return t.type === 'num' || t.type === 'ident' || t.type === 'lparen';
+  }
+
+  private parseProduct(): Node {
+    let left = this.parseUnary();
+    for (;;) {
+      const t = this.peek();
+      if (t.type === 'op' && (t.text === '*' || t.text === '/')) {
+        this.next();
+        const after = this.peek();
+        if (after.type === 'op' && (after.text === '*' || after.text === '/' || after.text === '^')) {
+          throw this.error(`unexpected ${quote(after.text)} at character ${after.start + 1} right after ${quote(t.text)}`, after);
+        }
+        const right = this.parseUnary();
+        left = { type: 'bin', op: t.text, left, right, start: left.start, end: right.end, opAt: t.start };
+      } else if (this.startsOperand(t)) {
+        // Implicit multiplication binds like '*' (left to right): 1/2 j = (1/2)·j.
+        const right = this.parsePower();
+        left = { type: 'bin', op: '*', left, right, implicit: true, start: left.start, end: right.end, opAt: t.start };
+      } else {
+        return left;
+      }
+    }
+  }
+
+  private parseUnary(): Node {
+    const t = this.peek();
+    if (t.type === 'op' && (t.text === '-' || t.text === '+')) {
+      this.enter(t);
+      this.next();
+      const arg = this.parseUnary();
+      this.leave();
+      return t.text === '-' ? { type: 'neg', arg, start: t.start, end: arg.end } : arg;
+    }
+    return this.parsePower();
+  }
+
+  private parsePower(): Node {
+    const base = this.parsePostfix();
+    const t = this.peek();
+    if (t.type === 'op' && t.text === '^') {
+      this.enter(t);
+      this.next();
+      const exponent = this.parseUnary();
+      this.leave();
+      return { type: 'bin', op: '^', left: base, right: exponent, start: base.start, end: exponent.end, opAt: t.start };
+    }
+    return base;
+  }
+
+  private parsePostfix(): Node {
+    let node = this.parsePrimary();
+    while (this.peek().type === 'deg') {
+      const t = this.next();
+      if (node.type === 'deg') throw this.error(`degrees given twice at character ${t.start + 1}`, t);
+      node = { type: 'deg', arg: node, start: node.start, end: t.end };
+    }
+    return node;
+  }
+
+  private parsePrimary(): Node {
+    const t = this.peek();
+    switch (t.type) {
+      case 'num':
+        this.next();
+        return { type: 'num', value: t.value!, text: t.text, start: t.start, end: t.end };
+      case 'ident':
+        return this.parseName();
+      case 'lparen':
+        return this.parseBracket();
+      case 'end':
+        throw this.error(`the answer ends too early: something is missing at character ${t.start + 1}`, t);
+      case 'rparen':
+        throw this.error(`unexpected ${quote(t.text)} at character ${t.start + 1}`, t);
+      case 'comma':
+        throw this.error(`unexpected "," at character ${t.start + 1}`, t);
+      case 'deg':
+        throw this.error(`unexpected ${quote(t.text)} at character ${t.start + 1}: degrees go after a number, as in 45° or 45 deg`, t);
+      case 'label':
+        throw this.error(`unexpected label ${quote(t.text)} at character ${t.start + 1}`, t);
+      case 'op':
+        throw this.error(`unexpected ${quote(t.text)} at character ${t.start + 1}: a number or name is missing before it`, t);
+    }
+  }
+
+  /** A name: constant, unit, variable, function call, or several of them run together (`xi` = x·i). */
+  private parseName(): Node {
+    const t = this.next();
+    const name = t.text;
+    if (name === 'sqrt' && t.end - t.start === 1 && this.peek().type !== 'lparen') {
+      // `√2` as typed on a phone: the root of the operand right after it.
+      this.enter(t);
+      const arg = this.parsePostfix();
+      this.leave();
+      return { type: 'call', fn: 'sqrt', args: [arg], start: t.start, end: arg.end };
+    }
+    if (name in FUNCTIONS) return this.parseCall(name as FunctionName, t);
+    const single = this.atom(name, t.start);
+    if (single) return single;
+    // `xi`, `pij`, `yj`: split into known names and multiply them, as a student means it.
+    const pieces = this.splitName(name);
+    if (pieces) {
+      let node: Node | undefined;
+      let offset = t.start;
+      for (const piece of pieces) {
+        const atom = this.atom(piece, offset)!;
+        node = node ? { type: 'bin', op: '*', left: node, right: atom, implicit: true, start: node.start, end: atom.end, opAt: atom.start } : atom;
+        offset += piece.length;
+      }
+      return node!;
+    }
+    throw this.error(this.unknownNameMessage(name, t), t);
+  }
+
+  private atom(name: string, start: number): Node | undefined {
+    const end = start + name.length;
+    if (name in CONSTANTS && !this.variables.has(name)) return { type: 'const', name: name as keyof typeof CONSTANTS, start, end };
+    if ((UNITS as readonly string[]).includes(name)) return { type: 'unit', name: name as 'i' | 'j' | 'k', start, end };
+    if (this.variables.has(name)) return { type: 'var', name, start, end };
+    return undefined;
+  }
+
+  /** Splits a run of letters into constants, units and variables, if it can be done completely. */
+  private splitName(name: string): string[] | undefined {
+    if (name.length > 12 || /[0-9_]/.test(name)) return undefined;
+    const known = [...Object.keys(CONSTANTS), ...UNITS, ...this.variables].sort((a, b) => b.length - a.length);
+    const go = (rest: string): string[] | undefined => {
+      if (rest === '') return [];
+      for (const k of known) {
+        if (rest.startsWith(k)) {
+          const tail = go(rest.slice(k.length));
+          if (tail) return [k, ...tail];
+        }
+      }
+      return undefined;
+    };
+    return go(name);
+  }
+
+  private unknownNameMessage(name: string, t: Token): string {
+    const at = `at character ${t.start + 1}`;
+    for (const f of FUNCTION_NAMES) {
+      if (name.startsWith(f) && name.length > f.length) return `${f} needs brackets around its argument: ${f}(…) (at character ${t.start + 1})`;
+    }
+    const close = FUNCTION_NAMES.find((f) => editDistanceAtMostOne(f, name.toLowerCase()));
+    if (close) return `unknown name ${quote(name)} ${at}: did you mean ${close}(…)?`;
+    const vars = [...this.variables];
+    const allowed = vars.length ? `the variables ${vars.join(', ')}, ` : '';
+    return `unknown name ${quote(name)} ${at}: this answer can use numbers, ${allowed}i, j, k, pi, e and functions such as sqrt(…)`;
+  }
+
+  private parseCall(fn: FunctionName, t: Token): Node {
+    const open = this.peek();
+    if (open.type !== 'lparen') {
+      throw this.error(`${fn} needs brackets around its argument: ${fn}(…) (at character ${t.start + 1})`, t);
+    }
+    this.enter(open);
+    this.next();
+    const args: Node[] = [];
+    if (this.peek().type === 'rparen') {
+      throw this.error(`${fn}() is empty at character ${this.peek().start + 1}: put its argument inside the brackets`, this.peek());
+    }
+    for (;;) {
+      args.push(this.parseSum());
+      const sep = this.peek();
+      if (sep.type === 'comma') {
+        this.next();
+        continue;
+      }
+      this.expectClose(open);
+      break;
+    }
+    this.leave();
+    const want = FUNCTIONS[fn];
+    if (args.length !== want) {
+      throw this.error(`${fn} takes ${want === 1 ? 'one argument' : `${want} arguments`}, got ${args.length} (at character ${t.start + 1})`, t);
+    }
+    return { type: 'call', fn, args, start: t.start, end: this.tokens[this.pos - 1].end };
+  }
+
+  private expectClose(open: Token): Token {
+    const close = this.peek();
+    if (close.type === 'rparen') {
+      const want = open.bracket === '(' ? ')' : ']';
+      if (close.bracket !== want) {
+        throw this.error(`the bracket ${quote(open.text)} at character ${open.start + 1} is closed by ${quote(close.text)} at character ${close.start + 1}`, close);
+      }
+      return this.next();
+    }
+    if (close.type === 'end') {
+      throw this.error(`the bracket ${quote(open.text)} at character ${open.start + 1} is never closed`, open);
+    }
+    throw this.error(`unexpected ${describeToken(close)} at character ${close.start + 1}: expected "," or ${quote(open.bracket === '(' ? ')' : ']')}`, close);
+  }
+
+  /** `( … )`: a group, a vector (3 items), a quaternion's components (4 items), or a labelled tuple. */
+  private parseBracket(): Node {
+    const open = this.next();
+    this.enter(open);
+    if (this.peek().type === 'rparen') throw this.error(`empty brackets at character ${open.start + 1}`, open);
+    const items: Node[] = [];
+    const labels: ComponentLabel[] = [];
+    const labelTokens: Token[] = [];
+    for (;;) {
+      const maybeLabel = this.peek();
+      if (maybeLabel.type === 'label') {
+        this.next();
+        const label = maybeLabel.text.toLowerCase();
+        if (!(LABELS as readonly string[]).includes(label)) {
+          throw this.error(`unknown component ${quote(maybeLabel.text)} at character ${maybeLabel.start + 1}: the components are x, y, z and w`, maybeLabel);
+        }
+        if (labels.includes(label as ComponentLabel)) {
+          throw this.error(`the component ${label} is given twice (at character ${maybeLabel.start + 1})`, maybeLabel);
+        }
+        labels.push(label as ComponentLabel);
+        labelTokens.push(maybeLabel);
+      }
+      items.push(this.parseSum());
+      if (this.peek().type === 'comma') {
+        this.next();
+        continue;
+      }
+      break;
+    }
+    const close = this.expectClose(open);
+    this.leave();
+    const span = { start: open.start, end: close.end };
+    if (labels.length > 0) {
+      if (labels.length !== items.length) {
+        throw this.error(`label every component or none (at character ${open.start + 1}), e.g. (x: 0, y: 1, z: 0, w: 0)`, open);
+      }
+      const wanted = items.length === 3 ? ['x', 'y', 'z'] : ['x', 'y', 'z', 'w'];
+      const missing = wanted.filter((l) => !labels.includes(l as ComponentLabel));
+      if ((items.length !== 3 && items.length !== 4) || missing.length > 0) {
+        throw this.error(`the components at character ${open.start + 1} need ${items.length === 3 ? 'x, y and z' : 'x, y, z and w'}${missing.length ? ` (missing ${missing.join(', ')})` : ''}`, open);
+      }
+      return { type: 'tuple', items, labels, ...span };
+    }
+    if (items.length === 1) return { type: 'group', arg: items[0], ...span };
+    if (items.length === 3 || items.length === 4) return { type: 'tuple', items, ...span };
+    throw this.error(
+      `the brackets at character ${open.start + 1} hold ${items.length} components: a vector has 3 (x, y, z), a quaternion 4 (x, y, z, w)`,
+      open,
+    );
+  }
+}

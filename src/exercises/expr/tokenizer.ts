@@ -1,0 +1,152 @@
+/**
+ * Tokenizer of the answer language. Positions are 0-based offsets here; errors convert them to the
+ * 1-based "character N" a student reads.
+ */
+import { ExprError, LIMITS, quote } from './errors';
+
+export type TokenType = 'num' | 'ident' | 'op' | 'lparen' | 'rparen' | 'comma' | 'label' | 'deg' | 'end';
+
+/** One token. `start`/`end` are 0-based offsets into the input (end exclusive). */
+export interface Token {
+  readonly type: TokenType;
+  /** The token's text as typed (normalized for Unicode look-alikes, e.g. − → -). */
+  readonly text: string;
+  /** For numbers: the value. */
+  readonly value?: number;
+  /** For brackets: which one was typed, so the closing one can be checked. */
+  readonly bracket?: '(' | '[' | ')' | ']';
+  readonly start: number;
+  readonly end: number;
+}
+
+// Unicode characters students paste from slides or type on phones, mapped to the ASCII operator.
+const OPERATOR_ALIASES: Readonly<Record<string, string>> = {
+  '+': '+',
+  '-': '-',
+  '−': '-',
+  '–': '-',
+  '*': '*',
+  '·': '*',
+  '⋅': '*',
+  '×': '*',
+  '∙': '*',
+  '/': '/',
+  '÷': '/',
+  '^': '^',
+};
+
+const SUPERSCRIPTS: Readonly<Record<string, string>> = { '²': '2', '³': '3', '¹': '1', '⁰': '0', '⁴': '4' };
+
+const isDigit = (c: string | undefined): boolean => c !== undefined && c >= '0' && c <= '9';
+const isIdentStart = (c: string | undefined): boolean => c !== undefined && /[A-Za-z_]/.test(c);
+const isIdentPart = (c: string | undefined): boolean => c !== undefined && /[A-Za-z0-9_]/.test(c);
+
+/**
+ * Splits `input` into tokens, ending with an `end` token. Throws `ExprError` for a character that
+ * is not part of the language and for an input longer than `LIMITS.maxLength`.
+ */
+export function tokenize(input: string): Token[] {
+  if (input.length > LIMITS.maxLength) {
+    throw new ExprError(`the answer is too long: ${input.length} characters (at most ${LIMITS.maxLength})`, LIMITS.maxLength + 1);
+  }
+  const tokens: Token[] = [];
+  let i = 0;
+  while (i < input.length) {
+    const c = input[i];
+    if (/\s/.test(c)) {
+      i++;
+      continue;
+    }
+    const start = i;
+    if (isDigit(c) || (c === '.' && isDigit(input[i + 1]))) {
+      while (isDigit(input[i])) i++;
+      if (input[i] === '.') {
+        i++;
+        while (isDigit(input[i])) i++;
+      }
+      if (input[i] === '.' ) throw new ExprError(`a number has two decimal points at character ${i + 1}`, i + 1);
+      // An exponent only if digits follow (`2e` is 2·e, `1e-3` is 0.001).
+      if ((input[i] === 'e' || input[i] === 'E') && (isDigit(input[i + 1]) || ((input[i + 1] === '-' || input[i + 1] === '+') && isDigit(input[i + 2])))) {
+        i += input[i + 1] === '-' || input[i + 1] === '+' ? 2 : 1;
+        while (isDigit(input[i])) i++;
+      }
+      const text = input.slice(start, i);
+      const value = Number(text);
+      if (!Number.isFinite(value)) {
+        throw new ExprError(`the number ${text} at character ${start + 1} is too large`, start + 1, i + 1);
+      }
+      tokens.push({ type: 'num', text, value, start, end: i });
+      continue;
+    }
+    if (isIdentStart(c)) {
+      while (isIdentPart(input[i])) i++;
+      const text = input.slice(start, i);
+      // A label inside a tuple, `(w: 1, x: 0, …)` or `(w = 1, …)`.
+      let j = i;
+      while (input[j] === ' ' || input[j] === '\t') j++;
+      if ((input[j] === ':' || input[j] === '=') && tokens.length > 0) {
+        const prev = tokens[tokens.length - 1];
+        if (prev.type === 'lparen' || prev.type === 'comma') {
+          tokens.push({ type: 'label', text, start, end: j + 1 });
+          i = j + 1;
+          continue;
+        }
+      }
+      tokens.push({ type: text === 'deg' ? 'deg' : 'ident', text, start, end: i });
+      continue;
+    }
+    if (c === 'π') {
+      tokens.push({ type: 'ident', text: 'pi', start, end: i + 1 });
+      i++;
+      continue;
+    }
+    if (c === '√') {
+      tokens.push({ type: 'ident', text: 'sqrt', start, end: i + 1 });
+      i++;
+      continue;
+    }
+    if (c === '°' || c === 'º') {
+      tokens.push({ type: 'deg', text: '°', start, end: i + 1 });
+      i++;
+      continue;
+    }
+    if (SUPERSCRIPTS[c] !== undefined) {
+      tokens.push({ type: 'op', text: '^', start, end: start });
+      tokens.push({ type: 'num', text: SUPERSCRIPTS[c], value: Number(SUPERSCRIPTS[c]), start, end: i + 1 });
+      i++;
+      continue;
+    }
+    const op = OPERATOR_ALIASES[c];
+    if (op !== undefined) {
+      tokens.push({ type: 'op', text: op, start, end: i + 1 });
+      i++;
+      continue;
+    }
+    if (c === '(' || c === '[') {
+      tokens.push({ type: 'lparen', text: c, bracket: c, start, end: i + 1 });
+      i++;
+      continue;
+    }
+    if (c === ')' || c === ']') {
+      tokens.push({ type: 'rparen', text: c, bracket: c, start, end: i + 1 });
+      i++;
+      continue;
+    }
+    if (c === ',' || c === ';') {
+      tokens.push({ type: 'comma', text: c, start, end: i + 1 });
+      i++;
+      continue;
+    }
+    if (c === '=' && tokens.length === 1 && tokens[0].type === 'ident') {
+      throw new ExprError(`write only the answer, without "${tokens[0].text} =" (at character ${i + 1})`, i + 1);
+    }
+    if (c === ':' || c === '=') {
+      throw new ExprError(`unexpected ${quote(c)} at character ${i + 1}: labels like w: or w= go right after "(" or ","`, i + 1);
+    }
+    const cp = input.codePointAt(i)!;
+    const ch = String.fromCodePoint(cp);
+    throw new ExprError(`unexpected character ${quote(ch)} at character ${i + 1}`, i + 1, i + 1 + ch.length);
+  }
+  tokens.push({ type: 'end', text: '', start: input.length, end: input.length });
+  return tokens;
+}
