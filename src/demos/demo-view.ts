@@ -1,11 +1,37 @@
+/**
+ * The `#/demo/<name>` page: the demo alone, full size, with its state from the route's query
+ * (e.g. `#/demo/gimbal-lock?seq=ZXZ&b=0`; the keys each demo reads are in src/demos/README.md).
+ */
 import { DEMO_TITLES, isDemoName } from './names';
+import { loadDemo } from './registry';
 import { h } from '../ui/dom';
 import type { MountView } from '../ui/view';
 
-/** Shows one demo alone (placeholder until the demo stage lands). */
-export const mountView: MountView = (host, route, app) => {
-  const name = route.kind === 'demo' && isDemoName(route.name) ? route.name : 'complex-plane';
-  host.replaceChildren(h('h1', {}, DEMO_TITLES[name]));
+/** Shows one demo alone. A new query re-mounts the demo with the new state. */
+export const mountView: MountView = async (host, route, app) => {
+  if (route.kind !== 'demo' || !isDemoName(route.name)) {
+    app.showNotFound(route.kind === 'demo' ? `/demo/${route.name}` : '/demo', 'there is no such demo');
+    return { dispose() {} };
+  }
+  const name = route.name;
   app.setTitle(DEMO_TITLES[name]);
-  return { dispose() {} };
+  const stage = h('div', { class: 'demo-page-stage' });
+  const page = h('article', { class: 'demo-page' }, h('h1', {}, DEMO_TITLES[name]), stage);
+  host.replaceChildren(page);
+  let handle: { dispose(): void } | null = null;
+  let disposed = false;
+  try {
+    const mount = await loadDemo(name);
+    if (!disposed) handle = await mount(stage, { embedded: false, state: route.query });
+  } catch (error) {
+    stage.replaceChildren(h('p', { role: 'alert' }, 'This demo could not be loaded. Reload the page to try again.'));
+    console.warn('demo failed to load', error);
+  }
+  return {
+    dispose() {
+      disposed = true;
+      handle?.dispose();
+      handle = null;
+    },
+  };
 };

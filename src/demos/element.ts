@@ -1,13 +1,128 @@
-// Placeholder for the <rotation-demo name="…"> custom element (the demo stage replaces this file).
-// It must stay light: it may import names.ts, never three.js; it loads the demo lazily.
-if (!customElements.get('rotation-demo')) {
-  customElements.define(
-    'rotation-demo',
-    class extends HTMLElement {
-      connectedCallback(): void {
-        this.textContent = `Demo: ${this.getAttribute('name') ?? ''}`;
-      }
-    },
-  );
+/**
+ * The `<rotation-demo name="…">` custom element that slides use to place a demo.
+ *
+ * It stays light (names and the registry only, never three.js): it shows a labelled placeholder of
+ * the demo's final size at once (no layout jump), loads and mounts the demo when the element comes
+ * near the viewport (IntersectionObserver), and disposes it when it scrolls away or leaves the page,
+ * so a deck with many demos holds at most a few WebGL contexts (Chromium keeps 16).
+ *
+ * Every attribute other than `name` (and `class`, `id`, `style`) becomes `DemoOptions.state`, e.g.
+ * `<rotation-demo name="gimbal-lock" seq="ZXZ" b="0">` (see src/demos/README.md for each demo's keys).
+ */
+import { DEMO_TITLES, isDemoName, type DemoName } from './names';
+import { loadDemo } from './registry';
+import type { DemoHandle } from './types';
+import './element.css';
+
+/** Attributes that are HTML's own, never demo state. */
+const NOT_STATE = new Set(['name', 'class', 'id', 'style', 'hidden', 'lang', 'dir', 'title']);
+
+/** Collects the element's demo state from its attributes. */
+export function stateFromAttributes(element: Element): Record<string, string> {
+  const state: Record<string, string> = {};
+  for (const attr of Array.from(element.attributes)) {
+    if (!NOT_STATE.has(attr.name) && !attr.name.startsWith('aria-') && !attr.name.startsWith('data-')) state[attr.name] = attr.value;
+  }
+  return state;
 }
-export {};
+
+/** How far outside the viewport a demo is already mounted, so it is ready when scrolled to. */
+const ROOT_MARGIN = '200px 0px';
+
+class RotationDemoElement extends HTMLElement {
+  #observer: IntersectionObserver | null = null;
+  #handle: DemoHandle | null = null;
+  #host: HTMLElement | null = null;
+  #generation = 0;
+  #lastHeight = 0;
+
+  connectedCallback(): void {
+    const name = this.getAttribute('name') ?? '';
+    if (!isDemoName(name)) {
+      this.replaceChildren(message(`There is no demo named "${name}". Check the name in this slide's Markdown.`, 'alert'));
+      return;
+    }
+    this.dataset.state = 'placeholder';
+    this.#showPlaceholder(name);
+    if (typeof IntersectionObserver !== 'function') {
+      void this.#mount(name);
+      return;
+    }
+    this.#observer = new IntersectionObserver(
+      (entries) => {
+        const visible = entries.some((e) => e.isIntersecting);
+        if (visible && !this.#handle && !this.#host) void this.#mount(name);
+        else if (!visible && (this.#handle || this.#host)) this.#unmount(name);
+      },
+      { rootMargin: ROOT_MARGIN },
+    );
+    this.#observer.observe(this);
+  }
+
+  disconnectedCallback(): void {
+    this.#observer?.disconnect();
+    this.#observer = null;
+    this.#generation++;
+    this.#handle?.dispose();
+    this.#handle = null;
+    this.#host = null;
+    this.replaceChildren();
+  }
+
+  #showPlaceholder(name: DemoName): void {
+    const box = document.createElement('div');
+    box.className = 'rotation-demo-placeholder';
+    box.setAttribute('role', 'status');
+    box.textContent = `Demo: ${DEMO_TITLES[name]} (loading when it scrolls into view…)`;
+    // Keep the height the demo had, so leaving and coming back never moves the text around it.
+    if (this.#lastHeight > 0) box.style.height = `${this.#lastHeight}px`;
+    this.replaceChildren(box);
+  }
+
+  async #mount(name: DemoName): Promise<void> {
+    const mine = ++this.#generation;
+    const host = document.createElement('div');
+    host.className = 'rotation-demo-host';
+    this.#host = host;
+    try {
+      const mount = await loadDemo(name);
+      if (mine !== this.#generation) return;
+      // Mount off to the side first, then swap, so the placeholder stays until the demo has content.
+      const handle = await mount(host, { embedded: true, state: stateFromAttributes(this) });
+      if (mine !== this.#generation) {
+        handle.dispose();
+        return;
+      }
+      this.#handle = handle;
+      this.replaceChildren(host);
+      this.dataset.state = 'mounted';
+    } catch (error) {
+      if (mine !== this.#generation) return;
+      this.#host = null;
+      this.dataset.state = 'error';
+      this.replaceChildren(message(`The demo "${DEMO_TITLES[name]}" could not be loaded. Reload the page to try again.`, 'alert'));
+      console.warn('demo failed to load', error);
+    }
+  }
+
+  #unmount(name: DemoName): void {
+    this.#generation++;
+    const height = this.getBoundingClientRect().height;
+    if (this.#handle && height > 0) this.#lastHeight = height;
+    this.#handle?.dispose();
+    this.#handle = null;
+    this.#host = null;
+    this.dataset.state = 'placeholder';
+    this.#showPlaceholder(name);
+  }
+}
+
+function message(text: string, role: 'status' | 'alert'): HTMLElement {
+  const p = document.createElement('p');
+  p.className = 'rotation-demo-message';
+  p.setAttribute('role', role);
+  p.textContent = text;
+  return p;
+}
+
+if (!customElements.get('rotation-demo')) customElements.define('rotation-demo', RotationDemoElement);

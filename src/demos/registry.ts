@@ -16,3 +16,9 @@ export const DEMO_MODULES: Readonly<Record<DemoName, () => Promise<DemoModule>>>
   gizmos: () => import('./gizmos'),
   playground: () => import('./playground'),
 };
+
+/** Loads a demo's module (downloading three.js the first time) and returns its `mount`. */
+export async function loadDemo(name: DemoName): Promise<MountDemo> {
+  const module = await DEMO_MODULES[name]();
+  return module.mount;
+}

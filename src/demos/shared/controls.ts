@@ -1,0 +1,119 @@
+/**
+ * Labelled controls for the demos. Native `<input type="range">`, `<button>`, `<select>` and
+ * checkboxes: they work with mouse, touch and keyboard (arrows, Page Up/Down, Home/End) and screen
+ * readers for free. Every slider shows its label and its value with the unit next to it.
+ */
+import { h } from '../../ui/dom';
+
+let nextId = 0;
+const uid = (prefix: string): string => `${prefix}-${++nextId}`;
+
+/** A labelled slider. */
+export interface Slider {
+  readonly element: HTMLElement;
+  readonly input: HTMLInputElement;
+  /** Current value (a number in the slider's unit). */
+  readonly value: number;
+  /** Sets the value without calling `onInput` (e.g. when a button moves the state). */
+  set(value: number): void;
+}
+
+/** Options of `slider`. */
+export interface SliderOptions {
+  /** Visible label, e.g. "Angle α" (the unit is added to the value, not the label). */
+  readonly label: string;
+  readonly min: number;
+  readonly max: number;
+  readonly step: number;
+  readonly value: number;
+  /** Unit shown after the value: '°' for degrees (default), '' for none. */
+  readonly unit?: string;
+  /** Digits after the decimal point in the shown value (default 0). */
+  readonly digits?: number;
+  /** Words for screen readers (default: "degrees" when the unit is °). */
+  readonly unitWords?: string;
+  /** Extra class on the wrapper, e.g. an axis colour class. */
+  readonly className?: string;
+  /** Called on every change with the new value. */
+  readonly onInput: (value: number) => void;
+}
+
+/** Creates a labelled slider with a live value display. */
+export function slider(options: SliderOptions): Slider {
+  const id = uid('slider');
+  const unit = options.unit ?? '°';
+  const words = options.unitWords ?? (unit === '°' ? 'degrees' : unit);
+  const digits = options.digits ?? 0;
+  const input = h('input', {
+    type: 'range',
+    id,
+    min: options.min,
+    max: options.max,
+    step: options.step,
+    value: options.value,
+  });
+  const output = h('output', { for: id, class: 'demo-slider-value' });
+  const show = (value: number): void => {
+    const text = formatNumber(value, digits);
+    output.textContent = `${text}${unit}`;
+    input.setAttribute('aria-valuetext', words ? `${text} ${words}` : text);
+  };
+  show(options.value);
+  input.addEventListener('input', () => {
+    const value = Number(input.value);
+    show(value);
+    options.onInput(value);
+  });
+  const element = h(
+    'div',
+    { class: `demo-slider ${options.className ?? ''}`.trim() },
+    h('label', { for: id }, options.label),
+    output,
+    input,
+  );
+  return {
+    element,
+    input,
+    get value() {
+      return Number(input.value);
+    },
+    set(value) {
+      input.value = String(value);
+      show(Number(input.value));
+    },
+  };
+}
+
+/** A button with visible text. */
+export function button(label: string, onClick: () => void, attrs: Record<string, string> = {}): HTMLButtonElement {
+  const el = h('button', { type: 'button', class: 'demo-button', ...attrs }, label);
+  el.addEventListener('click', onClick);
+  return el;
+}
+
+/** A labelled checkbox (a toggle). */
+export function checkbox(label: string, checked: boolean, onChange: (checked: boolean) => void): { element: HTMLElement; input: HTMLInputElement } {
+  const input = h('input', { type: 'checkbox', checked });
+  input.addEventListener('change', () => onChange(input.checked));
+  return { element: h('label', { class: 'demo-check' }, input, ' ', label), input };
+}
+
+/** A labelled drop-down list. */
+export function select<T extends string>(
+  label: string,
+  choices: readonly { value: T; label: string }[],
+  value: T,
+  onChange: (value: T) => void,
+): { element: HTMLElement; input: HTMLSelectElement } {
+  const id = uid('select');
+  const input = h('select', { id }, ...choices.map((c) => h('option', { value: c.value, selected: c.value === value }, c.label)));
+  input.addEventListener('change', () => onChange(input.value as T));
+  return { element: h('div', { class: 'demo-select' }, h('label', { for: id }, label), input), input };
+}
+
+/** Formats a number with fixed digits, writing −0 as 0 and using a true minus sign. */
+export function formatNumber(value: number, digits = 4): string {
+  const text = value.toFixed(digits);
+  const zero = Number(text) === 0;
+  return zero ? (0).toFixed(digits) : text.replace('-', '−');
+}

@@ -1,0 +1,130 @@
+/**
+ * Scene pieces shared by the 3D demos, built from three.js primitives (no assets to download):
+ * an aircraft with an obvious nose and top, axis arrows with X/Y/Z letters in red/green/blue,
+ * and a light rig. The caller adds them to a scene; `disposeObject` (stage.ts) frees them.
+ */
+import {
+  AmbientLight,
+  BoxGeometry,
+  CanvasTexture,
+  ConeGeometry,
+  CylinderGeometry,
+  DirectionalLight,
+  Group,
+  Mesh,
+  MeshStandardMaterial,
+  SphereGeometry,
+  Sprite,
+  SpriteMaterial,
+  SRGBColorSpace,
+  type Object3D,
+} from 'three';
+
+/** Axis colours (DESIGN.md / issue 5: X red, Y green, Z blue), as in the page's --x/--y/--z. */
+export const AXIS_COLORS = { x: 0xc62828, y: 0x2e7d32, z: 0x1565c0 } as const;
+
+/**
+ * An aircraft whose nose points along +Z and whose top (the tail fin) points along +Y, wings along X
+ * (glTF's convention: the front of an asset faces +Z). Length about 2 units, centred on the origin.
+ * The nose cone is orange and the fin is yellow, so its orientation reads at a glance.
+ */
+export function createAircraft(): Group {
+  const plane = new Group();
+  plane.name = 'aircraft';
+  const body = new MeshStandardMaterial({ color: 0xe8ebf0, roughness: 0.55, metalness: 0.1 });
+  const nose = new MeshStandardMaterial({ color: 0xf97316, roughness: 0.5 });
+  const fin = new MeshStandardMaterial({ color: 0xfacc15, roughness: 0.5 });
+  const wing = new MeshStandardMaterial({ color: 0x64748b, roughness: 0.6 });
+  const canopy = new MeshStandardMaterial({ color: 0x1e3a8a, roughness: 0.2, metalness: 0.3 });
+
+  const fuselage = new Mesh(new CylinderGeometry(0.16, 0.11, 1.6, 20), body);
+  fuselage.rotation.x = Math.PI / 2; // the cylinder's axis is Y; lay it along Z (drawing only)
+  const noseCone = new Mesh(new ConeGeometry(0.16, 0.45, 20), nose);
+  noseCone.rotation.x = Math.PI / 2;
+  noseCone.position.z = 1.02;
+  const wings = new Mesh(new BoxGeometry(2.0, 0.05, 0.42), wing);
+  wings.position.set(0, -0.02, 0.1);
+  const tailPlane = new Mesh(new BoxGeometry(0.8, 0.04, 0.22), wing);
+  tailPlane.position.set(0, 0, -0.68);
+  const tailFin = new Mesh(new BoxGeometry(0.05, 0.42, 0.28), fin);
+  tailFin.position.set(0, 0.25, -0.66);
+  const cockpit = new Mesh(new SphereGeometry(0.12, 16, 12), canopy);
+  cockpit.scale.set(1, 0.8, 1.8);
+  cockpit.position.set(0, 0.12, 0.45);
+  plane.add(fuselage, noseCone, wings, tailPlane, tailFin, cockpit);
+  return plane;
+}
+
+/** A text label that always faces the camera (a sprite with a canvas texture). */
+export function createLabel(text: string, color: string, size = 0.32): Sprite {
+  const canvas = document.createElement('canvas');
+  canvas.width = 128;
+  canvas.height = 128;
+  const ctx = canvas.getContext('2d');
+  if (ctx) {
+    ctx.font = 'bold 88px system-ui, sans-serif';
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'middle';
+    ctx.lineWidth = 10;
+    ctx.strokeStyle = 'rgba(255,255,255,0.9)';
+    ctx.strokeText(text, 64, 68);
+    ctx.fillStyle = color;
+    ctx.fillText(text, 64, 68);
+  }
+  const texture = new CanvasTexture(canvas);
+  texture.colorSpace = SRGBColorSpace;
+  const sprite = new Sprite(new SpriteMaterial({ map: texture, depthTest: false, transparent: true }));
+  sprite.scale.set(size, size, 1);
+  sprite.renderOrder = 10;
+  return sprite;
+}
+
+/** An arrow from the origin along +Y of `length`, in `color` (rotate or place the returned group). */
+export function createArrow(length: number, color: number, radius = 0.025): Group {
+  const group = new Group();
+  const material = new MeshStandardMaterial({ color, roughness: 0.5 });
+  const headLength = Math.min(0.25, length * 0.3);
+  const shaft = new Mesh(new CylinderGeometry(radius, radius, length - headLength, 10), material);
+  shaft.position.y = (length - headLength) / 2;
+  const head = new Mesh(new ConeGeometry(radius * 3, headLength, 14), material);
+  head.position.y = length - headLength / 2;
+  group.add(shaft, head);
+  return group;
+}
+
+const CSS_COLORS = { x: '#c62828', y: '#2e7d32', z: '#1565c0' } as const;
+
+/**
+ * World axes: red X, green Y, blue Z arrows of `length`, each with its letter at the tip, so the
+ * colours are never the only cue.
+ */
+export function createAxes(length = 1.6, options: { letters?: boolean; prefix?: string } = {}): Group {
+  const axes = new Group();
+  axes.name = 'axes';
+  const x = createArrow(length, AXIS_COLORS.x);
+  x.rotation.z = -Math.PI / 2; // +Y arrow laid along +X (drawing only)
+  const y = createArrow(length, AXIS_COLORS.y);
+  const z = createArrow(length, AXIS_COLORS.z);
+  z.rotation.x = Math.PI / 2;
+  axes.add(x, y, z);
+  if (options.letters !== false) {
+    const p = options.prefix ?? '';
+    const lx = createLabel(`${p}X`, CSS_COLORS.x);
+    lx.position.set(length + 0.2, 0, 0);
+    const ly = createLabel(`${p}Y`, CSS_COLORS.y);
+    ly.position.set(0, length + 0.2, 0);
+    const lz = createLabel(`${p}Z`, CSS_COLORS.z);
+    lz.position.set(0, 0, length + 0.2);
+    axes.add(lx, ly, lz);
+  }
+  return axes;
+}
+
+/** A soft light rig (ambient + two directional lights) that shows the model's shape from any side. */
+export function createLights(): Object3D[] {
+  const key = new DirectionalLight(0xffffff, 2.2);
+  key.position.set(3, 5, 4);
+  const fill = new DirectionalLight(0xffffff, 0.8);
+  fill.position.set(-4, -2, -3);
+  return [new AmbientLight(0xffffff, 0.9), key, fill];
+}

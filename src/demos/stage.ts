@@ -1,0 +1,358 @@
+/**
+ * The three.js stage every 3D demo shares (issue 5, "The stage they share"; DESIGN.md, "Three.js stage rules").
+ *
+ * One stage = one `WebGLRenderer` = one WebGL context, created when the demo is mounted (the
+ * `<rotation-demo>` element mounts only while visible) and destroyed by `dispose()`
+ * (`renderer.dispose()` + `forceContextLoss()`), so walking the slides never exceeds Chromium's 16
+ * live contexts. A stage can draw several *views* (scene + camera + DOM element) into its one canvas
+ * with the scissor test, like three.js's "multiple elements" example, so a side-by-side demo still
+ * costs one context.
+ *
+ * Frames are drawn on demand only: `requestRender()` coalesces any number of calls into one
+ * `requestAnimationFrame`; nothing runs while nothing changes. `animate()` runs a callback every frame
+ * for play buttons and stops when it returns false.
+ *
+ * Without WebGL (or while the context is lost) the stage shows a message in words with
+ * `role="status"`; the demo's DOM readouts keep working because they never depend on the renderer.
+ *
+ * three.js only draws: orientations come from `src/math` quaternions (see `setQuaternion`).
+ */
+import {
+  Color,
+  Mesh,
+  Object3D,
+  PerspectiveCamera,
+  Scene,
+  WebGLRenderer,
+  type Camera,
+  type Material,
+  type Texture,
+} from 'three';
+import type { QuaternionLike } from '../math';
+import { h } from '../ui/dom';
+import './shared/demo.css';
+
+/** Highest device pixel ratio the stage renders at: sharper costs fill rate for little gain (issue 5). */
+export const MAX_PIXEL_RATIO = 2;
+
+/** Counters for tests and the site benchmark, on `window.__demoStats`. */
+export interface DemoStats {
+  /** Frames drawn by all stages since the page loaded (the idle benchmark expects this to stay put). */
+  frames: number;
+  /** Duration of the last frame's `renderer.render` calls, in milliseconds. */
+  lastFrameMs: number;
+  /** Stages that currently hold a WebGL context. */
+  liveContexts: number;
+  /** Stages created since the page loaded. */
+  created: number;
+  /** Stages disposed since the page loaded. */
+  disposed: number;
+  /**
+   * `renderer.info.memory` of the most recently disposed stage, read after its scenes were freed and
+   * before the context was dropped: both numbers must be 0, otherwise something leaked.
+   */
+  lastDisposedMemory: { geometries: number; textures: number } | null;
+}
+
+declare global {
+  interface Window {
+    __demoStats?: DemoStats;
+  }
+}
+
+/** The shared counters (created on first use). */
+export function demoStats(): DemoStats {
+  if (typeof window === 'undefined') {
+    return { frames: 0, lastFrameMs: 0, liveContexts: 0, created: 0, disposed: 0, lastDisposedMemory: null };
+  }
+  window.__demoStats ??= { frames: 0, lastFrameMs: 0, liveContexts: 0, created: 0, disposed: 0, lastDisposedMemory: null };
+  return window.__demoStats;
+}
+
+/** One scene seen by one camera inside one DOM element of the figure. */
+export interface StageView {
+  readonly scene: Scene;
+  readonly camera: PerspectiveCamera;
+  /** The element whose on-screen rectangle this view draws into (pointer handlers go here). */
+  readonly element: HTMLElement;
+}
+
+/** Options of `createStage`. */
+export interface StageOptions {
+  /** What the figure shows, for the canvas's accessible name (the demo's text description says more). */
+  readonly label: string;
+  /** Background colour of the 3D views; defaults to the page's `--demo-bg` CSS variable look. */
+  readonly background?: number;
+}
+
+/** What `createStage` returns. */
+export interface Stage {
+  /** The figure element: a positioned box holding the canvas, the views and the status message. */
+  readonly root: HTMLElement;
+  /** The renderer, or null when WebGL is unavailable (check `available`). */
+  readonly renderer: WebGLRenderer | null;
+  /** True when a WebGL context was created (it may still be lost for a while: see `contextLost`). */
+  readonly available: boolean;
+  /** True while the context is lost (between `webglcontextlost` and `webglcontextrestored`). */
+  readonly contextLost: boolean;
+  /** True when the user asked for reduced motion: demos jump instead of animating on their own. */
+  readonly reducedMotion: boolean;
+  /**
+   * Adds a view: a scene and a camera drawn into `element` (a child of `root` placed by CSS).
+   * The camera's aspect follows the element's size.
+   */
+  addView(element: HTMLElement, options?: { fov?: number; background?: number }): StageView;
+  /** Asks for one frame; many calls before the next animation frame draw once. */
+  requestRender(): void;
+  /**
+   * Calls `step(dtMs)` every animation frame until it returns false or the returned stop function is
+   * called; each step is followed by a render. Used by play buttons only (nothing starts by itself).
+   */
+  animate(step: (dtMs: number) => boolean): () => void;
+  /** Registers a resource (geometry, material, texture, controls…) to be disposed with the stage. */
+  track<T extends { dispose(): void }>(resource: T): T;
+  /** Adds an event listener that `dispose()` removes. */
+  listen(target: EventTarget, type: string, handler: (event: Event) => void, options?: AddEventListenerOptions): void;
+  /** Frees everything: the scenes' geometries, materials and textures, tracked resources, listeners, the context. */
+  dispose(): void;
+}
+
+/** Sets a three.js object's orientation from a `src/math` quaternion (three.js never computes it). */
+export function setQuaternion(object: Object3D, q: QuaternionLike): void {
+  object.quaternion.set(q.x, q.y, q.z, q.w);
+}
+
+/** The words shown when there is no WebGL; tests look for them. */
+export const NO_WEBGL_MESSAGE =
+  'This 3D view needs WebGL, which this browser has turned off or does not support. The numbers and controls below still work.';
+/** The words shown while the context is lost. */
+export const CONTEXT_LOST_MESSAGE = 'The 3D view was interrupted (the graphics context was lost). It comes back by itself when the browser restores it.';
+
+/**
+ * Creates a stage inside `root` (the demo's figure element). Never throws when WebGL is missing:
+ * `available` is false and the figure says so in words.
+ */
+export function createStage(root: HTMLElement, options: StageOptions): Stage {
+  const stats = demoStats();
+  const views: StageView[] = [];
+  const resources: { dispose(): void }[] = [];
+  const listeners: (() => void)[] = [];
+  const animations = new Set<(dtMs: number) => boolean>();
+  let frameRequest = 0;
+  let lastTime = 0;
+  let disposed = false;
+  let contextLost = false;
+
+  root.classList.add('demo-stage');
+  const status = h('p', { class: 'demo-stage-status', role: 'status', hidden: true });
+  const canvas = h('canvas', { class: 'demo-canvas', role: 'img', 'aria-label': options.label });
+  root.prepend(canvas);
+  root.append(status);
+
+  const showStatus = (text: string | null): void => {
+    status.hidden = text === null;
+    status.textContent = text ?? '';
+    root.classList.toggle('demo-stage--no-webgl', text !== null);
+  };
+
+  const reduceQuery = typeof matchMedia === 'function' ? matchMedia('(prefers-reduced-motion: reduce)') : null;
+
+  // Get the context ourselves, so a browser without WebGL gives null here instead of three.js logging
+  // an error and throwing. three.js 0.187 needs WebGL 2.
+  let renderer: WebGLRenderer | null = null;
+  let gl: WebGL2RenderingContext | null = null;
+  try {
+    gl = canvas.getContext('webgl2', { antialias: true, alpha: false, powerPreference: 'default' });
+  } catch {
+    gl = null;
+  }
+  if (gl) {
+    try {
+      renderer = new WebGLRenderer({ canvas, context: gl, antialias: true });
+      renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO));
+      renderer.setScissorTest(true);
+      renderer.autoClear = true;
+      stats.liveContexts++;
+      stats.created++;
+    } catch {
+      renderer = null;
+    }
+  }
+  if (!renderer) {
+    canvas.remove();
+    showStatus(NO_WEBGL_MESSAGE);
+  }
+
+  const listen: Stage['listen'] = (target, type, handler, opts) => {
+    target.addEventListener(type, handler, opts);
+    listeners.push(() => target.removeEventListener(type, handler, opts));
+  };
+
+  if (renderer) {
+    listen(canvas, 'webglcontextlost', () => {
+      contextLost = true;
+      showStatus(CONTEXT_LOST_MESSAGE);
+      root.dataset.context = 'lost';
+    });
+    listen(canvas, 'webglcontextrestored', () => {
+      contextLost = false;
+      showStatus(null);
+      root.dataset.context = 'ok';
+      resize();
+      requestRender();
+    });
+    root.dataset.context = 'ok';
+  } else {
+    root.dataset.context = 'none';
+  }
+
+  function resize(): void {
+    if (!renderer) return;
+    const width = root.clientWidth;
+    const height = root.clientHeight;
+    if (width === 0 || height === 0) return;
+    renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO));
+    renderer.setSize(width, height, false);
+  }
+
+  function draw(now: number): void {
+    frameRequest = 0;
+    if (disposed) return;
+    const dt = lastTime ? Math.min(now - lastTime, 100) : 16;
+    lastTime = now;
+    for (const step of [...animations]) if (!step(dt)) animations.delete(step);
+    if (animations.size > 0) frameRequest = requestAnimationFrame(draw);
+    else lastTime = 0;
+    if (!renderer || contextLost) return;
+    const start = performance.now();
+    const rootRect = root.getBoundingClientRect();
+    const height = root.clientHeight;
+    for (const view of views) {
+      const rect = view.element.getBoundingClientRect();
+      const left = rect.left - rootRect.left - root.clientLeft;
+      const top = rect.top - rootRect.top - root.clientTop;
+      if (rect.width <= 0 || rect.height <= 0) continue;
+      const bottom = height - top - rect.height;
+      view.camera.aspect = rect.width / rect.height;
+      view.camera.updateProjectionMatrix();
+      renderer.setViewport(left, bottom, rect.width, rect.height);
+      renderer.setScissor(left, bottom, rect.width, rect.height);
+      renderer.render(view.scene, view.camera);
+    }
+    stats.frames++;
+    stats.lastFrameMs = performance.now() - start;
+    root.dataset.frames = String(Number(root.dataset.frames ?? 0) + 1);
+    const memory = renderer.info.memory;
+    root.dataset.geometries = String(memory.geometries);
+    root.dataset.textures = String(memory.textures);
+  }
+
+  function requestRender(): void {
+    if (disposed || frameRequest) return;
+    frameRequest = requestAnimationFrame(draw);
+  }
+
+  let resizeObserver: ResizeObserver | null = null;
+  if (renderer && typeof ResizeObserver === 'function') {
+    resizeObserver = new ResizeObserver(() => {
+      resize();
+      requestRender();
+    });
+    resizeObserver.observe(root);
+  }
+  if (reduceQuery) {
+    listen(reduceQuery, 'change', () => {
+      root.dataset.reducedMotion = String(reduceQuery.matches);
+    });
+    root.dataset.reducedMotion = String(reduceQuery.matches);
+  }
+  resize();
+
+  const stage: Stage = {
+    root,
+    renderer,
+    get available() {
+      return renderer !== null;
+    },
+    get contextLost() {
+      return contextLost;
+    },
+    get reducedMotion() {
+      return reduceQuery?.matches ?? false;
+    },
+    addView(element, viewOptions) {
+      const scene = new Scene();
+      scene.background = new Color(viewOptions?.background ?? options.background ?? 0xf4f5f7);
+      const camera = new PerspectiveCamera(viewOptions?.fov ?? 40, 1, 0.1, 100);
+      const view = { scene, camera, element };
+      views.push(view);
+      requestRender();
+      return view;
+    },
+    requestRender,
+    animate(step) {
+      animations.add(step);
+      requestRender();
+      return () => {
+        animations.delete(step);
+      };
+    },
+    track(resource) {
+      resources.push(resource);
+      return resource;
+    },
+    listen,
+    dispose() {
+      if (disposed) return;
+      disposed = true;
+      if (frameRequest) cancelAnimationFrame(frameRequest);
+      frameRequest = 0;
+      animations.clear();
+      resizeObserver?.disconnect();
+      for (const remove of listeners.splice(0)) remove();
+      for (const view of views) disposeObject(view.scene);
+      for (const resource of resources.splice(0)) resource.dispose();
+      if (renderer) {
+        const memory = renderer.info.memory;
+        stats.lastDisposedMemory = { geometries: memory.geometries, textures: memory.textures };
+        renderer.dispose();
+        renderer.forceContextLoss();
+        stats.liveContexts--;
+        stats.disposed++;
+      }
+      views.length = 0;
+      canvas.remove();
+      status.remove();
+      root.classList.remove('demo-stage', 'demo-stage--no-webgl');
+    },
+  };
+  return stage;
+}
+
+/**
+ * Disposes every geometry, material and texture under `root` (three.js manual, "How to dispose of
+ * objects"). Safe to call twice: three.js ignores a second dispose.
+ */
+export function disposeObject(root: Object3D): void {
+  root.traverse((object) => {
+    const mesh = object as Partial<Mesh> & { geometry?: { dispose(): void }; material?: Material | Material[] };
+    mesh.geometry?.dispose();
+    const materials = Array.isArray(mesh.material) ? mesh.material : mesh.material ? [mesh.material] : [];
+    for (const material of materials) disposeMaterial(material);
+  });
+  const scene = root as Partial<Scene>;
+  if (scene.background && (scene.background as Texture).isTexture) (scene.background as Texture).dispose();
+}
+
+function disposeMaterial(material: Material): void {
+  for (const value of Object.values(material)) {
+    if (value && typeof value === 'object' && (value as Texture).isTexture) (value as Texture).dispose();
+  }
+  material.dispose();
+}
+
+/** Points `camera` at `target` from `position` (three.js positions the camera; no lesson math here). */
+export function placeCamera(camera: Camera, position: [number, number, number], target: [number, number, number] = [0, 0, 0]): void {
+  camera.position.set(...position);
+  camera.lookAt(...target);
+}
