@@ -1,3 +1,5 @@
+import { rangeFactor } from './vec3';
+
 /**
  * Euler angles: three angles about three axes in a named sequence (slides 62,
  * 69, 72–73). Names follow SciPy's `Rotation.from_euler` (DESIGN.md):
@@ -219,18 +221,20 @@ export function quatToEuler(q: Readonly<QuatOut>, seq: EulerSequence): EulerResu
   const j = s.q;
   const k = s.p;
   const reversed = s.intrinsic;
-  const qw = q.w;
-  const qi = i === 0 ? q.x : i === 1 ? q.y : q.z;
-  const qj = j === 0 ? q.x : j === 1 ? q.y : q.z;
+  // Only the direction of q matters: rescale tiny or huge quaternions exactly first.
+  const f = rangeFactor(q.x, q.y, q.z, q.w);
+  const qx = q.x * f, qy = q.y * f, qz = q.z * f, qw = q.w * f;
+  const qi = i === 0 ? qx : i === 1 ? qy : qz;
+  const qj = j === 0 ? qx : j === 1 ? qy : qz;
   let a: number, b: number, c: number, d: number, sign: number;
   if (s.proper) {
     const m = 3 - i - j;
     sign = parity(i, j);
-    const qm = m === 0 ? q.x : m === 1 ? q.y : q.z;
+    const qm = m === 0 ? qx : m === 1 ? qy : qz;
     a = qw; b = qi; c = qj; d = sign * qm;
   } else {
     sign = parity(i, j);
-    const qk = k === 0 ? q.x : k === 1 ? q.y : q.z;
+    const qk = k === 0 ? qx : k === 1 ? qy : qz;
     // Rotating the frame by 45° about j turns a Tait–Bryan sequence into a proper one (paper, §3).
     a = qw - qj; b = qi + sign * qk; c = qj + qw; d = sign * qk - qi;
   }

@@ -1,5 +1,5 @@
 import { describe, fmt } from './format';
-import { length3, Vec3, type Vec3Like } from './vec3';
+import { length3, rangeFactor, Vec3, type Vec3Like } from './vec3';
 
 /**
  * 3×3 matrices, stored as their three columns: the X, Y and Z axes of the
@@ -193,19 +193,21 @@ export class Mat3 {
    * `RangeError` if X and Y are (nearly) parallel or zero.
    */
   orthonormalize(): Mat3 {
-    const lx = length3(this.xx, this.xy, this.xz);
+    const fx = rangeFactor(this.xx, this.xy, this.xz);
+    const lx = length3(this.xx * fx, this.xy * fx, this.xz * fx);
     if (!(lx > 0 && lx < Infinity)) {
       throw new RangeError('Mat3.orthonormalize: the X axis (column 0) is zero or not finite');
     }
-    const xx = this.xx / lx, xy = this.xy / lx, xz = this.xz / lx;
+    const xx = (this.xx * fx) / lx, xy = (this.xy * fx) / lx, xz = (this.xz * fx) / lx;
     // Remove the X component from Y, twice for accuracy (Gram–Schmidt with reorthogonalization).
-    let yx = this.yx, yy = this.yy, yz = this.yz;
+    const fy = rangeFactor(this.yx, this.yy, this.yz);
+    let yx = this.yx * fy, yy = this.yy * fy, yz = this.yz * fy;
+    const ly0 = length3(yx, yy, yz);
     for (let pass = 0; pass < 2; pass++) {
       const d = xx * yx + xy * yy + xz * yz;
       yx -= d * xx; yy -= d * xy; yz -= d * xz;
     }
     const ly = length3(yx, yy, yz);
-    const ly0 = length3(this.yx, this.yy, this.yz);
     if (!(ly > 1e-12 * ly0 && ly > 0 && ly < Infinity)) {
       throw new RangeError('Mat3.orthonormalize: the Y axis (column 1) is zero or parallel to the X axis');
     }

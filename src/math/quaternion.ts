@@ -6,7 +6,7 @@ import {
 } from './euler';
 import { describe, fmt } from './format';
 import { Mat3, ORTHONORMAL_TOLERANCE } from './mat3';
-import { length3, Vec3, type Vec3Like } from './vec3';
+import { length3, rangeFactor, Vec3, type Vec3Like } from './vec3';
 
 /**
  * Quaternions q = x i + y j + z k + w (slide 47 writes a i + b j + c k + d):
@@ -211,18 +211,19 @@ export class Quaternion implements QuaternionLike {
    * unit. The angle is `atan2(|a×b|, a·b)` and the axis is a×b made exactly
    * perpendicular to `from`, so `rotate(from)` lands on `to` to rounding even
    * for nearly opposite vectors. For exactly opposite vectors (any
-   * perpendicular axis is minimal) the axis is from × (the basis axis of
-   * from's smallest component): the turnabout about +Y for horizontal vectors
-   * (slide 59). `RangeError` for a zero or non-finite vector.
+   * perpendicular axis is minimal) the axis is the basis axis of from's
+   * smallest component made perpendicular to from, +Y on ties: the
+   * turnabout about the up vector for horizontal vectors (slide 59). `RangeError` for a zero or non-finite vector.
    */
   static fromUnitVectors(from: Vec3Like, to: Vec3Like): Quaternion {
-    const la = length3(from.x, from.y, from.z);
-    const lb = length3(to.x, to.y, to.z);
+    const fa = rangeFactor(from.x, from.y, from.z), fb = rangeFactor(to.x, to.y, to.z);
+    const la = length3(from.x * fa, from.y * fa, from.z * fa);
+    const lb = length3(to.x * fb, to.y * fb, to.z * fb);
     if (!(la > 0 && la < Infinity && lb > 0 && lb < Infinity)) {
       throw new RangeError('Quaternion.fromUnitVectors: both vectors must be finite and non-zero');
     }
-    const ax = from.x / la, ay = from.y / la, az = from.z / la;
-    const bx = to.x / lb, by = to.y / lb, bz = to.z / lb;
+    const ax = (from.x * fa) / la, ay = (from.y * fa) / la, az = (from.z * fa) / la;
+    const bx = (to.x * fb) / lb, by = (to.y * fb) / lb, bz = (to.z * fb) / lb;
     let cx = ay * bz - az * by;
     let cy = az * bx - ax * bz;
     let cz = ax * by - ay * bx;
@@ -236,11 +237,15 @@ export class Quaternion implements QuaternionLike {
     let lc = length3(cx, cy, cz);
     if (!(lc > 1e-300)) {
       // Parallel or opposite: any axis perpendicular to `from` gives a minimal rotation.
+      // Take the basis axis e along from's smallest component (Y first on ties, so that
+      // horizontal vectors turn about the up vector) and remove its part along from.
       const fx = Math.abs(ax), fy = Math.abs(ay), fz = Math.abs(az);
-      if (fx <= fy && fx <= fz) { cx = 0; cy = az; cz = -ay; }       // from × X
-      else if (fy <= fz) { cx = -az; cy = 0; cz = ax; }              // from × Y
-      else { cx = ay; cy = -ax; cz = 0; }                             // from × Z
-      lc = length3(cx, cy, cz);
+      const e = fy <= fx && fy <= fz ? 1 : fx <= fz ? 0 : 2;
+      const ea = e === 0 ? ax : e === 1 ? ay : az;
+      cx = (e === 0 ? 1 : 0) - ea * ax;
+      cy = (e === 1 ? 1 : 0) - ea * ay;
+      cz = (e === 2 ? 1 : 0) - ea * az;
+      lc = length3(cx, cy, cz); // ≥ √(2/3)
     }
     const s = Math.sin(0.5 * theta) / lc;
     return new Quaternion(cx * s, cy * s, cz * s, Math.cos(0.5 * theta));
@@ -257,13 +262,14 @@ export class Quaternion implements QuaternionLike {
    * `forward`. `RangeError` for a zero or non-finite vector.
    */
   static lookRotation(forward: Vec3Like, up: Vec3Like = { x: 0, y: 1, z: 0 }): Quaternion {
-    const lf = length3(forward.x, forward.y, forward.z);
-    const lu = length3(up.x, up.y, up.z);
+    const ff = rangeFactor(forward.x, forward.y, forward.z), fu = rangeFactor(up.x, up.y, up.z);
+    const lf = length3(forward.x * ff, forward.y * ff, forward.z * ff);
+    const lu = length3(up.x * fu, up.y * fu, up.z * fu);
     if (!(lf > 0 && lf < Infinity && lu > 0 && lu < Infinity)) {
       throw new RangeError('Quaternion.lookRotation: forward and up must be finite and non-zero');
     }
-    const zx = forward.x / lf, zy = forward.y / lf, zz = forward.z / lf;
-    const ux = up.x / lu, uy = up.y / lu, uz = up.z / lu;
+    const zx = (forward.x * ff) / lf, zy = (forward.y * ff) / lf, zz = (forward.z * ff) / lf;
+    const ux = (up.x * fu) / lu, uy = (up.y * fu) / lu, uz = (up.z * fu) / lu;
     let xx = uy * zz - uz * zy, xy = uz * zx - ux * zz, xz = ux * zy - uy * zx; // up × forward
     const lx = length3(xx, xy, xz);
     if (!(lx > 1e-12)) {
@@ -416,24 +422,29 @@ export class Quaternion implements QuaternionLike {
    * is taken as i. `RangeError` for 0.
    */
   log(): Quaternion {
-    const x = this.x, y = this.y, z = this.z, w = this.w;
+    let x = this.x, y = this.y, z = this.z, w = this.w;
     const n = length4(x, y, z, w);
     if (!(n > 0 && n < Infinity)) {
       throw new RangeError(`Quaternion.log: ${n === 0 ? 'the logarithm of 0 is undefined' : 'not finite'}`);
     }
-    const s = length3(x, y, z);
     const lnNorm = Math.log(n);
+    // The imaginary part depends only on the direction of q: rescale tiny or huge q exactly first.
+    const f = rangeFactor(x, y, z, w);
+    if (f !== 1) { x *= f; y *= f; z *= f; w *= f; }
+    const s = length3(x, y, z);
     if (s === 0) {
       return w > 0 ? new Quaternion(0, 0, 0, lnNorm) : new Quaternion(Math.PI, 0, 0, lnNorm);
     }
-    let k: number; // atan2(s, w) / s
     if (w > 0 && s < SERIES_THRESHOLD * w) {
       const r = s / w, r2 = r * r;
-      k = (1 - r2 / 3 + (r2 * r2) / 5) / w;
-    } else {
-      k = Math.atan2(s, w) / s;
+      const k = (1 - r2 / 3 + (r2 * r2) / 5) / w; // atan2(s, w)/s = atan(r)/r / w
+      return new Quaternion(x * k, y * k, z * k, lnNorm);
     }
-    return new Quaternion(x * k, y * k, z * k, lnNorm);
+    const angle = Math.atan2(s, w);
+    const fv = rangeFactor(x, y, z);
+    const vx = x * fv, vy = y * fv, vz = z * fv;
+    const sv = Math.sqrt(vx * vx + vy * vy + vz * vz);
+    return new Quaternion((vx / sv) * angle, (vy / sv) * angle, (vz / sv) * angle, lnNorm);
   }
 
   /**
@@ -478,15 +489,20 @@ export class Quaternion implements QuaternionLike {
    * accepted. The identity gives axis +X and angle 0. `RangeError` for 0.
    */
   toAxisAngle(): AxisAngle {
-    const x = this.x, y = this.y, z = this.z, w = this.w;
+    let x = this.x, y = this.y, z = this.z, w = this.w;
+    const f = rangeFactor(x, y, z, w);
+    if (f !== 1) { x *= f; y *= f; z *= f; w *= f; }
     const s = length3(x, y, z);
     if (!(s + Math.abs(w) > 0 && s + Math.abs(w) < Infinity)) {
       throw new RangeError(`Quaternion.toAxisAngle: not a rotation (zero or non-finite quaternion ${this.toString()})`);
     }
     if (s === 0) return { axis: new Vec3(1, 0, 0), angle: 0 };
     const angle = 2 * Math.atan2(s, Math.abs(w));
-    const k = (w < 0 ? -1 : 1) / s;
-    return { axis: new Vec3(x * k, y * k, z * k), angle };
+    // The axis from the vector part alone, rescaled exactly when it is tiny (e.g. subnormal next to w ≈ 1).
+    const fv = (w < 0 ? -1 : 1) * rangeFactor(x, y, z);
+    const vx = x * fv, vy = y * fv, vz = z * fv;
+    const sv = Math.sqrt(vx * vx + vy * vy + vz * vz);
+    return { axis: new Vec3(vx / sv, vy / sv, vz / sv), angle };
   }
 
   /**
@@ -495,7 +511,9 @@ export class Quaternion implements QuaternionLike {
    * the identity; any non-zero scale of q accepted. `RangeError` for 0.
    */
   toRotationVector(): Vec3 {
-    const x = this.x, y = this.y, z = this.z, w = this.w;
+    let x = this.x, y = this.y, z = this.z, w = this.w;
+    const f = rangeFactor(x, y, z, w);
+    if (f !== 1) { x *= f; y *= f; z *= f; w *= f; }
     const s = length3(x, y, z);
     const aw = Math.abs(w);
     if (!(s + aw > 0 && s + aw < Infinity)) {
@@ -506,6 +524,7 @@ export class Quaternion implements QuaternionLike {
       const r = s / aw, r2 = r * r;
       k = (2 * (1 - r2 / 3 + (r2 * r2) / 5)) / aw; // 2·atan(r)/r / |w|
     } else {
+      // Here s ≥ 1e-4·|w| and s² + w² is in the normal range, so 1/s cannot overflow.
       k = (2 * Math.atan2(s, aw)) / s;
     }
     if (w < 0) k = -k;
@@ -534,21 +553,27 @@ export class Quaternion implements QuaternionLike {
 
   /** The rotated X axis, the matrix's first column (slide 66; Unreal `GetAxisX`, slide 73). */
   axisX(): Vec3 {
-    const x = this.x, y = this.y, z = this.z, w = this.w;
+    let x = this.x, y = this.y, z = this.z, w = this.w;
+    const f = rangeFactor(x, y, z, w);
+    if (f !== 1) { x *= f; y *= f; z *= f; w *= f; }
     const s = 2 / (x * x + y * y + z * z + w * w);
     return new Vec3(1 - s * (y * y + z * z), s * (x * y + z * w), s * (x * z - y * w));
   }
 
   /** The rotated Y (up) axis, the matrix's second column (slide 66; Unreal `GetAxisY`, slide 73). */
   axisY(): Vec3 {
-    const x = this.x, y = this.y, z = this.z, w = this.w;
+    let x = this.x, y = this.y, z = this.z, w = this.w;
+    const f = rangeFactor(x, y, z, w);
+    if (f !== 1) { x *= f; y *= f; z *= f; w *= f; }
     const s = 2 / (x * x + y * y + z * z + w * w);
     return new Vec3(s * (x * y - z * w), 1 - s * (x * x + z * z), s * (y * z + x * w));
   }
 
   /** The rotated Z axis, the matrix's third column (slide 66; Unreal `GetAxisZ`, slide 73). */
   axisZ(): Vec3 {
-    const x = this.x, y = this.y, z = this.z, w = this.w;
+    let x = this.x, y = this.y, z = this.z, w = this.w;
+    const f = rangeFactor(x, y, z, w);
+    if (f !== 1) { x *= f; y *= f; z *= f; w *= f; }
     const s = 2 / (x * x + y * y + z * z + w * w);
     return new Vec3(s * (x * z + y * w), s * (y * z - x * w), 1 - s * (x * x + y * y));
   }
@@ -559,8 +584,11 @@ export class Quaternion implements QuaternionLike {
    * `acos`) and the same for q and −q (slide 57).
    */
   angleTo(q: QuaternionLike): number {
-    const ax = this.x, ay = this.y, az = this.z, aw = this.w;
-    const bx = q.x, by = q.y, bz = q.z, bw = q.w;
+    let ax = this.x, ay = this.y, az = this.z, aw = this.w;
+    let bx = q.x, by = q.y, bz = q.z, bw = q.w;
+    const fa = rangeFactor(ax, ay, az, aw), fb = rangeFactor(bx, by, bz, bw);
+    if (fa !== 1) { ax *= fa; ay *= fa; az *= fa; aw *= fa; }
+    if (fb !== 1) { bx *= fb; by *= fb; bz *= fb; bw *= fb; }
     // conj(a)·b
     const x = aw * bx - ax * bw - ay * bz + az * by;
     const y = aw * by + ax * bz - ay * bw - az * bx;
@@ -625,10 +653,12 @@ export class Quaternion implements QuaternionLike {
 
   /** out = q / |q|; `RangeError` for 0 or a non-finite q. */
   static normalizeInto<T extends Quaternion>(out: T, q: QuaternionLike): T {
-    const x = q.x, y = q.y, z = q.z, w = q.w;
-    const n = length4(x, y, z, w);
+    let x = q.x, y = q.y, z = q.z, w = q.w;
+    const f = rangeFactor(x, y, z, w);
+    if (f !== 1) { x *= f; y *= f; z *= f; w *= f; }
+    const n = Math.sqrt(x * x + y * y + z * z + w * w);
     if (!(n > 0 && n < Infinity)) {
-      throw new RangeError(`Quaternion.normalize: cannot normalize ${n === 0 ? 'the zero quaternion' : `a non-finite quaternion (${x}, ${y}, ${z}, ${w})`}`);
+      throw new RangeError(`Quaternion.normalize: cannot normalize ${n === 0 ? 'the zero quaternion' : `a non-finite quaternion (${q.x}, ${q.y}, ${q.z}, ${q.w})`}`);
     }
     out.x = x / n;
     out.y = y / n;
@@ -652,11 +682,17 @@ export class Quaternion implements QuaternionLike {
 
   /** out = the rotation by `angleRad` about `axis` (slide 55); see `fromAxisAngle`. */
   static fromAxisAngleInto<T extends Quaternion>(out: T, axis: Vec3Like, angleRad: number): T {
-    const ax = axis.x, ay = axis.y, az = axis.z;
-    const len = length3(ax, ay, az);
-    if (!(len > 0 && len < Infinity)) {
-      throw new RangeError(`Quaternion.fromAxisAngle: the axis must be a finite non-zero vector, got (${ax}, ${ay}, ${az})`);
+    let ax = axis.x, ay = axis.y, az = axis.z;
+    let len2 = ax * ax + ay * ay + az * az;
+    if (!(len2 > TINY_SQ && len2 < HUGE_SQ)) {
+      const f = rangeFactor(ax, ay, az);
+      ax *= f; ay *= f; az *= f;
+      len2 = ax * ax + ay * ay + az * az;
+      if (!(len2 > 0 && len2 < Infinity)) {
+        throw new RangeError(`Quaternion.fromAxisAngle: the axis must be a finite non-zero vector, got (${axis.x}, ${axis.y}, ${axis.z})`);
+      }
     }
+    const len = Math.sqrt(len2);
     if (angleRad - angleRad !== 0) assertFiniteNumber(angleRad, 'the angle', 'Quaternion.fromAxisAngle');
     const h = 0.5 * angleRad;
     const s = Math.sin(h) / len;
@@ -677,10 +713,15 @@ export class Quaternion implements QuaternionLike {
 
   /** out = the rotation matrix of q (columns = rotated axes, slide 66); `RangeError` for q = 0. */
   static toMatrix3Into(out: Mat3, q: QuaternionLike): Mat3 {
-    const x = q.x, y = q.y, z = q.z, w = q.w;
-    const n2 = x * x + y * y + z * z + w * w;
-    if (!(n2 > 0 && n2 < Infinity)) {
-      throw new RangeError('Quaternion.toMatrix3: not a rotation (zero or non-finite quaternion)');
+    let x = q.x, y = q.y, z = q.z, w = q.w;
+    let n2 = x * x + y * y + z * z + w * w;
+    if (!(n2 > TINY_SQ && n2 < HUGE_SQ)) {
+      const f = rangeFactor(x, y, z, w);
+      x *= f; y *= f; z *= f; w *= f;
+      n2 = x * x + y * y + z * z + w * w;
+      if (!(n2 > 0 && n2 < Infinity)) {
+        throw new RangeError('Quaternion.toMatrix3: not a rotation (zero or non-finite quaternion)');
+      }
     }
     const s = 2 / n2;
     const xs = x * s, ys = y * s, zs = z * s;

@@ -25,6 +25,21 @@ const TINY_SQ = 1e-290;
 const HUGE_SQ = 1e290;
 
 /**
+ * An exact power of two f such that the squares of (f·x, f·y, f·z, f·w)
+ * neither underflow nor overflow: 1 when they already do not (the fast path),
+ * also 1 for zero or non-finite input (callers report those). Scaling by f
+ * keeps every bit, so directions computed after it are accurate even for
+ * subnormal or huge components.
+ */
+export function rangeFactor(x: number, y: number, z: number, w = 0): number {
+  const s = x * x + y * y + z * z + w * w;
+  if (s > TINY_SQ && s < HUGE_SQ) return 1;
+  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z), Math.abs(w));
+  if (m === 0 || !(m < Infinity)) return 1;
+  return m < 1 ? 2 ** 600 : 2 ** -600;
+}
+
+/**
  * Euclidean length of (x, y, z): `Math.sqrt` on the fast path, `Math.hypot`
  * only when the squares could underflow or overflow, so tiny and huge vectors
  * keep full precision.
@@ -205,13 +220,16 @@ export class Vec3 implements Vec3Like {
 
   /** out = a / |a|; `RangeError` for a zero or non-finite vector. */
   static normalizeInto<T extends Vec3>(out: T, a: Vec3Like): T {
-    const len = length3(a.x, a.y, a.z);
+    let x = a.x, y = a.y, z = a.z;
+    const f = rangeFactor(x, y, z);
+    if (f !== 1) { x *= f; y *= f; z *= f; }
+    const len = Math.sqrt(x * x + y * y + z * z);
     if (!(len > 0 && len < Infinity)) {
       throw new RangeError(`Vec3.normalize: cannot normalize ${len === 0 ? 'the zero vector' : `non-finite vector (${a.x}, ${a.y}, ${a.z})`}`);
     }
-    out.x = a.x / len;
-    out.y = a.y / len;
-    out.z = a.z / len;
+    out.x = x / len;
+    out.y = y / len;
+    out.z = z / len;
     return out;
   }
 }
