@@ -1,0 +1,96 @@
+/**
+ * Pieces every grader shares: reading the student's text at the sample points, and matching the
+ * exercise's own misconceptions (`equals` an answer, or `pattern` on the input without spaces).
+ */
+import { parse, type Env, type Node, type Q } from '../expr';
+import type { FeedbackItem, GradeContext, Misconception, Verdict } from '../types';
+import { instructorNames, instructorValues, valuesAt } from './sample';
+
+/** The student's answer read at every point, or the `unreadable` verdict that says why not. */
+export type StudentRead = { ok: true; node: Node; values: Q[]; text: string } | { ok: false; verdict: Verdict };
+
+/** Parses and evaluates the student's text; an error becomes `unreadable` (no attempt counted). */
+export function readStudent(text: string, variables: readonly string[], points: readonly Env[]): StudentRead {
+  if (text.trim() === '') return { ok: false, verdict: { status: 'unreadable', message: 'the answer is empty: type an answer first' } };
+  const parsed = parse(text, { variables });
+  if (!parsed.ok) return { ok: false, verdict: unreadable(parsed.error.message, parsed.error.position) };
+  const values = valuesAt(parsed.node, points);
+  if (!values.ok) return { ok: false, verdict: unreadable(values.error.message, values.error.position) };
+  return { ok: true, node: parsed.node, values: values.values, text };
+}
+
+/** An `unreadable` verdict with its 1-based position. */
+export function unreadable(message: string, position?: number): Verdict {
+  return position === undefined ? { status: 'unreadable', message } : { status: 'unreadable', message, position };
+}
+
+/** An instructor's expression that does not work is the exercise's bug, not the student's: say so. */
+export class ExerciseError extends Error {
+  constructor(message: string) {
+    super(message);
+    this.name = 'ExerciseError';
+  }
+}
+
+/** Evaluates an instructor expression (expected answer) or throws `ExerciseError`. */
+export function expectedValues(text: string, variables: readonly string[], ctx: GradeContext, points: readonly Env[], what: string): Q[] {
+  const r = instructorValues(text, instructorNames(variables, ctx), points);
+  if (!r.ok) throw new ExerciseError(`${what} ${r.message}`);
+  return r.values;
+}
+
+/**
+ * The exercise's own misconceptions that fit, in file order. `same(values)` compares a
+ * misconception's value with the student's under the part's equivalence and tolerance.
+ * A misconception whose expression or pattern is broken is skipped (check-exercises reports it).
+ */
+export function exerciseMisconceptions(
+  misconceptions: readonly Misconception[],
+  text: string,
+  variables: readonly string[],
+  ctx: GradeContext,
+  points: readonly Env[],
+  same: (values: Q[]) => boolean,
+): FeedbackItem[] {
+  const compact = text.replace(/\s+/g, '');
+  const out: FeedbackItem[] = [];
+  for (const m of misconceptions) {
+    let fits = false;
+    if (m.pattern !== undefined) {
+      try {
+        fits = new RegExp(m.pattern).test(compact);
+      } catch {
+        fits = false;
+      }
+    }
+    if (!fits && m.equals !== undefined) {
+      const r = instructorValues(m.equals, instructorNames(variables, ctx), points);
+      fits = r.ok && same(r.values);
+    }
+    if (fits && !out.some((f) => f.html === m.feedbackHtml)) out.push({ rule: 'exercise', html: m.feedbackHtml });
+  }
+  return out;
+}
+
+/** Formats a number for feedback: up to 4 significant decimals, no float noise. */
+export function fmt(v: number): string {
+  if (Math.abs(v) < 5e-13) return '0';
+  if (Math.abs(v) >= 1e5 || Math.abs(v) < 1e-3) return v.toExponential(2);
+  return String(Number(v.toFixed(4)));
+}
+
+/** A quaternion for feedback, labelled and real part last: `0.7071 j + 0.7071`. */
+export function fmtQ(a: Q): string {
+  const terms: string[] = [];
+  const push = (v: number, unit: string) => {
+    if (Math.abs(v) < 5e-13) return;
+    const s = fmt(Math.abs(v));
+    const body = unit ? (s === '1' ? unit : `${s} ${unit}`) : s;
+    terms.push(terms.length === 0 ? (v < 0 ? `−${body}` : body) : `${v < 0 ? '− ' : '+ '}${body}`);
+  };
+  push(a.x, 'i');
+  push(a.y, 'j');
+  push(a.z, 'k');
+  push(a.w, '');
+  return terms.length ? terms.join(' ') : '0';
+}

@@ -1,0 +1,127 @@
+/**
+ * The graders: one per answer kind, each with the built-in misconception rules (./rules) after the
+ * exercise's own. `gradePart` is what the widget calls; `gradeTestAnswer` is what
+ * `npm run check-exercises` calls for the `correct:`/`wrong:` answers written in an exercise file.
+ */
+import { parse, read } from '../expr';
+import type { AnswerPart, GradeContext, StudentAnswer, Verdict } from '../types';
+import { gradeChoice } from './choice';
+import { ExerciseError } from './common';
+import { gradeNumber } from './number';
+import { gradeOrientation } from './orientation';
+import { gradeQuaternion } from './quaternion';
+import { instructorNames, samplePoints, valuesAt } from './sample';
+import { gradeVector } from './vector';
+
+export { ExerciseError } from './common';
+export { describeRotation } from './rules';
+export { DEFAULT_TOLERANCE, SAMPLE_POINTS, mulberry32, samplePoints } from './sample';
+
+/**
+ * Grades one part. Never throws for anything a student can give: input that cannot be read is
+ * `unreadable` (no attempt). A broken exercise (its expected answer does not evaluate) gives an
+ * `unreadable` verdict that says so, and `check-exercises` reports it before it ships.
+ */
+export function gradePart(part: AnswerPart, answer: StudentAnswer, ctx: GradeContext): Verdict {
+  try {
+    return gradeUnsafe(part, answer, ctx);
+  } catch (error) {
+    if (error instanceof ExerciseError) return { status: 'unreadable', message: `this exercise has an error, please report it: ${error.message}` };
+    throw error;
+  }
+}
+
+/** Like `gradePart`, but a broken exercise throws `ExerciseError` (for check-exercises). */
+export function gradeUnsafe(part: AnswerPart, answer: StudentAnswer, ctx: GradeContext): Verdict {
+  switch (part.kind) {
+    case 'quaternion':
+      return gradeQuaternion(part, textOf(answer), ctx);
+    case 'vector':
+      return gradeVector(part, textOf(answer), ctx);
+    case 'number':
+      return gradeNumber(part, textOf(answer), ctx);
+    case 'choice':
+      return gradeChoice(part, answer.kind === 'choices' ? answer.selected : splitChoices(textOf(answer)));
+    case 'explain':
+      return textOf(answer).trim() === ''
+        ? { status: 'unreadable', message: 'write your explanation first, then compare it with the model answer' }
+        : { status: 'self-assessed' };
+    case 'orientation': {
+      if (answer.kind === 'rotation') return gradeOrientation(part, answer.q, ctx);
+      const r = read(textOf(answer));
+      if (!r.ok) return { status: 'unreadable', message: r.error.message, position: r.error.position };
+      return gradeOrientation(part, r.value, ctx);
+    }
+  }
+}
+
+function textOf(answer: StudentAnswer): string {
+  if (answer.kind === 'text') return answer.text;
+  if (answer.kind === 'choices') return answer.selected.join(', ');
+  const { x, y, z, w } = answer.q;
+  return `(x: ${x}, y: ${y}, z: ${z}, w: ${w})`;
+}
+
+function splitChoices(text: string): string[] {
+  return text.split(/[\s,;]+/).filter((s) => s !== '');
+}
+
+/**
+ * A test answer as written in an exercise file, as the widget would submit it: choice ids
+ * separated by commas (`a, c`) for choice parts, a quaternion expression for orientation parts
+ * (the rotation the student would turn the model to), text otherwise.
+ */
+export function answerFromString(part: AnswerPart, text: string): StudentAnswer {
+  if (part.kind === 'choice') return { kind: 'choices', selected: splitChoices(text) };
+  if (part.kind === 'orientation') {
+    const r = read(text);
+    if (r.ok) return { kind: 'rotation', q: { ...r.value } };
+  }
+  return { kind: 'text', text };
+}
+
+/** Grades a test answer string from an exercise file (`correct:`/`wrong:`); throws `ExerciseError` for a broken exercise. */
+export function gradeTestAnswer(part: AnswerPart, text: string, ctx: GradeContext): Verdict {
+  return gradeUnsafe(part, answerFromString(part, text), ctx);
+}
+
+/**
+ * Problems with a part's own expressions, for the schema check: the expected answer, the start
+ * orientation and each misconception must parse and evaluate (with the variant's parameters);
+ * patterns must be valid regular expressions; choices need a right option. Empty when all is well.
+ */
+export function validatePart(part: AnswerPart, ctx: GradeContext): string[] {
+  const problems: string[] = [];
+  const variables = 'variables' in part ? part.variables : [];
+  const names = instructorNames(variables, ctx);
+  const points = samplePoints(variables, ctx, part.id);
+  const check = (text: string, what: string) => {
+    const parsed = parse(text, { variables: names });
+    if (!parsed.ok) return problems.push(`${what} "${text}" cannot be read: ${parsed.error.message}`);
+    const values = valuesAt(parsed.node, points);
+    if (!values.ok) problems.push(`${what} "${text}" cannot be computed: ${values.error.message}`);
+    return 0;
+  };
+  if ('expected' in part) check(part.expected, `${part.id}: expected`);
+  if (part.kind === 'orientation' && part.start) check(part.start, `${part.id}: start`);
+  if (part.kind === 'quaternion' || part.kind === 'orientation') {
+    for (const v of variables) if (['i', 'j', 'k', 'e', 'pi'].includes(v)) problems.push(`${part.id}: "${v}" cannot be a variable name (it is a unit or a constant)`);
+  }
+  part.misconceptions.forEach((m, i) => {
+    if (m.equals !== undefined) check(m.equals, `${part.id}: misconception ${i + 1} equals`);
+    if (m.pattern !== undefined) {
+      try {
+        new RegExp(m.pattern);
+      } catch (error) {
+        problems.push(`${part.id}: misconception ${i + 1} pattern is not a valid regular expression: ${(error as Error).message}`);
+      }
+    }
+    if (m.equals === undefined && m.pattern === undefined) problems.push(`${part.id}: misconception ${i + 1} needs equals or pattern`);
+  });
+  if (part.kind === 'choice') {
+    const right = part.choices.filter((c) => c.correct).length;
+    if (right === 0) problems.push(`${part.id}: no choice is marked correct`);
+    if (!part.multiple && right > 1) problems.push(`${part.id}: a single choice has ${right} correct options (set multiple: true, or mark one)`);
+  }
+  return problems;
+}

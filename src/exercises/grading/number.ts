@@ -1,0 +1,38 @@
+/**
+ * Grader of `number` parts: a real number, optionally an angle in the part's unit. An angle typed
+ * with its unit (`22.5°`, `22.5 deg`) always counts as degrees, whatever the part's unit.
+ */
+import { usesDegrees } from '../expr';
+import type { FeedbackItem, GradeContext, NumberPart, Verdict } from '../types';
+import { expectedValues, exerciseMisconceptions, readStudent, unreadable } from './common';
+import { numberRules } from './rules';
+import { closeTo, DEFAULT_TOLERANCE, instructorNames, samplePoints } from './sample';
+import { parse } from '../expr';
+
+const RAD_TO_DEG = 180 / Math.PI;
+
+/** Grades a number typed as text. */
+export function gradeNumber(part: NumberPart, text: string, ctx: GradeContext): Verdict {
+  const tolerance = part.tolerance && (part.tolerance.abs !== undefined || part.tolerance.rel !== undefined) ? part.tolerance : DEFAULT_TOLERANCE;
+  const points = samplePoints([], ctx, part.id);
+  const [e] = expectedValues(part.expected, [], ctx, points, `${part.id}: the expected answer`);
+  // The expected value is in the part's unit; written with ° it evaluates to radians, so convert back.
+  const expectedParsed = parse(part.expected, { variables: instructorNames([], ctx) });
+  const expected = part.unit === 'deg' && expectedParsed.ok && usesDegrees(expectedParsed.node) ? e.w * RAD_TO_DEG : e.w;
+
+  const student = readStudent(text, [], points);
+  if (!student.ok) return student.verdict;
+  const [s] = student.values;
+  if (!(s.x === 0 && s.y === 0 && s.z === 0)) {
+    if (Math.hypot(s.x, s.y, s.z) > 1e-12) return unreadable('this answer is a single number, but yours has i, j or k parts');
+  }
+  const explicitDegrees = usesDegrees(student.node);
+  const value = part.unit === 'deg' && explicitDegrees ? s.w * RAD_TO_DEG : s.w;
+  if (closeTo(value, expected, tolerance)) return { status: 'correct', feedback: [] };
+
+  const feedback: FeedbackItem[] = exerciseMisconceptions(part.misconceptions, text, [], ctx, points, (values) => closeTo(value, values[0].w, tolerance));
+  for (const item of numberRules(value, expected, part.unit, explicitDegrees, tolerance)) {
+    if (!feedback.some((f) => f.rule === item.rule)) feedback.push(item);
+  }
+  return { status: 'incorrect', feedback };
+}

@@ -1,0 +1,45 @@
+/**
+ * Grader of `quaternion` parts: the student's expression (quaternion algebra or labelled components)
+ * against the expected one, at the sample points; `rotation` equivalence accepts q and −q.
+ */
+import { quat as Qm } from '../expr';
+import type { FeedbackItem, GradeContext, QuaternionPart, Verdict } from '../types';
+import { expectedValues, exerciseMisconceptions, readStudent } from './common';
+import { describeAnswer, isBareTuple4, pointRules, roundedRule, rotationRules, type RuleInput } from './rules';
+import { allClose, DEFAULT_TOLERANCE, samplePoints } from './sample';
+
+const DOUBLE_COVER_NOTE =
+  'You gave the negative of the reference answer. q and −q are the same rotation (every rotation has two quaternions, the double cover, slides 56–57), so this is right.';
+
+/** Grades a quaternion typed as text. */
+export function gradeQuaternion(part: QuaternionPart, text: string, ctx: GradeContext): Verdict {
+  const tolerance = part.tolerance && (part.tolerance.abs !== undefined || part.tolerance.rel !== undefined) ? part.tolerance : DEFAULT_TOLERANCE;
+  const points = samplePoints(part.variables, ctx, part.id);
+  const expected = expectedValues(part.expected, part.variables, ctx, points, `${part.id}: the expected answer`);
+  const student = readStudent(text, part.variables, points);
+  if (!student.ok) return student.verdict;
+  const s = student.values;
+  const negated = s.map(Qm.neg);
+
+  if (allClose(s, expected, tolerance)) return { status: 'correct', feedback: [] };
+  const isNegated = allClose(negated, expected, tolerance);
+  if (isNegated && part.equivalence === 'rotation') return { status: 'correct', feedback: [{ rule: 'negated', text: DOUBLE_COVER_NOTE }] };
+
+  const rotation = part.equivalence === 'rotation';
+  const same = (values: typeof s) => allClose(s, values, tolerance) || (rotation && allClose(negated, values, tolerance));
+  const feedback: FeedbackItem[] = exerciseMisconceptions(part.misconceptions, text, part.variables, ctx, points, same);
+  if (isNegated) {
+    feedback.push({
+      rule: 'negated-exact',
+      text: 'This is the negative of the expected quaternion: as a rotation it is the same (q and −q, slides 56–57), but this part asks for the quaternion itself, not just the rotation.',
+    });
+  }
+  const input: RuleInput = { node: student.node, student: s, expected, points, tolerance, rotation };
+  const builtin = rotationRules(input, { unit: part.unit, tuple: isBareTuple4(student.node) });
+  // A part whose answer is a point written as a quaternion (variables x, y, z) gets the point rules too.
+  if (part.variables.length === 3 && !part.unit) builtin.push(...pointRules({ ...input, rotation: false }, part.variables));
+  builtin.push(...roundedRule(input));
+  for (const item of builtin) if (!feedback.some((f) => f.rule === item.rule)) feedback.push(item);
+  if (feedback.length === 0 && part.unit && part.variables.length === 0) feedback.push(describeAnswer(s[0], true));
+  return { status: 'incorrect', feedback };
+}

@@ -1,0 +1,279 @@
+/**
+ * The built-in misconception rules: mistakes every quaternion student makes, recognized from the
+ * value (and, where needed, from how the answer was built). Each rule says whether it fits and, if
+ * so, what to tell the student. They run after the exercise's own misconceptions, for every
+ * exercise where they fit (issue: "the engine also knows the general ones").
+ *
+ * Rule names (FeedbackItem.rule): identity, not-unit, full-angle, half-angle, sign, w-first,
+ * degrees-for-radians, radians-for-degrees, product-not-sandwich, sandwich-reversed, unrotated,
+ * not-a-point, rounded, negated (accepted −q), negated-exact, describe.
+ */
+import { productFactors, quat as Qm, ungroup, walk, type Env, type Node, type Q } from '../expr';
+import type { FeedbackItem, Tolerance } from '../types';
+import { fmt, fmtQ } from './common';
+import { allClose, closeQ, closeTo, valuesAt } from './sample';
+
+const DEG = 180 / Math.PI;
+
+/** Student's values, expected values, and how they were compared, at every sample point. */
+export interface RuleInput {
+  readonly node: Node;
+  readonly student: readonly Q[];
+  readonly expected: readonly Q[];
+  readonly points: readonly Env[];
+  readonly tolerance: Tolerance;
+  /** True when q and −q count as the same answer. */
+  readonly rotation: boolean;
+}
+
+/** Loose comparison used to recognize a mistake (rounded decimals in a mistaken answer still count). */
+const LOOSE: Tolerance = { abs: 1e-3 };
+
+function sameRotationValues(as: readonly Q[], bs: readonly Q[], tolerance: Tolerance): boolean {
+  return allClose(as, bs, tolerance) || allClose(as.map(Qm.neg), bs, tolerance);
+}
+
+function matches(input: RuleInput, candidate: readonly Q[], tolerance: Tolerance = LOOSE): boolean {
+  return input.rotation ? sameRotationValues(input.student, candidate, tolerance) : allClose(input.student, candidate, tolerance);
+}
+
+const isIdentityRotation = (a: Q, tol: Tolerance = LOOSE): boolean => closeQ(a, Qm.ONE, tol) || closeQ(a, Qm.neg(Qm.ONE), tol);
+
+/** A rotation in words: "90° about +Y (a turn to the left)". */
+export function describeRotation(a: Q): string {
+  const { axis, angle } = Qm.toAxisAngle(a);
+  if (angle < 1e-9) return 'the identity (no rotation)';
+  const deg = fmt(angle * DEG);
+  const named = namedAxis(axis);
+  if (named) {
+    const turn = named === '+Y' ? ' (a turn to the left)' : named === '−Y' ? ' (a turn to the right)' : '';
+    return `a rotation by ${deg}° about ${named}${turn}`;
+  }
+  return `a rotation by ${deg}° about the axis (${fmt(axis.x)}, ${fmt(axis.y)}, ${fmt(axis.z)})`;
+}
+
+function namedAxis(axis: { x: number; y: number; z: number }): string | undefined {
+  const names: [number, string][] = [
+    [axis.x, 'X'],
+    [axis.y, 'Y'],
+    [axis.z, 'Z'],
+  ];
+  for (const [v, n] of names) {
+    const others = names.filter(([, m]) => m !== n).every(([u]) => Math.abs(u) < 1e-9);
+    if (others && Math.abs(Math.abs(v) - 1) < 1e-9) return `${v > 0 ? '+' : '−'}${n}`;
+  }
+  return undefined;
+}
+
+/** The rules for answers that are rotations (quaternion parts with `unit`, orientation parts). */
+export function rotationRules(input: RuleInput, options: { unit: boolean; tuple: boolean }): FeedbackItem[] {
+  const out: FeedbackItem[] = [];
+  const { student, expected } = input;
+  const constant = input.points.length === 1;
+
+  // The identity (1 or −1) where a real rotation was asked.
+  if (student.every((s) => isIdentityRotation(s)) && !expected.every((e) => isIdentityRotation(e))) {
+    out.push({
+      rule: 'identity',
+      text: 'That is the identity rotation (1, or −1, which is the same rotation): it leaves every point where it is. This exercise asks for a rotation that actually turns.',
+    });
+  }
+
+  // Right direction, wrong length.
+  const norms = student.map(Qm.norm);
+  // Below 1e-3 off, the length is only rounding (the `rounded` rule says that), not a forgotten normalization.
+  if (options.unit && norms.some((n) => Math.abs(n - 1) > 1e-3) && norms.every((n) => n > 0)) {
+    const normalized = student.map((s) => Qm.normalize(s)!);
+    if (sameRotationValues(normalized, expected, input.tolerance) || sameRotationValues(normalized, expected, LOOSE)) {
+      out.push({
+        rule: 'not-unit',
+        text: `Right direction, but |q| = ${fmt(norms[0])}: a quaternion is a rotation only when its length is 1 (slide 53). Divide by its norm, e.g. normalize(…).`,
+      });
+    }
+  }
+
+  if (constant && options.unit) {
+    const e = expected[0];
+    const { axis, angle } = Qm.toAxisAngle(e);
+    if (angle > 1e-6) {
+      // The full angle α put in where the formula needs α/2: (sin α â, cos α).
+      const full = Qm.fromAxisAngle(axis, 2 * angle);
+      if (matches(input, [full])) {
+        out.push({
+          rule: 'full-angle',
+          text: `This rotates by ${fmt(2 * angle * DEG)}°, twice the asked angle: the formula uses half the angle, q = (sin(α/2) â, cos(α/2)) (slide 55).`,
+        });
+      }
+      // The opposite turn: conjugate (= inverse). For 180° it is the same rotation, so it says nothing.
+      if (Math.abs(angle - Math.PI) > 1e-6 && matches(input, [Qm.conj(e)])) {
+        const named = namedAxis(axis);
+        const leftTurn = named === '+Y';
+        const rightTurn = named === '−Y';
+        const text =
+          leftTurn || rightTurn
+            ? `This turns ${leftTurn ? 'right instead of left' : 'left instead of right'}: with Y up, a positive angle about +Y is a turn to the left (counter-clockwise seen from above). Flip the sign of the i, j, k part.`
+            : 'This turns the same amount the other way (it is the inverse rotation, the conjugate): check the sign of the angle or of the axis.';
+        out.push({ rule: 'sign', text });
+      }
+    }
+  }
+
+  // Four numbers typed real part first (w, x, y, z) into a field that reads (x, y, z, w).
+  if (options.tuple) {
+    const shifted = student.map((s) => Qm.q(s.y, s.z, s.w, s.x));
+    if (!matches(input, expected) && matches({ ...input, student: shifted }, expected)) {
+      out.push({
+        rule: 'w-first',
+        text: 'Those look like the components in w-first order (w, x, y, z). This field reads four numbers as (x, y, z, w), real part last; or label them: (w: …, x: …, y: …, z: …).',
+      });
+    }
+  }
+
+  degreesRule(input, out);
+  return out;
+}
+
+/** sin(22.5) where sin(22.5°) was meant: re-evaluate with trigonometric arguments read as degrees. */
+function degreesRule(input: RuleInput, out: FeedbackItem[]): void {
+  let hasTrig = false;
+  const visit = (n: Node): void => {
+    if (n.type === 'call' && (n.fn === 'sin' || n.fn === 'cos' || n.fn === 'tan')) hasTrig = true;
+  };
+  walk(input.node, visit);
+  if (!hasTrig) return;
+  const asDegrees = valuesAt(input.node, input.points, { trigInDegrees: true });
+  if (!asDegrees.ok) return;
+  if (allClose(asDegrees.values, input.student, { abs: 1e-12 })) return;
+  if (matches({ ...input, student: asDegrees.values }, input.expected)) {
+    out.push({
+      rule: 'degrees-for-radians',
+      text: 'sin, cos and tan read their argument in radians, so sin(22.5) is the sine of 22.5 radians. Write the angle in degrees with a unit, 22.5° or 22.5 deg, or in radians, pi/8.',
+    });
+  }
+}
+
+/** The rules for rotated points (vector parts). `point` are the variables that name the point, if three. */
+export function pointRules(input: RuleInput, point: readonly string[] | undefined): FeedbackItem[] {
+  const out: FeedbackItem[] = [];
+  const { student, expected, points } = input;
+  const pointAt = (env: Env): Q | undefined => (point ? Qm.q(env[point[0]], env[point[1]], env[point[2]], 0) : undefined);
+  const factors = productFactors(input.node);
+
+  // q·p instead of q·p·q̄: from the way the answer is built (two factors) …
+  let productFits = false;
+  if (factors.length === 2) {
+    const a = valuesAt(factors[0], points);
+    const p = valuesAt(factors[1], points);
+    if (a.ok && p.ok) {
+      const sandwich = a.values.map((q, i) => Qm.mul(Qm.mul(q, p.values[i]), Qm.conj(q)));
+      const sandwichInv = a.values.map((q, i) => Qm.mul(Qm.mul(q, p.values[i]), Qm.inv(q) ?? Qm.ZERO));
+      productFits = allClose(sandwich, expected, LOOSE) || allClose(sandwichInv, expected, LOOSE);
+    }
+  }
+  // … or from its value alone: q = s·p⁻¹ must be the same at every point and q·p·q̄ the expected point.
+  if (!productFits && point) {
+    const qs = student.map((s, i) => Qm.mul(s, Qm.inv(pointAt(points[i])!) ?? Qm.ZERO));
+    const consistent = qs.every((q) => closeQ(q, qs[0], LOOSE)) && Qm.norm(qs[0]) > 1e-6;
+    if (consistent && !isIdentityRotation(qs[0])) {
+      const sandwich = qs.map((q, i) => Qm.mul(Qm.mul(q, pointAt(points[i])!), Qm.inv(q)!));
+      productFits = allClose(sandwich, expected, LOOSE);
+    }
+  }
+  if (productFits) {
+    out.push({
+      rule: 'product-not-sandwich',
+      text: 'That is q·p: multiplying by q on one side only does not rotate a point (the result even has a real part). A rotated point is the sandwich q·p·q̄ (slide 53).',
+    });
+  }
+
+  // q̄·p·q: the sandwich the wrong way round rotates the other way.
+  if (factors.length === 3) {
+    const vals = factors.map((f) => valuesAt(f, points));
+    if (vals.every((v) => v.ok)) {
+      const [a, p, c] = vals.map((v) => (v as { values: Q[] }).values);
+      const swapped = a.map((_, i) => Qm.mul(Qm.mul(c[i], p[i]), a[i]));
+      if (!allClose(student, expected, input.tolerance) && allClose(swapped, expected, LOOSE)) {
+        out.push({
+          rule: 'sandwich-reversed',
+          text: 'That is q̄·p·q, which rotates the point the other way (slide 53): put q on the left and q̄ on the right, q·p·q̄.',
+        });
+      }
+    }
+  }
+
+  // The point itself: the identity applied.
+  if (point && student.every((s, i) => closeQ(s, pointAt(points[i])!, LOOSE)) && !expected.every((e, i) => closeQ(e, pointAt(points[i])!, LOOSE))) {
+    out.push({ rule: 'unrotated', text: 'That is the point itself, not rotated (what the identity would give). Apply the rotation: q·p·q̄.' });
+  }
+
+  // Any real part left over means the result is not a point.
+  if (!productFits && student.some((s) => Math.abs(s.w) > 1e-6)) {
+    out.push({
+      rule: 'not-a-point',
+      text: `A point is a pure quaternion (no real part), but your answer has the real part ${fmt(student[0].w)}${points.length > 1 ? ' at a sample point' : ''}.`,
+    });
+  }
+
+  degreesRule({ ...input, rotation: false }, out);
+  return out;
+}
+
+/** Close but outside the tolerance: the student rounded. */
+export function roundedRule(input: RuleInput): FeedbackItem[] {
+  if (matches(input, input.expected, input.tolerance)) return [];
+  const loose: Tolerance = { abs: 5e-3, rel: 5e-3 };
+  if (!matches(input, input.expected, loose)) return [];
+  const tol = input.tolerance.abs ?? (input.tolerance.rel === undefined ? 1e-6 : undefined);
+  return [
+    {
+      rule: 'rounded',
+      text: `Very close, but not within the tolerance${tol !== undefined ? ` (${tol})` : ''}: rounded decimals such as 0.7071 are too coarse here. Type exact values, e.g. sqrt(2)/2 or cos(22.5°).`,
+    },
+  ];
+}
+
+/** The rules for numbers, with the part's unit. `explicitDegrees` if the student typed ° or deg. */
+export function numberRules(student: number, expected: number, unit: 'deg' | 'rad' | undefined, explicitDegrees: boolean, tolerance: Tolerance): FeedbackItem[] {
+  const out: FeedbackItem[] = [];
+  const near = (a: number, b: number) => closeTo(a, b, tolerance) || closeTo(a, b, { abs: 1e-3, rel: 1e-4 });
+  if (unit === 'rad' && !explicitDegrees && near(student / DEG, expected)) {
+    out.push({ rule: 'degrees-for-radians', text: `That looks like degrees (${fmt(student)}° = ${fmt(student / DEG)} rad), but this answer is in radians. Type the unit if you mean degrees: ${fmt(student)}°.` });
+  }
+  if (unit === 'deg' && !explicitDegrees && near(student * DEG, expected)) {
+    out.push({ rule: 'radians-for-degrees', text: `That looks like radians (${fmt(student)} rad = ${fmt(student * DEG)}°), but this answer is in degrees.` });
+  }
+  if (unit !== undefined && expected !== 0) {
+    if (near(student, 2 * expected)) {
+      out.push({ rule: 'full-angle', text: 'That is twice the expected angle: did you use the full angle α where the formula has α/2 (slide 55)?' });
+    } else if (near(student, expected / 2)) {
+      out.push({ rule: 'half-angle', text: 'That is half the expected angle: a quaternion holds half the angle, so the rotation angle is 2·acos(w) (slide 55).' });
+    }
+  }
+  if (expected !== 0 && near(student, -expected)) {
+    out.push({ rule: 'sign', text: 'Right size, wrong sign: check the direction (with Y up, a positive angle about +Y is a turn to the left).' });
+  }
+  if (!closeTo(student, expected, tolerance) && closeTo(student, expected, { abs: 5e-3, rel: 5e-3 }) && out.length === 0) {
+    const tol = tolerance.abs ?? (tolerance.rel === undefined ? 1e-6 : undefined);
+    out.push({
+      rule: 'rounded',
+      text: `Very close, but not within the tolerance${tol !== undefined ? ` (${tol})` : ` (${(tolerance.rel ?? 0) * 100} %)`}: give more digits or an exact expression, e.g. cos(22.5°).`,
+    });
+  }
+  return out;
+}
+
+/** True if the top of the answer is an unlabelled 4-tuple `(a, b, c, d)`. */
+export function isBareTuple4(node: Node): boolean {
+  const n = ungroup(node);
+  return n.type === 'tuple' && n.items.length === 4 && !n.labels;
+}
+
+/** Helpful text when nothing else fits: what the student's quaternion does. */
+export function describeAnswer(s: Q, unit: boolean): FeedbackItem {
+  const n = Qm.norm(s);
+  if (n === 0) return { rule: 'describe', text: 'Your answer is 0, which is not a rotation.' };
+  const what = describeRotation(s);
+  const lengthNote = unit && Math.abs(n - 1) > 1e-3 ? ` (after normalizing; its length is ${fmt(n)}, and a rotation needs length 1)` : '';
+  return { rule: 'describe', text: `Your quaternion ${fmtQ(s)} is ${what}${lengthNote}.` };
+}
+
