@@ -1,9 +1,313 @@
-// Placeholder: the real demo replaces this file.
+/**
+ * Gimbal lock (slide 62): three nested gimbal rings holding an aircraft, turned by three Euler-angle
+ * sliders, beside a copy of the same aircraft controlled by a quaternion (trackball drag), which
+ * never locks. Both show one orientation: the sliders move both, a drag moves both (the sliders
+ * then show the Euler angles of the new orientation, and near the lock a small drag makes a and c jump).
+ *
+ * The gimbal is drawn as a physical one: the outer ring turns about the first axis and carries the
+ * middle ring's axle; at the singular middle angle the outer and middle rings lie in one plane and
+ * the inner axle lies along the outer one. State and rules: `gimbal-lock-state.ts`; rotation math:
+ * `src/math`; three.js only draws.
+ *
+ * State keys (deep link `#/demo/gimbal-lock?seq=ZXZ&a=10&b=0&c=20`, or element attributes):
+ * `seq` (an intrinsic sequence such as XYZ, YXZ, ZYX, ZXZ), `a`, `b`, `c` (degrees).
+ */
+import { CylinderGeometry, Group, Mesh, MeshStandardMaterial, SphereGeometry, TorusGeometry } from 'three';
+import { degToRad, isProperEuler, Quaternion, type IntrinsicEulerSequence } from '../math';
+import { h } from '../ui/dom';
+import {
+  GIMBAL_SEQUENCES,
+  lockStatus,
+  middleRangeDeg,
+  nearestLockAngleDeg,
+  parseGimbalState,
+  ringQuaternions,
+  sequenceAxes,
+  stateFromQuaternion,
+  stateQuaternion,
+  type GimbalState,
+} from './gimbal-lock-state';
+import { button, formatNumber, select, slider, type Slider } from './shared/controls';
+import { createLayout } from './shared/layout';
+import { AXIS_COLORS, createAircraft, createAxes, createLabel, createLights } from './shared/model';
+import { quaternionReadout, readout, vectorReadout } from './shared/readouts';
+import { attachTrackball, screenBasis } from './shared/trackball';
+import { createStage, disposeObject, placeCamera, setQuaternion } from './stage';
 import type { MountDemo } from './types';
 
-export const mount: MountDemo = (host) => {
-  const note = document.createElement('p');
-  note.textContent = 'This demo is being built.';
-  host.append(note);
-  return { dispose: () => note.remove() };
+const RING_RADII = [2.1, 1.78, 1.46] as const;
+const CAMERA_POSITION: [number, number, number] = [5.6, 3.9, 6.6];
+const LETTER_COLOR = { X: '#c62828', Y: '#2e7d32', Z: '#1565c0' } as const;
+const AXIS_INDEX = { X: 0, Y: 1, Z: 2 } as const;
+type Letter = keyof typeof AXIS_INDEX;
+const LETTERS: readonly Letter[] = ['X', 'Y', 'Z'];
+const SLIDER_NAMES = ['a', 'b', 'c'] as const;
+const RING_NAMES = ['outer', 'middle', 'inner'] as const;
+
+function axisColor(letter: Letter): number {
+  return AXIS_COLORS[letter.toLowerCase() as 'x' | 'y' | 'z'];
+}
+
+/**
+ * The local normal of ring i (the axis its plane faces): each ring's plane contains its own axle and
+ * the axle of the ring inside it (physical gimbal). Outer: not in {p, q}; middle: not in {q, r};
+ * inner: q (its plane holds its axle r and the model).
+ */
+function ringNormals(seq: IntrinsicEulerSequence): [Letter, Letter, Letter] {
+  const [p, q, r] = [AXIS_INDEX[seq[0] as Letter], AXIS_INDEX[seq[1] as Letter], AXIS_INDEX[seq[2] as Letter]];
+  return [LETTERS[3 - p - q]!, LETTERS[3 - q - r]!, LETTERS[q]!];
+}
+
+/** Turns a geometry built around +Z (torus) or +Y (cylinder) to face `letter` (drawing only). */
+function orientTorus(geometry: TorusGeometry, normal: Letter): TorusGeometry {
+  if (normal === 'X') geometry.rotateY(Math.PI / 2);
+  if (normal === 'Y') geometry.rotateX(Math.PI / 2);
+  return geometry;
+}
+function orientCylinder(geometry: CylinderGeometry, axis: Letter): CylinderGeometry {
+  if (axis === 'X') geometry.rotateZ(Math.PI / 2);
+  if (axis === 'Z') geometry.rotateX(Math.PI / 2);
+  return geometry;
+}
+
+interface Ring {
+  readonly group: Group;
+  readonly material: MeshStandardMaterial;
+  readonly baseColor: number;
+}
+
+/** Builds the three rings (torus + axle + letter at each end) for `seq`. */
+function buildRings(seq: IntrinsicEulerSequence): Ring[] {
+  const normals = ringNormals(seq);
+  return [0, 1, 2].map((i) => {
+    const letter = seq[i] as Letter;
+    const color = axisColor(letter);
+    const material = new MeshStandardMaterial({ color, roughness: 0.45, metalness: 0.15 });
+    const group = new Group();
+    group.name = `ring-${i}`;
+    const radius = RING_RADII[i]!;
+    group.add(new Mesh(orientTorus(new TorusGeometry(radius, 0.05, 12, 120), normals[i]!), material));
+    // The axle reaches out to the ring that holds this one (the outer ring's axle to the fixed stand).
+    const reach = i === 0 ? radius + 0.45 : RING_RADII[i - 1]!;
+    const axleMaterial = new MeshStandardMaterial({ color, roughness: 0.5 });
+    group.add(new Mesh(orientCylinder(new CylinderGeometry(0.028, 0.028, 2 * reach, 10), letter), axleMaterial));
+    const direction = sequenceAxes(seq)[i]!;
+    for (const sign of [1, -1]) {
+      const knob = new Mesh(new SphereGeometry(0.07, 12, 8), axleMaterial);
+      knob.position.set(direction.x * reach * sign, direction.y * reach * sign, direction.z * reach * sign);
+      group.add(knob);
+    }
+    const label = createLabel(`${SLIDER_NAMES[i]}`, LETTER_COLOR[letter], 0.42);
+    const at = reach + 0.25;
+    label.position.set(direction.x * at, direction.y * at, direction.z * at);
+    group.add(label);
+    return { group, material, baseColor: color };
+  });
+}
+
+export const mount: MountDemo = (host, options) => {
+  const parsed = parseGimbalState(options.state);
+  let state: GimbalState = parsed.state;
+  let orientation: Quaternion = stateQuaternion(state);
+
+  const layout = createLayout(host, {
+    label: 'Gimbal lock demo',
+    embedded: options.embedded,
+    viewCaptions: ['Euler angles (gimbal)', 'Quaternion (drag me)'],
+  });
+  layout.root.classList.add('demo-gimbal');
+  const stage = createStage(layout.figure, { label: 'Three nested gimbal rings holding an aircraft, and a quaternion-controlled copy' });
+  const badge = h('span', { class: 'demo-badge', 'aria-hidden': 'true', hidden: true }, 'Gimbal lock');
+  layout.views[0]!.append(badge);
+
+  // --- Euler view: stand, rings, aircraft.
+  const eulerView = stage.addView(layout.views[0]!, { fitRadius: RING_RADII[0] + 0.2 });
+  placeCamera(eulerView.camera, CAMERA_POSITION);
+  eulerView.scene.add(...createLights());
+  const gimbal = new Group();
+  eulerView.scene.add(gimbal);
+  const eulerPlane = createAircraft();
+  eulerPlane.scale.setScalar(0.8);
+  eulerView.scene.add(eulerPlane);
+  let rings: Ring[] = [];
+  const rebuildRings = (): void => {
+    for (const ring of rings) {
+      gimbal.remove(ring.group);
+      disposeObject(ring.group);
+    }
+    rings = buildRings(state.seq);
+    gimbal.add(...rings.map((r) => r.group));
+  };
+
+  // --- Quaternion view: the same aircraft, driven by a quaternion, with world axes.
+  const quatView = stage.addView(layout.views[1]!, { fitRadius: 1.75 });
+  placeCamera(quatView.camera, [3.6, 2.6, 4.4]);
+  quatView.scene.add(...createLights(), createAxes(1.5));
+  const quatPlane = createAircraft();
+  quatView.scene.add(quatPlane);
+  const basis = screenBasis({ x: 3.6, y: 2.6, z: 4.4 });
+  attachTrackball(layout.views[1]!, {
+    label: 'Quaternion-controlled aircraft: drag, or use the arrow keys, to turn it in any direction',
+    basis: () => basis,
+    listen: (target, type, handler) => stage.listen(target, type, handler),
+    onRotate: (delta) => {
+      stopTween();
+      orientation = delta.mul(orientation).normalize();
+      state = stateFromQuaternion(orientation, state.seq);
+      update({ fromSliders: false });
+    },
+  });
+
+  // --- Panel: status, sequence, sliders, buttons, readouts.
+  const status = h('p', { class: 'demo-status', role: 'status' });
+  const seqSelect = select(
+    'Euler sequence',
+    GIMBAL_SEQUENCES.map((s) => ({ value: s, label: `${s}${isProperEuler(s) ? ' (proper Euler)' : ''}` })),
+    state.seq,
+    (seq) => {
+      stopTween();
+      // Same orientation, new angles: the lock depends on the sequence, not on the orientation.
+      state = stateFromQuaternion(orientation, seq);
+      rebuildRings();
+      configureSliders();
+      update({ fromSliders: false });
+    },
+  );
+  const sliders: Slider[] = [0, 1, 2].map((i) =>
+    slider({
+      label: '',
+      min: -180,
+      max: 180,
+      step: 1,
+      value: state.anglesDeg[i]!,
+      onInput: (value) => {
+        stopTween();
+        const next = [...state.anglesDeg] as [number, number, number];
+        next[i] = value;
+        state = { seq: state.seq, anglesDeg: next };
+        orientation = stateQuaternion(state);
+        update({ fromSliders: true });
+      },
+    }),
+  );
+  const configureSliders = (): void => {
+    const [low, high] = middleRangeDeg(state.seq);
+    sliders.forEach((s, i) => {
+      const letter = state.seq[i] as Letter;
+      const label = s.element.querySelector('label')!;
+      label.textContent = `${SLIDER_NAMES[i]}: ${RING_NAMES[i]} ring, about ${letter}`;
+      s.element.className = `demo-slider axis-${letter.toLowerCase()}`;
+      s.input.min = String(i === 1 ? low : -180);
+      s.input.max = String(i === 1 ? high : 180);
+    });
+  };
+
+  let stopTween: () => void = () => {};
+  const goToLock = button('Go to gimbal lock', () => {
+    stopTween();
+    const target = nearestLockAngleDeg(state.seq, state.anglesDeg[1]);
+    const from = state.anglesDeg[1];
+    const setB = (b: number): void => {
+      state = { seq: state.seq, anglesDeg: [state.anglesDeg[0], b, state.anglesDeg[2]] };
+      orientation = stateQuaternion(state);
+      update({ fromSliders: false });
+    };
+    if (stage.reducedMotion || !stage.available || from === target) {
+      setB(target);
+      return;
+    }
+    let t = 0;
+    const durationMs = 700;
+    stopTween = stage.animate((dt) => {
+      t = Math.min(1, t + dt / durationMs);
+      const eased = t < 0.5 ? 2 * t * t : 1 - (2 - 2 * t) ** 2 / 2;
+      setB(t >= 1 ? target : from + (target - from) * eased);
+      return t < 1;
+    });
+  });
+  const reset = button('Reset', () => {
+    stopTween();
+    state = parseGimbalState({ seq: state.seq }).state;
+    orientation = stateQuaternion(state);
+    update({ fromSliders: false });
+  });
+
+  const eulerReadout = readout('Euler', ['a', 'b', 'c']);
+  const quatReadout = quaternionReadout('q');
+  const axisA = vectorReadout('a turns about');
+  const axisC = vectorReadout('c turns about');
+  const between = readout('a vs c axes', ['angle']);
+  const notes = parsed.problems.length
+    ? h('p', { class: 'demo-note', role: 'note' }, `Ignored in the link: ${parsed.problems.join('; ')}.`)
+    : null;
+
+  layout.controls.append(
+    status,
+    seqSelect.element,
+    ...sliders.map((s) => s.element),
+    h('div', { class: 'demo-buttons' }, goToLock, reset),
+  );
+  layout.readouts.append(eulerReadout.element, quatReadout.element, axisA.element, axisC.element, between.element);
+  if (notes) layout.panel.append(notes);
+  // Status first: it is the one thing to notice.
+  layout.panel.prepend(layout.controls);
+
+  function update({ fromSliders }: { fromSliders: boolean }): void {
+    const angles = state.anglesDeg;
+    if (!fromSliders) sliders.forEach((s, i) => s.set(Math.round(angles[i]!)));
+    seqSelect.input.value = state.seq;
+
+    const ringQs = ringQuaternions(state.seq, angles.map(degToRad) as [number, number, number]);
+    rings.forEach((ring, i) => setQuaternion(ring.group, ringQs[i]!));
+    setQuaternion(eulerPlane, ringQs[2]);
+    setQuaternion(quatPlane, orientation);
+
+    const lock = lockStatus(state);
+    const locked = lock.level === 'locked';
+    for (const [i, ring] of rings.entries()) {
+      const glow = locked && i < 2;
+      ring.material.emissive.setHex(glow ? 0xf97316 : 0x000000);
+      ring.material.emissiveIntensity = glow ? 0.3 : 0;
+    }
+    badge.hidden = !locked;
+    const [la, , lc] = [state.seq[0], state.seq[1], state.seq[2]];
+    status.classList.toggle('demo-status--alert', lock.level !== 'free');
+    status.textContent =
+      lock.level === 'locked'
+        ? `Gimbal lock: sliders a and c now turn the aircraft about the same axis. One degree of freedom is lost.`
+        : lock.level === 'near'
+          ? `Close to gimbal lock: the axes of a and c are only ${formatNumber(lock.axesAngleDeg, 0)}° apart.`
+          : 'No gimbal lock: the three sliders turn about three different axes.';
+
+    eulerReadout.element.querySelector('.demo-readout-title')!.textContent = `Euler ${state.seq}`;
+    eulerReadout.set(angles.map((v) => `${formatNumber(v, 1)}°`));
+    quatReadout.setQuaternion(orientation);
+    axisA.setVector(lock.axes[0]);
+    axisC.setVector(lock.axes[2]);
+    between.set([`${formatNumber(lock.axesAngleDeg, 1)}°`]);
+
+    const deg = (v: number): string => `${formatNumber(v, 0)}°`;
+    layout.describe(
+      `Left: a gimbal for the sequence ${state.seq}. The outer ring turns about ${la} by a = ${deg(angles[0])}, ` +
+        `the middle ring about ${state.seq[1]} by b = ${deg(angles[1])}, the inner ring about ${lc} by c = ${deg(angles[2])}; ` +
+        `the inner ring holds an aircraft (orange nose, yellow tail fin on top). ` +
+        (locked
+          ? `The outer and middle rings lie in one plane and the inner axle lies along the outer one, so a and c spin the aircraft about the same line. `
+          : `The axes turned by a and c are ${formatNumber(lock.axesAngleDeg, 0)}° apart. `) +
+        `Right: the same orientation as a quaternion, q = ${orientation.toString(3)}; dragging it turns it in any direction, even at gimbal lock.`,
+    );
+    stage.requestRender();
+  }
+
+  rebuildRings();
+  configureSliders();
+  update({ fromSliders: false });
+
+  return {
+    dispose() {
+      stopTween();
+      stage.dispose();
+      layout.remove();
+    },
+  };
 };

@@ -75,6 +75,11 @@ export interface StageView {
   readonly camera: PerspectiveCamera;
   /** The element whose on-screen rectangle this view draws into (pointer handlers go here). */
   readonly element: HTMLElement;
+  /**
+   * If set, before each frame the camera keeps its direction from the origin but moves so that a
+   * sphere of this radius around the origin fits the view (narrow phone views stay uncropped).
+   */
+  fitRadius?: number;
 }
 
 /** Options of `createStage`. */
@@ -101,7 +106,7 @@ export interface Stage {
    * Adds a view: a scene and a camera drawn into `element` (a child of `root` placed by CSS).
    * The camera's aspect follows the element's size.
    */
-  addView(element: HTMLElement, options?: { fov?: number; background?: number }): StageView;
+  addView(element: HTMLElement, options?: { fov?: number; background?: number; fitRadius?: number }): StageView;
   /** Asks for one frame; many calls before the next animation frame draw once. */
   requestRender(): void;
   /**
@@ -225,6 +230,11 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
     else lastTime = 0;
     if (!renderer || contextLost) return;
     const start = performance.now();
+    // Clear the whole canvas first: gaps between views show the page's panel colour, not black.
+    renderer.setScissor(0, 0, root.clientWidth, root.clientHeight);
+    renderer.setViewport(0, 0, root.clientWidth, root.clientHeight);
+    renderer.setClearColor(options.background ?? 0xf4f5f7, 1);
+    renderer.clear();
     const rootRect = root.getBoundingClientRect();
     const height = root.clientHeight;
     for (const view of views) {
@@ -234,6 +244,7 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
       if (rect.width <= 0 || rect.height <= 0) continue;
       const bottom = height - top - rect.height;
       view.camera.aspect = rect.width / rect.height;
+      if (view.fitRadius) fitCamera(view.camera, view.fitRadius);
       view.camera.updateProjectionMatrix();
       renderer.setViewport(left, bottom, rect.width, rect.height);
       renderer.setScissor(left, bottom, rect.width, rect.height);
@@ -284,7 +295,7 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
       const scene = new Scene();
       scene.background = new Color(viewOptions?.background ?? options.background ?? 0xf4f5f7);
       const camera = new PerspectiveCamera(viewOptions?.fov ?? 40, 1, 0.1, 100);
-      const view = { scene, camera, element };
+      const view: StageView = { scene, camera, element, fitRadius: viewOptions?.fitRadius };
       views.push(view);
       requestRender();
       return view;
@@ -349,6 +360,19 @@ function disposeMaterial(material: Material): void {
     if (value && typeof value === 'object' && (value as Texture).isTexture) (value as Texture).dispose();
   }
   material.dispose();
+}
+
+/**
+ * Moves a perspective camera along its line to the origin so that a sphere of `radius` fits both the
+ * view's height and width (framing only: no lesson math).
+ */
+function fitCamera(camera: PerspectiveCamera, radius: number): void {
+  const vertical = (camera.fov * Math.PI) / 180;
+  const horizontal = 2 * Math.atan(Math.tan(vertical / 2) * camera.aspect);
+  const distance = radius / Math.sin(Math.min(vertical, horizontal) / 2);
+  const length = camera.position.length();
+  if (length > 0) camera.position.multiplyScalar(distance / length);
+  camera.lookAt(0, 0, 0);
 }
 
 /** Points `camera` at `target` from `position` (three.js positions the camera; no lesson math here). */
