@@ -46,7 +46,8 @@ function fail(message: string, n: Node | number): never {
 function checked(value: Q, n: Node, where: number = n.start): Q {
   if (Qm.isFinite(value)) return value;
   const values = [value.x, value.y, value.z, value.w];
-  if (values.some((v) => Number.isNaN(v))) fail(`the value at character ${where + 1} is not a number (NaN)`, where);
+  // From finite operands, arithmetic only makes NaN as ∞ − ∞: that is an overflow too.
+  if (n.type !== 'bin' && !values.some((v) => v === Infinity || v === -Infinity)) fail(`the value at character ${where + 1} is not a number (NaN)`, where);
   fail(`the value at character ${where + 1} is too large (overflow)`, where);
 }
 
@@ -187,6 +188,7 @@ function call(node: Node & { type: 'call' }, args: Q[], options: EvaluateOptions
       return Qm.real(Math.atan2(y, x));
     }
     case 'exp':
+      if (!Number.isFinite(Math.exp(a.w))) fail(`the value at character ${at(node)} is too large (overflow)`, node);
       return Qm.exp(a);
     case 'log':
     case 'ln': {
