@@ -100,7 +100,7 @@ export function ungroup(node: Node): Node {
  * built the answer (e.g. `q·p` where `q·p·q̄` was needed).
  */
 export function productFactors(node: Node): Node[] {
-  const n = ungroup(node);
-  if (n.type === 'bin' && n.op === '*') return [...productFactors(n.left), ...productFactors(n.right)];
-  return [n];
+  // A bracketed factor stays one factor: `(c (1 + j)) p` is two factors, not three.
+  const flatten = (n: Node): Node[] => (n.type === 'bin' && n.op === '*' ? [...flatten(n.left), ...flatten(n.right)] : [n]);
+  return flatten(ungroup(node));
 }
