@@ -1,0 +1,38 @@
+/**
+ * `npm run check-exercises`: validates every exercise file and runs its own test answers through
+ * the graders, for every seed of randomized exercises. One line per exercise; exit code 1 if any
+ * fails. `--verbose` also prints how many answers each exercise graded.
+ *
+ *   npm run check-exercises                 # all of exercises/
+ *   npm run check-exercises -- left-90      # only the exercises whose id contains "left-90"
+ */
+import { discoverExercises } from '../src/exercises/format/discover';
+import { selfTest } from '../src/exercises/format/self-test';
+
+const args = process.argv.slice(2);
+const verbose = args.includes('--verbose');
+const filters = args.filter((a) => !a.startsWith('--'));
+
+const all = discoverExercises();
+const chosen = filters.length ? all.filter((e) => filters.some((f) => e.id.includes(f))) : all;
+if (chosen.length === 0) {
+  console.error(filters.length ? `check-exercises: no exercise id contains ${filters.map((f) => `"${f}"`).join(' or ')}` : 'check-exercises: no exercise files found in exercises/');
+  process.exit(1);
+}
+
+let passed = 0;
+let failed = 0;
+for (const entry of chosen) {
+  const result = await selfTest(entry);
+  const variants = result.variants > 1 ? `, ${result.variants} variants` : '';
+  if (result.ok) {
+    passed++;
+    console.log(`ok    ${result.id}  (${result.file}${variants}${verbose ? `, ${result.graded} answers graded` : ''})`);
+  } else {
+    failed++;
+    console.log(`FAIL  ${result.id}  (${result.file})`);
+    for (const f of result.failures) console.log(`        ${f.replace(`${result.file}: `, '')}`);
+  }
+}
+console.log(`check-exercises: ${passed} passed, ${failed} failed`);
+process.exit(failed ? 1 : 0);

@@ -1,0 +1,404 @@
+/**
+ * Turns the text of one exercise file into the `Exercise` the site shows (every variant rendered:
+ * parameters drawn per seed, interpolated, then Markdown + KaTeX) and the file's own test answers.
+ * Shared by the Vite plugin (build/exercises-plugin.ts), `npm run check-exercises` and the unit tests.
+ * Node/TS only: it renders Markdown with build/markdown.ts, so the browser never imports it.
+ */
+import { parseDocument } from 'yaml';
+import { MathRenderError, renderMarkdown, renderMarkdownInline } from '../../../build/markdown';
+import type { AnswerPart, Choice, Exercise, ExerciseVariant, Misconception, Params, Tolerance } from '../types';
+import { drawParams, interpolate, InterpolationError, paramValues, type ParamSpec } from './params';
+import { DEFAULT_VARIANTS, validateFrontMatter, type FrontMatter, type RawPart } from './schema';
+import { SourceLayoutError, splitSource } from './source';
+
+/** One malformed exercise file; `messages` are the problems, each without the file name. */
+export class ExerciseFormatError extends Error {
+  override name = 'ExerciseFormatError';
+  constructor(
+    readonly file: string,
+    readonly messages: readonly string[],
+  ) {
+    super(messages.map((m) => `${file}: ${m}`).join('\n'));
+  }
+}
+
+/** A test answer from the file, for one part: text, or the ids of the choices picked. */
+export type TestValue = string | readonly string[];
+
+/** A `correct:` entry: an answer for every gradable part. */
+export interface CorrectCase {
+  readonly answers: Readonly<Record<string, TestValue>>;
+  /** Where it came from, for messages (`correct[2]`). */
+  readonly where: string;
+}
+
+/** A `wrong:` entry: one part's answer that must grade wrong, optionally with words its feedback must contain. */
+export interface WrongCase {
+  readonly part: string;
+  readonly answer: TestValue;
+  readonly feedback?: string;
+  readonly rule?: string;
+  readonly where: string;
+}
+
+/** The test answers of one variant (interpolated with its parameters). */
+export interface VariantTests {
+  readonly seed: number;
+  readonly correct: readonly CorrectCase[];
+  readonly wrong: readonly WrongCase[];
+}
+
+/** A parsed exercise file. */
+export interface ParsedExercise {
+  readonly exercise: Exercise;
+  readonly tests: readonly VariantTests[];
+  /** The parameter declarations (empty if the exercise is not randomized). */
+  readonly params: Readonly<Record<string, ParamSpec>>;
+  /** `order:` from the file: its place among the exercises of the same slide. */
+  readonly order?: number;
+}
+
+/** The convention line shown with every exercise unless its file says `convention: false`. */
+export const CONVENTION_MARKDOWN =
+  '**Convention:** right-handed coordinates, **Y up**; a positive angle about $+Y$ turns to the **left** ' +
+  '(counter-clockwise seen from above). Quaternions are written $x\\,i + y\\,j + z\\,k + w$ (real part last).';
+
+/** Kinds graded automatically (an `explain` part is self-assessed). */
+const GRADABLE = new Set(['quaternion', 'vector', 'number', 'choice', 'orientation']);
+
+/**
+ * Parses and validates one exercise file.
+ * @param text the file's contents
+ * @param file its path relative to the repository (`exercises/quaternions/left-90.md`), used in messages
+ * @param expectedId the id its file name implies; `id:` in the file must match it if present
+ * @throws ExerciseFormatError listing every problem found
+ */
+export function parseExerciseSource(text: string, file: string, expectedId: string): ParsedExercise {
+  let layout;
+  try {
+    layout = splitSource(text);
+  } catch (error) {
+    if (error instanceof SourceLayoutError) throw new ExerciseFormatError(file, [error.message]);
+    throw error;
+  }
+  const doc = parseDocument(layout.frontMatter, { prettyErrors: true, uniqueKeys: true });
+  if (doc.errors.length) {
+    throw new ExerciseFormatError(
+      file,
+      doc.errors.slice(0, 3).map((e) => {
+        const line = e.linePos?.[0]?.line;
+        const reason = e.message.split('\n')[0].replace(/ at line \d+, column \d+:?$/, '');
+        // The usual cause for instructors: a colon followed by a space inside unquoted text.
+        const tip = /compact mappings|mapping values are not allowed|Implicit map keys/i.test(reason)
+          ? ' (text that contains ": " must be put in quotes, or written on the next lines after "feedback: |")'
+          : '';
+        return `${line ? `line ${line + layout.frontMatterLine - 1}: ` : ''}the front matter is not valid YAML: ${reason}${tip}`;
+      }),
+    );
+  }
+  const validated = validateFrontMatter(doc.toJS());
+  if (!validated.ok) throw new ExerciseFormatError(file, validated.messages);
+  const fm = validated.value;
+
+  const problems: string[] = [];
+  const id = fm.id ?? expectedId;
+  if (fm.id !== undefined && fm.id !== expectedId)
+    problems.push(`id is "${fm.id}" but the file is named "${expectedId}.md": they must be the same (the id is the file name)`);
+  if (!layout.prompt) problems.push('the body needs a prompt: the question, in Markdown, after the front matter');
+  if (layout.solution === undefined) problems.push('the body needs a "## Solution" section: the worked solution shown once the answer is right');
+  else if (!layout.solution) problems.push('the "## Solution" section is empty');
+  layout.hints.forEach((hint, i) => !hint && problems.push(`hint ${i + 1} is empty`));
+
+  const params: Record<string, ParamSpec> = {};
+  for (const [name, spec] of Object.entries(fm.params ?? {}))
+    params[name] = Array.isArray(spec) ? { values: spec } : { min: spec.min, max: spec.max, step: spec.step ?? 1 };
+  const randomized = Object.keys(params).length > 0;
+  if (fm.variants !== undefined && fm.variants > 1 && !randomized)
+    problems.push(`variants is ${fm.variants} but the exercise has no params: without parameters every variant would be the same`);
+  const variantCount = randomized ? (fm.variants ?? DEFAULT_VARIANTS) : 1;
+
+  const rawParts: RawPart[] = fm.answer ? [fm.answer] : (fm.parts ?? []);
+  const partIds = checkParts(rawParts, Boolean(fm.answer), params, problems);
+  const tests = checkTestShapes(fm, rawParts, partIds, problems);
+  if (problems.length) throw new ExerciseFormatError(file, problems);
+
+  // Every variant: draw, interpolate, render. Identical texts are rendered once.
+  const cache = new Map<string, string>();
+  const render = (source: string, where: string, p: Params, mode: 'block' | 'inline' | 'auto'): string => {
+    let filled: string;
+    try {
+      filled = interpolate(source, p);
+    } catch (error) {
+      if (error instanceof InterpolationError) throw new RenderProblem(`${where}: ${error.message}`);
+      throw error;
+    }
+    const inline = mode === 'inline' || (mode === 'auto' && !/\n\s*\n/.test(filled.trim()));
+    const key = (inline ? 'i:' : 'b:') + filled;
+    let html = cache.get(key);
+    if (html === undefined) {
+      try {
+        html = inline ? renderMarkdownInline(filled.trim(), file) : renderMarkdown(filled, file);
+      } catch (error) {
+        if (error instanceof MathRenderError) throw new RenderProblem(`${where}: cannot render formula $${error.formula}$: ${error.reason}`);
+        throw error;
+      }
+      cache.set(key, html);
+    }
+    return html;
+  };
+  const fill = (source: string, where: string, p: Params): string => {
+    try {
+      return interpolate(source, p).trim();
+    } catch (error) {
+      if (error instanceof InterpolationError) throw new RenderProblem(`${where}: ${error.message}`);
+      throw error;
+    }
+  };
+
+  const variants: ExerciseVariant[] = [];
+  const variantTests: VariantTests[] = [];
+  const renderProblems = new Set<string>();
+  const conventionHtml = fm.convention === false ? '' : `<p class="exercise-convention">${renderMarkdownInline(CONVENTION_MARKDOWN, file)}</p>`;
+  for (let seed = 1; seed <= variantCount; seed++) {
+    const p = drawParams(params, id, seed);
+    try {
+      const parts = rawParts.map((raw, i) => buildPart(raw, partIds[i], fm.answer ? 'answer' : `parts[${i}]`, p, render, fill));
+      variants.push({
+        seed,
+        params: p,
+        promptHtml: render(layout.prompt, 'the prompt', p, 'block') + conventionHtml,
+        hintsHtml: layout.hints.map((hint, i) => render(hint, `hint ${i + 1}`, p, 'block')),
+        solutionHtml: render(layout.solution ?? '', 'the solution', p, 'block'),
+        parts,
+        verifyDemo: fm.demo === undefined ? undefined : `#/demo/${fill(fm.demo, 'demo', p)}`,
+      });
+      variantTests.push({
+        seed,
+        correct: tests.correct.map((c) => ({ where: c.where, answers: mapValues(c.answers, (a) => fillValue(a, c.where, p, fill)) })),
+        wrong: tests.wrong.map((w) => ({ ...w, answer: fillValue(w.answer, w.where, p, fill) })),
+      });
+    } catch (error) {
+      if (!(error instanceof RenderProblem)) throw error;
+      renderProblems.add(randomized ? `${error.message} (seed ${seed}, ${describeParams(p)})` : error.message);
+      if (renderProblems.size >= 5) break;
+    }
+  }
+  if (renderProblems.size) throw new ExerciseFormatError(file, [...renderProblems]);
+
+  const exercise: Exercise = {
+    id,
+    title: fm.title,
+    slide: fm.slide,
+    tags: fm.tags ?? [],
+    difficulty: fm.difficulty,
+    minutes: fm.minutes,
+    file,
+    variants,
+  };
+  return { exercise, tests: variantTests, params, order: fm.order };
+}
+
+/** A problem found while rendering one variant (collected, then reported with the file name). */
+class RenderProblem extends Error {}
+
+function describeParams(p: Params): string {
+  return Object.entries(p)
+    .map(([k, v]) => `${k} = ${v}`)
+    .join(', ');
+}
+
+function mapValues<T, U>(record: Readonly<Record<string, T>>, f: (t: T) => U): Record<string, U> {
+  return Object.fromEntries(Object.entries(record).map(([k, t]) => [k, f(t)]));
+}
+
+function fillValue(value: TestValue, where: string, p: Params, fill: (s: string, w: string, p: Params) => string): TestValue {
+  return typeof value === 'string' ? fill(value, where, p) : value;
+}
+
+/** Checks what the schema cannot (unique ids, choices with a right answer…); returns each part's id. */
+function checkParts(parts: RawPart[], single: boolean, params: Record<string, ParamSpec>, problems: string[]): string[] {
+  const ids: string[] = [];
+  parts.forEach((part, i) => {
+    const where = single ? 'answer' : `parts[${i}]`;
+    const id = part.id ?? (single ? 'answer' : undefined);
+    if (id === undefined) problems.push(`${where}.id is required when there are several parts (a short id like a, b, c)`);
+    else if (ids.includes(id)) problems.push(`${where}.id "${id}" is used by another part`);
+    ids.push(id ?? `#${i}`);
+    if (!single && !part.label) problems.push(`${where}.label is required when there are several parts (it names the field, e.g. "(a) the quaternion")`);
+    if ('variables' in part && part.variables)
+      for (const name of part.variables)
+        if (Object.hasOwn(params, name)) problems.push(`${where}.variables: "${name}" is also a parameter; a name can be one or the other`);
+    if (part.kind === 'choice') {
+      const choiceIds = part.choices.map((c, k) => c.id ?? String.fromCharCode(97 + k));
+      choiceIds.forEach((cid, k) => choiceIds.indexOf(cid) !== k && problems.push(`${where}.choices[${k}].id "${cid}" is used by another choice`));
+      const right = part.choices.filter((c) => c.correct).length;
+      if (part.multiple && right === 0) problems.push(`${where}.choices: mark at least one choice "correct: true"`);
+      if (!part.multiple && right !== 1)
+        problems.push(`${where}.choices: a single choice needs exactly one "correct: true" (found ${right}); for several right choices write "multiple: true"`);
+    }
+  });
+  for (const [name, spec] of Object.entries(params)) if (paramValues(spec).length === 0) problems.push(`params.${name} has no values`);
+  return ids;
+}
+
+/** Normalizes `correct:` and `wrong:` and checks that they name real parts and choices. */
+function checkTestShapes(
+  fm: FrontMatter,
+  parts: RawPart[],
+  partIds: string[],
+  problems: string[],
+): { correct: CorrectCase[]; wrong: WrongCase[] } {
+  const gradable = parts.map((p, i) => [p, partIds[i]] as const).filter(([p]) => GRADABLE.has(p.kind));
+  const single = parts.length === 1;
+  const asValue = (part: RawPart, value: unknown, where: string): TestValue | undefined => {
+    if (part.kind === 'choice') {
+      const ids = part.choices.map((c, k) => c.id ?? String.fromCharCode(97 + k));
+      const picked = (Array.isArray(value) ? value : [value]).map(String);
+      for (const c of picked) if (!ids.includes(c)) problems.push(`${where}: "${c}" is not a choice id (the choices are ${ids.join(', ')})`);
+      if (!part.multiple && picked.length !== 1) problems.push(`${where}: a single-choice part takes one choice id`);
+      return picked;
+    }
+    if (Array.isArray(value)) {
+      problems.push(`${where}: a ${part.kind} answer is one piece of text, not a list`);
+      return undefined;
+    }
+    return String(value);
+  };
+
+  const correct: CorrectCase[] = [];
+  (fm.correct ?? []).forEach((entry, n) => {
+    const where = `correct[${n}]`;
+    const answers: Record<string, TestValue> = {};
+    if (single && (typeof entry !== 'object' || Array.isArray(entry))) {
+      const value = asValue(parts[0], entry, where);
+      if (value !== undefined) answers[partIds[0]] = value;
+    } else if (typeof entry === 'object' && !Array.isArray(entry)) {
+      for (const [key, value] of Object.entries(entry)) {
+        const k = partIds.indexOf(key);
+        if (k < 0) problems.push(`${where}.${key}: there is no part "${key}" (the parts are ${partIds.join(', ')})`);
+        else if (!GRADABLE.has(parts[k].kind)) problems.push(`${where}.${key}: an explain part is self-assessed and has no test answers`);
+        else {
+          const v = asValue(parts[k], value, `${where}.${key}`);
+          if (v !== undefined) answers[key] = v;
+        }
+      }
+      for (const [, id] of gradable) if (!(id in answers)) problems.push(`${where} has no answer for part "${id}" (one per part: ${gradable.map(([, i]) => `${i}: …`).join(', ')})`);
+    } else {
+      problems.push(`${where} must give one answer per part (${gradable.map(([, i]) => `${i}: …`).join(', ')})`);
+    }
+    correct.push({ answers, where });
+  });
+
+  const wrong: WrongCase[] = [];
+  (fm.wrong ?? []).forEach((entry, n) => {
+    const where = `wrong[${n}]`;
+    const w: { answer: unknown; part?: string; feedback?: string; rule?: string } =
+      typeof entry === 'object' && !Array.isArray(entry) ? entry : { answer: entry };
+    const partId = w.part ?? (gradable.length === 1 ? gradable[0][1] : undefined);
+    if (partId === undefined) {
+      problems.push(`${where}.part is required when there are several parts (which part this wrong answer is for)`);
+      return;
+    }
+    const k = partIds.indexOf(partId);
+    if (k < 0 || !GRADABLE.has(parts[k].kind)) {
+      problems.push(`${where}.part "${partId}" is not a gradable part (the parts are ${gradable.map(([, i]) => i).join(', ')})`);
+      return;
+    }
+    const value = asValue(parts[k], w.answer, where);
+    if (value !== undefined) wrong.push({ part: partId, answer: value, feedback: w.feedback, rule: w.rule, where });
+  });
+
+  if (gradable.length > 0) {
+    if (correct.length === 0) problems.push('correct: list at least one correct answer (the self-test grades it and expects "correct")');
+    if (wrong.length === 0) problems.push('wrong: list at least one wrong answer (the self-test grades it and expects "not correct" with its feedback)');
+  }
+  return { correct, wrong };
+}
+
+type Render = (source: string, where: string, p: Params, mode: 'block' | 'inline' | 'auto') => string;
+type Fill = (source: string, where: string, p: Params) => string;
+
+function tolerance(t: number | { abs?: number; rel?: number } | undefined, fallback: Tolerance): Tolerance {
+  if (t === undefined) return fallback;
+  return typeof t === 'number' ? { abs: t } : { abs: t.abs, rel: t.rel };
+}
+
+/** Default per-component tolerance (exercises issue: 1e-6 absolute, not PrairieLearn's loose 1%). */
+export const DEFAULT_TOLERANCE: Tolerance = { abs: 1e-6 };
+/** Default tolerance of an orientation part, in degrees. */
+export const DEFAULT_ORIENTATION_TOLERANCE_DEG = 5;
+
+function buildPart(raw: RawPart, id: string, where: string, p: Params, render: Render, fill: Fill): AnswerPart {
+  const label = raw.label === undefined ? undefined : fill(raw.label, `${where}.label`, p);
+  const misconceptions = (list: readonly { equals?: string; pattern?: string; feedback: string }[] | undefined): Misconception[] =>
+    (list ?? []).map((m, k) => ({
+      equals: m.equals === undefined ? undefined : fill(m.equals, `${where}.misconceptions[${k}].equals`, p),
+      pattern: m.pattern,
+      feedbackHtml: render(m.feedback, `${where}.misconceptions[${k}].feedback`, p, 'auto'),
+    }));
+  switch (raw.kind) {
+    case 'quaternion': {
+      const equivalence = raw.equivalence ?? 'rotation';
+      return {
+        kind: 'quaternion',
+        id,
+        label,
+        misconceptions: misconceptions(raw.misconceptions),
+        expected: fill(raw.expected, `${where}.expected`, p),
+        equivalence,
+        tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
+        variables: raw.variables ?? [],
+        // A rotation answer must be unit length unless the file says otherwise.
+        unit: raw.unit ?? equivalence === 'rotation',
+      };
+    }
+    case 'vector':
+      return {
+        kind: 'vector',
+        id,
+        label,
+        misconceptions: misconceptions(raw.misconceptions),
+        expected: fill(raw.expected, `${where}.expected`, p),
+        tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
+        variables: raw.variables ?? [],
+      };
+    case 'number':
+      return {
+        kind: 'number',
+        id,
+        label,
+        misconceptions: misconceptions(raw.misconceptions),
+        expected: fill(raw.expected, `${where}.expected`, p),
+        tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
+        unit: raw.unit,
+      };
+    case 'choice':
+      return {
+        kind: 'choice',
+        id,
+        label,
+        misconceptions: [],
+        multiple: raw.multiple ?? false,
+        choices: raw.choices.map(
+          (c, k): Choice => ({
+            id: c.id ?? String.fromCharCode(97 + k),
+            labelHtml: render(c.label, `${where}.choices[${k}].label`, p, 'inline'),
+            correct: c.correct ?? false,
+            feedbackHtml: c.feedback === undefined ? undefined : render(c.feedback, `${where}.choices[${k}].feedback`, p, 'auto'),
+          }),
+        ),
+      };
+    case 'explain':
+      return { kind: 'explain', id, label, misconceptions: [], modelHtml: render(raw.model, `${where}.model`, p, 'block') };
+    case 'orientation':
+      return {
+        kind: 'orientation',
+        id,
+        label,
+        misconceptions: misconceptions(raw.misconceptions),
+        expected: fill(raw.expected, `${where}.expected`, p),
+        toleranceDeg: raw.tolerance ?? DEFAULT_ORIENTATION_TOLERANCE_DEG,
+        start: raw.start === undefined ? undefined : fill(raw.start, `${where}.start`, p),
+      };
+  }
+}

@@ -1,0 +1,162 @@
+/**
+ * The self-test of an exercise file: what `npm run check-exercises` and the unit tests run. For
+ * every variant (every seed of a randomized exercise) it checks that the expected answers of every
+ * part grade correct, that each `correct:` entry grades correct, and that each `wrong:` entry
+ * grades not correct, with feedback that contains the words (or comes from the rule) the file says.
+ */
+import { pathToFileURL } from 'node:url';
+import { answerFromString, gradeUnsafe, validatePart } from '../grading';
+import type { AnswerPart, CustomGrader, FeedbackItem, Verdict } from '../types';
+import type { TestValue } from './compile';
+import type { DiscoveredExercise } from './discover';
+import { gradeAnswer } from './grade';
+
+/** The outcome for one exercise file. */
+export interface SelfTestResult {
+  readonly id: string;
+  readonly file: string;
+  readonly ok: boolean;
+  /** One line per failure (the file's own error messages when it does not parse). */
+  readonly failures: readonly string[];
+  readonly variants: number;
+  /** How many answers were graded (over all variants). */
+  readonly graded: number;
+}
+
+/** Loads `exercises/<id>.grader.ts` (its default export must be a function). */
+export async function loadGrader(path: string): Promise<CustomGrader> {
+  const module = (await import(pathToFileURL(path).href)) as { default?: unknown };
+  if (typeof module.default !== 'function') throw new Error(`${path} must "export default" a grader function (see exercises/README.md)`);
+  return module.default as CustomGrader;
+}
+
+/** The visible text of feedback: tags removed, each formula kept as its TeX source (`$q_0$`). */
+export function feedbackText(items: readonly FeedbackItem[]): string {
+  return items.map((f) => f.text ?? htmlToText(f.html ?? '')).join(' ');
+}
+
+function htmlToText(html: string): string {
+  // KaTeX writes each formula twice (MathML for screen readers, HTML for the eye); keep its TeX.
+  let out = html.replace(
+    /<span class="katex-mathml">[\s\S]*?<annotation encoding="application\/x-tex">([\s\S]*?)<\/annotation>[\s\S]*?<\/math><\/span>/g,
+    (_m, tex: string) => `\u0001${tex}\u0002`,
+  );
+  out = dropElements(out, '<span class="katex-html"');
+  out = out.replace(/<[^>]*>/g, '');
+  out = out.replace(/\u0001([\s\S]*?)\u0002/g, (_m, tex: string) => `$${tex.trim()}$`);
+  return out
+    .replace(/&lt;/g, '<')
+    .replace(/&gt;/g, '>')
+    .replace(/&quot;/g, '"')
+    .replace(/&#39;/g, "'")
+    .replace(/&amp;/g, '&')
+    .replace(/\s+/g, ' ')
+    .trim();
+}
+
+/** Removes every `<span …>…</span>` that starts with `opening`, counting nested spans. */
+function dropElements(html: string, opening: string): string {
+  let out = '';
+  let at = 0;
+  for (;;) {
+    const start = html.indexOf(opening, at);
+    if (start < 0) return out + html.slice(at);
+    out += html.slice(at, start);
+    let depth = 0;
+    const tag = /<span\b|<\/span>/g;
+    tag.lastIndex = start;
+    let m: RegExpExecArray | null;
+    while ((m = tag.exec(html))) {
+      depth += m[0] === '</span>' ? -1 : 1;
+      if (depth === 0) break;
+    }
+    at = m ? tag.lastIndex : html.length;
+  }
+}
+
+const normalize = (s: string) => s.toLowerCase().replace(/\s+/g, ' ').trim();
+
+function describe(verdict: Verdict): string {
+  switch (verdict.status) {
+    case 'correct':
+      return 'correct';
+    case 'incorrect':
+      return `not correct${verdict.feedback.length ? ` ("${feedbackText(verdict.feedback).slice(0, 160)}")` : ' (no feedback)'}`;
+    case 'unreadable':
+      return `unreadable: ${verdict.message}${verdict.position ? ` (at character ${verdict.position})` : ''}`;
+    case 'self-assessed':
+      return 'self-assessed';
+  }
+}
+
+function answerText(part: AnswerPart, value: TestValue): string {
+  return typeof value === 'string' ? value : part.kind === 'choice' ? value.join(', ') : value.join(' ');
+}
+
+/** Runs the self-test of one discovered exercise. Never throws: problems become failures. */
+export async function selfTest(entry: DiscoveredExercise): Promise<SelfTestResult> {
+  const base = { id: entry.id, file: entry.file };
+  if (!entry.parsed) return { ...base, ok: false, failures: (entry.error ?? 'cannot be read').split('\n'), variants: 0, graded: 0 };
+  const failures: string[] = [];
+  let grader: CustomGrader | undefined;
+  if (entry.graderPath) {
+    try {
+      grader = await loadGrader(entry.graderPath);
+    } catch (error) {
+      failures.push(`the custom grader cannot be loaded: ${(error as Error).message}`);
+    }
+  }
+  const { exercise, tests } = entry.parsed;
+  const randomized = exercise.variants.length > 1;
+  let graded = 0;
+  for (const variant of exercise.variants) {
+    const ctx = { params: variant.params, seed: variant.seed };
+    const where = randomized
+      ? `seed ${variant.seed} (${Object.entries(variant.params)
+          .map(([k, v]) => `${k} = ${v}`)
+          .join(', ')}): `
+      : '';
+    const fail = (message: string) => failures.length < 30 && failures.push(where + message);
+    const grade = (part: AnswerPart, value: TestValue): Verdict => {
+      graded++;
+      try {
+        return gradeAnswer(part, answerFromString(part, answerText(part, value)), ctx, grader, gradeUnsafe);
+      } catch (error) {
+        return { status: 'unreadable', message: `the exercise is broken: ${(error as Error).message}` };
+      }
+    };
+    const parts = new Map(variant.parts.map((p) => [p.id, p]));
+
+    for (const part of variant.parts) {
+      for (const problem of validatePart(part, ctx)) fail(problem);
+      // The file's own expected answer must grade correct (this catches a typo in expected:).
+      const reference: TestValue | undefined =
+        part.kind === 'choice' ? part.choices.filter((c) => c.correct).map((c) => c.id) : 'expected' in part ? part.expected : undefined;
+      if (reference !== undefined && !grader) {
+        const verdict = grade(part, reference);
+        if (verdict.status !== 'correct') fail(`${part.id}: the expected answer "${answerText(part, reference)}" grades ${describe(verdict)}`);
+      }
+    }
+    const mine = tests.find((t) => t.seed === variant.seed);
+    for (const c of mine?.correct ?? []) {
+      for (const [partId, value] of Object.entries(c.answers)) {
+        const verdict = grade(parts.get(partId)!, value);
+        if (verdict.status !== 'correct') fail(`${c.where}${Object.keys(c.answers).length > 1 ? `.${partId}` : ''} "${answerText(parts.get(partId)!, value)}" grades ${describe(verdict)}`);
+      }
+    }
+    for (const w of mine?.wrong ?? []) {
+      const part = parts.get(w.part)!;
+      const verdict = grade(part, w.answer);
+      const shown = `${w.where} "${answerText(part, w.answer)}"`;
+      if (verdict.status !== 'incorrect') {
+        fail(`${shown} should be graded wrong but grades ${describe(verdict)}`);
+        continue;
+      }
+      if (w.feedback && !normalize(feedbackText(verdict.feedback)).includes(normalize(w.feedback)))
+        fail(`${shown}: the feedback should contain "${w.feedback}" but is ${verdict.feedback.length ? `"${feedbackText(verdict.feedback)}"` : 'empty'}`);
+      if (w.rule && !verdict.feedback.some((f) => f.rule === w.rule))
+        fail(`${shown}: the feedback should come from rule "${w.rule}" but comes from ${verdict.feedback.map((f) => `"${f.rule}"`).join(', ') || 'no rule'}`);
+    }
+  }
+  return { ...base, ok: failures.length === 0, failures, variants: exercise.variants.length, graded };
+}
