@@ -30,9 +30,9 @@ export const AXES: readonly AxisName[] = ['x', 'y', 'z'];
 
 /** The axis colours (Red = X, Green = Y, Blue = Z), as CSS hex and three.js numbers. */
 export const AXIS_COLORS: Readonly<Record<AxisName, { css: string; hex: number }>> = {
-  x: { css: '#d62828', hex: 0xd62828 },
-  y: { css: '#2a9d3a', hex: 0x2a9d3a },
-  z: { css: '#1f5fd6', hex: 0x1f5fd6 },
+  x: { css: '#c62828', hex: 0xc62828 },
+  y: { css: '#2e7d32', hex: 0x2e7d32 },
+  z: { css: '#1565c0', hex: 0x1565c0 },
 };
 
 /** The world or the model's own axes: the gizmo's "space" (three.js TransformControls `space`). */

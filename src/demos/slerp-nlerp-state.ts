@@ -157,8 +157,8 @@ export function plotSamples(pair: KeyPair, shortestPath: boolean, count = 60): P
   return out;
 }
 
-/** The model's nose in its own frame: it flies along −Z, as three.js cameras look (Y up, DESIGN.md). */
-export const NOSE = new Vec3(0, 0, -1);
+/** The model's nose in its own frame: the shared aircraft (shared/model.ts) points its nose along +Z. */
+export const NOSE = new Vec3(0, 0, 1);
 
 /**
  * Where the nose points for `method` at `count` + 1 evenly spaced t from 0 to `tEnd`, as unit vectors

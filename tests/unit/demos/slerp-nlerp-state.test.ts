@@ -109,8 +109,8 @@ describe('plots and traces', () => {
     expect(trace[0]).toEqualVec3(NOSE, 1e-12);
     expect(trace[trace.length - 1]).toEqualVec3(pair.b.rotate(NOSE), 1e-12);
     for (const p of trace) expect(p.length()).toBeCloseTo(1, 12);
-    // 90° to the left about +Y: the nose (−Z) swings to −X.
-    expect(trace[trace.length - 1]).toEqualVec3(new Vec3(-1, 0, 0), 1e-12);
+    // 90° to the left about +Y: the nose (+Z) swings to +X.
+    expect(trace[trace.length - 1]).toEqualVec3(new Vec3(1, 0, 0), 1e-12);
   });
 
   test('equal keys give no motion and no loss of length', () => {
