@@ -66,9 +66,11 @@ export const GIMBAL_LOCK_TOLERANCE_RAD = 1e-7;
 /**
  * Below this ratio of the two half-angle magnitudes the rotation is at the
  * singularity to rounding: the third angle is then set to 0 (SciPy's
- * convention) and the first carries the whole turn, still exactly.
+ * convention) and the first carries the whole turn. Setting it to 0 moves the
+ * quaternion by at most 2× this ratio, i.e. within rounding; `fromEuler` at an
+ * exact ±π/2 (or 0, π) middle angle gives ratios up to 2^-52 ≈ 2.2e-16.
  */
-const EXACT_LOCK_RATIO = 1e-15;
+const EXACT_LOCK_RATIO = 3e-16;
 
 /** Parsed form of a sequence, precomputed for all 24. */
 interface SequenceInfo {

@@ -1,5 +1,6 @@
 import { describe } from './format';
 import { Quaternion, type QuaternionLike } from './quaternion';
+import { rangeFactor } from './vec3';
 
 /**
  * Interpolating rotations (slide 58): treat unit quaternions as 4D unit
@@ -63,9 +64,9 @@ export function nlerp(a: QuaternionLike, b: QuaternionLike, t: number, options?:
  * great arc from a (t = 0) to b (t = 1) at constant angular speed; any
  * finite t extrapolates along the same arc. The arc's half-angle comes from
  * atan2(|a − b|, |a + b|), so nearly equal inputs are handled exactly, with
- * no switch to plain lerp. With `shortestPath` (default) b is flipped when
- * a·b < 0. For b = −a without `shortestPath`, the arc (a full turn) goes
- * through a quaternion perpendicular to a.
+ * no switch to plain lerp, and so are nearly opposite ones on the long way.
+ * With `shortestPath` (default) b is flipped when a·b < 0. For b = −a
+ * without `shortestPath`, the arc (a full turn) goes through a·k.
  */
 export function slerp(a: QuaternionLike, b: QuaternionLike, t: number, options?: InterpolationOptions): Quaternion {
   return slerpInto(new Quaternion(), a, b, t, options === undefined || options.shortestPath !== false);
@@ -82,39 +83,61 @@ export function slerpInto<T extends Quaternion>(
   if (t - t !== 0) checkT(t, 'slerp');
   const ax = a.x, ay = a.y, az = a.z, aw = a.w;
   let bx = b.x, by = b.y, bz = b.z, bw = b.w;
-  const dx = ax - bx, dy = ay - by, dz = az - bz, dw = aw - bw;
-  const sx = ax + bx, sy = ay + by, sz = az + bz, sw = aw + bw;
-  let d2 = dx * dx + dy * dy + dz * dz + dw * dw; // |a − b|²
-  let s2 = sx * sx + sy * sy + sz * sz + sw * sw; // |a + b|²
-  if (shortestPath && d2 > s2) {
-    // −b is closer (a·b < 0): use it; |a − (−b)| = |a + b|.
+  if (shortestPath && ax * bx + ay * by + az * bz + aw * bw < 0) {
+    // −b is the same rotation and closer to a (slide 58).
     bx = -bx; by = -by; bz = -bz; bw = -bw;
-    const tmp = d2; d2 = s2; s2 = tmp;
   }
-  const dn = Math.sqrt(d2), sn = Math.sqrt(s2);
-  if (dn === 0) {
+  const dx = bx - ax, dy = by - ay, dz = bz - az, dw = bw - aw;
+  const sx = ax + bx, sy = ay + by, sz = az + bz, sw = aw + bw;
+  const d2 = dx * dx + dy * dy + dz * dz + dw * dw; // |b − a|²
+  const s2 = sx * sx + sy * sy + sz * sz + sw * sw; // |b + a|²
+  if (d2 === 0) {
     // a = b exactly: every t gives a.
     out.x = ax; out.y = ay; out.z = az; out.w = aw;
     return out;
   }
-  // The arc angle between a and b is phi = 2·atan2(|a − b|, |a + b|), and
-  // sin(phi) = 2|a−b||a+b| / (|a−b|² + |a+b|²) without cancellation.
+  const dn = Math.sqrt(d2), sn = Math.sqrt(s2);
+  // The arc between a and b: phi = 2·atan2(|b − a|, |b + a|), accurate at both ends (no acos).
   const phi = 2 * Math.atan2(dn, sn);
-  const sinPhi = (2 * dn * sn) / (d2 + s2);
-  if (sinPhi < 1e-300) {
-    // b = −a (phi = π) without shortest path: every great circle through a joins them; pick the one through
-    // p = a·k (perpendicular to a in 4D). The point at t is cos(tπ)·a + sin(tπ)·p.
-    const c = Math.cos(t * Math.PI), s = Math.sin(t * Math.PI);
-    const px = ay, py = -ax, pz = aw, pw = -az; // a·k = (x i + y j + z k + w)·k
-    out.x = c * ax + s * px; out.y = c * ay + s * py; out.z = c * az + s * pz; out.w = c * aw + s * pw;
+  if (dn <= sn) {
+    // phi ≤ π/2 (always so on the shortest path): the classic form, with
+    // sin(phi) = 2|b−a||b+a| / (|b−a|² + |b+a|²), free of cancellation for small phi.
+    const sinPhi = (2 * dn * sn) / (d2 + s2);
+    let ka = Math.sin((1 - t) * phi) / sinPhi;
+    let kb = Math.sin(t * phi) / sinPhi;
+    if (t < 0 || t > 1) {
+      // Extrapolating: the weights grow (e.g. 3 and −2 at t = −2), and so does rounding; renormalize.
+      const x = ka * ax + kb * bx, y = ka * ay + kb * by, z = ka * az + kb * bz, w = ka * aw + kb * bw;
+      const n = Math.sqrt(x * x + y * y + z * z + w * w);
+      ka /= n; kb /= n;
+    }
+    out.x = ka * ax + kb * bx;
+    out.y = ka * ay + kb * by;
+    out.z = ka * az + kb * bz;
+    out.w = ka * aw + kb * bw;
     return out;
   }
-  const ka = Math.sin((1 - t) * phi) / sinPhi;
-  const kb = Math.sin(t * phi) / sinPhi;
-  out.x = ka * ax + kb * bx;
-  out.y = ka * ay + kb * by;
-  out.z = ka * az + kb * bz;
-  out.w = ka * aw + kb * bw;
+  // phi > π/2 (the long way): sin(phi) may be tiny, so instead walk the circle
+  // cos(t·phi)·a + sin(t·phi)·p with p the unit direction of b's part perpendicular to a.
+  const c = (s2 - d2) / (s2 + d2); // cos(phi) = a·b for unit a, b
+  let px = bx - c * ax, py = by - c * ay, pz = bz - c * az, pw = bw - c * aw;
+  // Second Gram–Schmidt pass: for nearly opposite a and b, p is tiny and the first pass leaves a
+  // relatively large component along a ("twice is enough").
+  const pa = px * ax + py * ay + pz * az + pw * aw;
+  px -= pa * ax; py -= pa * ay; pz -= pa * az; pw -= pa * aw;
+  const f = rangeFactor(px, py, pz, pw); // p may be tiny enough for its squares to underflow
+  px *= f; py *= f; pz *= f; pw *= f;
+  let pn = Math.sqrt(px * px + py * py + pz * pz + pw * pw);
+  if (!(pn > 1e-300)) {
+    // b = −a: every great circle through a joins them; take the one through a·k (perpendicular to a).
+    px = ay; py = -ax; pz = aw; pw = -az;
+    pn = Math.sqrt(px * px + py * py + pz * pz + pw * pw);
+  }
+  const ct = Math.cos(t * phi), st = Math.sin(t * phi) / pn;
+  out.x = ct * ax + st * px;
+  out.y = ct * ay + st * py;
+  out.z = ct * az + st * pz;
+  out.w = ct * aw + st * pw;
   return out;
 }
 
@@ -128,8 +151,8 @@ export function slerpAngle(a: QuaternionLike, b: QuaternionLike, options?: Inter
   const sx = a.x + b.x, sy = a.y + b.y, sz = a.z + b.z, sw = a.w + b.w;
   let dn = Math.sqrt(dx * dx + dy * dy + dz * dz + dw * dw);
   let sn = Math.sqrt(sx * sx + sy * sy + sz * sz + sw * sw);
-  if ((options === undefined || options.shortestPath !== false) && dn > sn) {
-    const tmp = dn; dn = sn; sn = tmp;
+  if ((options === undefined || options.shortestPath !== false) && a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w < 0) {
+    const tmp = dn; dn = sn; sn = tmp; // −b is closer: |a − (−b)| = |a + b|
   }
   // The 4D arc is 2·atan2(dn, sn); the rotation angle is twice the 4D arc (slide 55: half angles).
   return 4 * Math.atan2(dn, sn);

@@ -97,6 +97,9 @@ export class Mat3 {
 
   /** Element at (row, col), both 0, 1 or 2; `RangeError` otherwise. */
   get(row: number, col: number): number {
+    if (!(row === 0 || row === 1 || row === 2) || !(col === 0 || col === 1 || col === 2)) {
+      throw new RangeError(`Mat3.get: row and col must be 0, 1 or 2, got (${row}, ${col})`);
+    }
     switch (col * 3 + row) {
       case 0: return this.xx;
       case 1: return this.xy;

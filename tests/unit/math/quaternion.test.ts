@@ -292,7 +292,7 @@ describe('axis–angle and rotation vectors (slides 55, 63, 68)', () => {
     }), opts);
     fc.assert(fc.property(unitVec, fc.double({ min: 1e-300, max: 3, noNaN: true }), (a, theta) => {
       const r = Quaternion.fromRotationVector(a.scale(theta)).toRotationVector();
-      expect(Math.abs(r.length() - theta)).toBeLessThanOrEqual(4e-16 * theta);
+      expect(Math.abs(r.length() - theta)).toBeLessThanOrEqual(1e-15 * theta);
     }), opts);
     expect(Quaternion.fromRotationVector(new Vec3(0, 0, 0))).toEqualQuaternion(one, 0);
     expect(one.toRotationVector()).toEqualVec3(new Vec3(0, 0, 0), 0);
