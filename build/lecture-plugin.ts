@@ -1,37 +1,160 @@
 /**
  * Vite plugin for the lecture: turns the slide content files `src/lecture/slides/<n>.md` into modules.
- * `virtual:slides-index` lists every slide (number, title, added) without its content.
+ *
+ * - `virtual:slides-index` lists every slide (number, title, added) without its content: the shell and
+ *   the overview need only this, so it stays a few hundred bytes.
+ * - `virtual:slide/<n>` is one slide, rendered at build time (Markdown + KaTeX → HTML + MathML): its
+ *   title, body HTML and speaker-notes HTML. One chunk per slide, so a text slide downloads only itself.
+ * - `virtual:slides-content` maps each slide number to a lazy loader of its `virtual:slide/<n>` chunk.
+ *
+ * Slide file format (see src/lecture/README.md): YAML front matter with `title:` (required) and
+ * `added: true` (for slides this site added to the deck), then the Markdown body, then optionally a
+ * line `Note:` followed by the speaker notes (as in reveal.js Markdown).
  */
 import { readdirSync, readFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import type { Plugin } from 'vite';
+import { parse as parseYaml } from 'yaml';
+import { DEMO_NAMES } from '../src/demos/names';
+import { renderMarkdown, renderMarkdownInline } from './markdown';
 
 const SLIDES_DIR = resolve(__dirname, '../src/lecture/slides');
 const INDEX_ID = 'virtual:slides-index';
+const CONTENT_ID = 'virtual:slides-content';
+const SLIDE_PREFIX = 'virtual:slide/';
+
+/** A slide content file, split into its parts but not rendered. */
+export interface SlideSource {
+  readonly n: number;
+  readonly title: string;
+  readonly added: boolean;
+  /** Markdown of the slide body (without the title heading, which the renderer adds as the one h1). */
+  readonly body: string;
+  /** Markdown of the speaker notes ('' when there are none). */
+  readonly notes: string;
+}
+
+/** A slide rendered at build time: what `virtual:slide/<n>` exports as default. */
+export interface RenderedSlide {
+  readonly n: number;
+  readonly title: string;
+  readonly added: boolean;
+  /** The title as HTML (it may contain math). */
+  readonly titleHtml: string;
+  readonly html: string;
+  readonly notesHtml: string;
+}
+
+/** A slide file that cannot be read; the message names the file and what is wrong. */
+export class SlideFormatError extends Error {
+  constructor(file: string, problem: string) {
+    super(`${file}: ${problem}`);
+    this.name = 'SlideFormatError';
+  }
+}
+
+const FRONT_MATTER = /^---\r?\n([\s\S]*?)\r?\n---[^\S\n]*(?:\r?\n|$)/;
+const NOTES_LINE = /^Note:[^\S\n]*$/m;
+
+/** Splits a slide file into front matter, body and notes; throws SlideFormatError on malformed input. */
+export function parseSlideFile(text: string, file: string): SlideSource {
+  const name = /(\d+)\.md$/.exec(file);
+  if (!name) throw new SlideFormatError(file, 'a slide file must be named <number>.md, e.g. 47.md');
+  const fm = FRONT_MATTER.exec(text);
+  if (!fm) throw new SlideFormatError(file, 'missing front matter: start the file with ---, a line "title: …", and ---');
+  let meta: unknown;
+  try {
+    meta = parseYaml(fm[1]);
+  } catch (error) {
+    throw new SlideFormatError(file, `the front matter is not valid YAML: ${error instanceof Error ? error.message : String(error)}`);
+  }
+  if (typeof meta !== 'object' || meta === null) throw new SlideFormatError(file, 'the front matter must be key: value lines');
+  const { title, added, ...rest } = meta as Record<string, unknown>;
+  if (typeof title !== 'string' || title.trim() === '') throw new SlideFormatError(file, 'the front matter needs a non-empty "title:"');
+  if (added !== undefined && typeof added !== 'boolean') throw new SlideFormatError(file, '"added:" must be true or false');
+  const unknown = Object.keys(rest);
+  if (unknown.length) throw new SlideFormatError(file, `unknown front-matter key(s): ${unknown.join(', ')} (known: title, added)`);
+
+  const after = text.slice(fm[0].length);
+  const notesAt = after.search(NOTES_LINE);
+  const body = notesAt < 0 ? after : after.slice(0, notesAt);
+  const notes = notesAt < 0 ? '' : after.slice(notesAt).replace(NOTES_LINE, '');
+  // The renderer writes the title as the slide's single h1; a second one would break the outline.
+  if (/^#[^#]/m.test(body.replace(/^```[\s\S]*?^```/gm, '')) || /<h1[\s>]/i.test(body)) {
+    throw new SlideFormatError(file, 'the body must not contain a level-1 heading ("# …"): the title is the slide\'s h1; use ## for sub-headings');
+  }
+  for (const match of body.matchAll(/<rotation-demo\b[^>]*>/g)) {
+    const demo = /\bname="([^"]*)"/.exec(match[0])?.[1];
+    if (!demo || !(DEMO_NAMES as readonly string[]).includes(demo)) {
+      throw new SlideFormatError(file, `unknown demo in ${match[0]}: use one of ${DEMO_NAMES.join(', ')}`);
+    }
+  }
+  return { n: Number(name[1]), title: title.trim(), added: added === true, body: body.trim(), notes: notes.trim() };
+}
+
+/**
+ * Post-processes rendered HTML: wide tables get a keyboard-scrollable container (phones), so the page
+ * itself never scrolls sideways.
+ */
+function wrapTables(html: string): string {
+  return html
+    .replace(/<table(\s[^>]*)?>/g, (open) => `<div class="table-scroll" role="region" aria-label="Table (scrolls sideways)" tabindex="0">${open}`)
+    .replace(/<\/table>/g, '</table></div>');
+}
+
+/** Renders one slide source to HTML (math by KaTeX at build time, throwOnError). */
+export function renderSlide(source: SlideSource, file = `${source.n}.md`): RenderedSlide {
+  return {
+    n: source.n,
+    title: source.title,
+    added: source.added,
+    titleHtml: renderMarkdownInline(source.title, file),
+    html: wrapTables(renderMarkdown(source.body, file)),
+    notesHtml: source.notes ? renderMarkdown(source.notes, `${file} (notes)`) : '',
+  };
+}
+
+/** Reads and parses every slide file in deck order. */
+export function readSlideSources(dir = SLIDES_DIR): SlideSource[] {
+  return readdirSync(dir)
+    .filter((f) => /^\d+\.md$/.test(f))
+    .map((f) => parseSlideFile(readFileSync(join(dir, f), 'utf8'), join(dir, f)))
+    .sort((a, b) => a.n - b.n);
+}
 
 /** Reads the number, title and `added` flag of every slide file, in deck order. */
 export function readSlideIndex(dir = SLIDES_DIR): { n: number; title: string; added: boolean }[] {
-  return readdirSync(dir)
-    .filter((f) => /^\d+\.md$/.test(f))
-    .map((f) => {
-      const text = readFileSync(join(dir, f), 'utf8');
-      const title = /^title:\s*(.+)$/m.exec(text)?.[1]?.trim() ?? /^#+\s+(.+)$/m.exec(text)?.[1]?.trim() ?? `Slide ${f}`;
-      const added = /^added:\s*true\s*$/m.test(text);
-      return { n: Number.parseInt(f, 10), title, added };
-    })
-    .sort((a, b) => a.n - b.n);
+  return readSlideSources(dir).map(({ n, title, added }) => ({ n, title, added }));
 }
 
 export function lecturePlugin(): Plugin {
   return {
     name: 'rotations-lecture',
     resolveId(id) {
-      return id === INDEX_ID ? '\0' + INDEX_ID : undefined;
+      if (id === INDEX_ID || id === CONTENT_ID || id.startsWith(SLIDE_PREFIX)) return '\0' + id;
+      return undefined;
     },
     load(id) {
-      if (id !== '\0' + INDEX_ID) return undefined;
-      this.addWatchFile(SLIDES_DIR);
-      return `export default ${JSON.stringify(readSlideIndex())};`;
+      if (!id.startsWith('\0')) return undefined;
+      const key = id.slice(1);
+      if (key === INDEX_ID) {
+        this.addWatchFile(SLIDES_DIR);
+        return `export default ${JSON.stringify(readSlideIndex())};`;
+      }
+      if (key === CONTENT_ID) {
+        this.addWatchFile(SLIDES_DIR);
+        const entries = readSlideIndex().map(({ n }) => `  ${n}: () => import(${JSON.stringify(SLIDE_PREFIX + n)}),`);
+        return `/** Lazy loaders, one chunk per slide. */\nexport default {\n${entries.join('\n')}\n};`;
+      }
+      if (key.startsWith(SLIDE_PREFIX)) {
+        const n = key.slice(SLIDE_PREFIX.length);
+        if (!/^\d+$/.test(n)) this.error(`${key}: not a slide number`);
+        const file = join(SLIDES_DIR, `${n}.md`);
+        this.addWatchFile(file);
+        const slide = renderSlide(parseSlideFile(readFileSync(file, 'utf8'), file), file);
+        return `export default ${JSON.stringify(slide)};`;
+      }
+      return undefined;
     },
   };
 }

@@ -1,0 +1,53 @@
+import fc from 'fast-check';
+import { describe, expect, test } from 'vitest';
+import { parseQuaternion } from '../../../src/lecture/quaternion-input';
+
+const ok = (text: string) => {
+  const r = parseQuaternion(text);
+  if (!r.ok) throw new Error(`${text}: ${r.error.message}`);
+  return r.value;
+};
+
+describe('reading a typed quaternion', () => {
+  test('the slides\' notation, in any term order', () => {
+    expect(ok('2i - j + 0.5k + 1')).toEqual({ x: 2, y: -1, z: 0.5, w: 1 });
+    expect(ok('1 + 0.5 k - j + 2 i')).toEqual({ x: 2, y: -1, z: 0.5, w: 1 });
+    expect(ok('0.7071 j + 0.7071')).toEqual({ x: 0, y: 0.7071, z: 0, w: 0.7071 });
+  });
+  test('bare units, signs, a unicode minus and multiplication signs', () => {
+    expect(ok('k')).toEqual({ x: 0, y: 0, z: 1, w: 0 });
+    expect(ok('-i')).toEqual({ x: -1, y: 0, z: 0, w: 0 });
+    expect(ok('−3')).toEqual({ x: 0, y: 0, z: 0, w: -3 });
+    expect(ok('2*i + 3·j - 1e-1×k')).toEqual({ x: 2, y: 3, z: -0.1, w: 0 });
+    expect(ok('i + i')).toEqual({ x: 2, y: 0, z: 0, w: 0 });
+  });
+  test('unreadable input says what and where', () => {
+    const cases: [string, RegExp, number][] = [
+      ['', /type a quaternion/, 0],
+      ['2i + ', /ends with a sign/, 3],
+      ['2i 3j', /expected \+ or −/, 3],
+      ['2x', /cannot read "x"/, 1],
+      ['ij', /"ij" is not a term/, 0],
+      ['2 *', /must be followed by i, j or k/, 3],
+    ];
+    for (const [text, message, at] of cases) {
+      const r = parseQuaternion(text);
+      expect(r.ok, text).toBe(false);
+      if (!r.ok) {
+        expect(r.error.message, text).toMatch(message);
+        expect(r.error.at, text).toBe(at);
+      }
+    }
+  });
+  test('whatever four numbers are written out, they are read back exactly', () => {
+    const num = fc.double({ min: -1e6, max: 1e6, noNaN: true, noDefaultInfinity: true }).map((v) => Math.round(v * 1000) / 1000);
+    fc.assert(
+      fc.property(num, num, num, num, (x, y, z, w) => {
+        const term = (v: number, u: string) => `${v < 0 ? '-' : '+'} ${Math.abs(v)}${u}`;
+        const text = [term(x, 'i'), term(y, ' j'), term(z, '*k'), term(w, '')].join(' ');
+        expect(ok(text)).toEqual({ x: x + 0, y: y + 0, z: z + 0, w: w + 0 });
+      }),
+      { numRuns: 500 },
+    );
+  });
+});
