@@ -19,6 +19,7 @@ import {
   SRGBColorSpace,
   type Object3D,
 } from 'three';
+import { Quaternion, Vec3, type Vec3Like } from '../../math';
 
 /** Axis colours (DESIGN.md / issue 5: X red, Y green, Z blue), as in the page's --x/--y/--z. */
 export const AXIS_COLORS = { x: 0xc62828, y: 0x2e7d32, z: 0x1565c0 } as const;
@@ -55,28 +56,67 @@ export function createAircraft(): Group {
   return plane;
 }
 
-/** A text label that always faces the camera (a sprite with a canvas texture). */
+/**
+ * A text label that always faces the camera (a sprite with a canvas texture). `size` is the letter
+ * height in world units; the sprite is as wide as the text needs.
+ */
 export function createLabel(text: string, color: string, size = 0.32): Sprite {
   const canvas = document.createElement('canvas');
-  canvas.width = 128;
-  canvas.height = 128;
   const ctx = canvas.getContext('2d');
+  const font = 'bold 88px system-ui, sans-serif';
+  let width = 128;
   if (ctx) {
-    ctx.font = 'bold 88px system-ui, sans-serif';
+    ctx.font = font;
+    width = Math.max(128, Math.ceil(ctx.measureText(text).width + 32));
+  }
+  canvas.width = width;
+  canvas.height = 128;
+  if (ctx) {
+    ctx.font = font; // resizing the canvas reset the context
     ctx.textAlign = 'center';
     ctx.textBaseline = 'middle';
-    ctx.lineWidth = 10;
-    ctx.strokeStyle = 'rgba(255,255,255,0.9)';
-    ctx.strokeText(text, 64, 68);
+    ctx.lineWidth = 12;
+    ctx.lineJoin = 'round';
+    ctx.strokeStyle = 'rgba(255,255,255,0.92)';
+    ctx.strokeText(text, width / 2, 68);
     ctx.fillStyle = color;
-    ctx.fillText(text, 64, 68);
+    ctx.fillText(text, width / 2, 68);
   }
   const texture = new CanvasTexture(canvas);
   texture.colorSpace = SRGBColorSpace;
   const sprite = new Sprite(new SpriteMaterial({ map: texture, depthTest: false, transparent: true }));
-  sprite.scale.set(size, size, 1);
+  sprite.scale.set((size * width) / 128, size, 1);
   sprite.renderOrder = 10;
   return sprite;
+}
+
+/**
+ * An arrow whose length and direction change (a vector drawn from a point): call `set(from, vector)`
+ * with `src/math` vectors; the orientation comes from `Quaternion.fromUnitVectors`, never three.js.
+ */
+export function createVectorArrow(color: number, radius = 0.022): { group: Group; set(from: Vec3Like, vector: Vec3Like): void } {
+  const group = new Group();
+  const material = new MeshStandardMaterial({ color, roughness: 0.5 });
+  const shaft = new Mesh(new CylinderGeometry(radius, radius, 1, 10), material);
+  const head = new Mesh(new ConeGeometry(radius * 3, 1, 14), material);
+  group.add(shaft, head);
+  return {
+    group,
+    set(from, vector) {
+      const v = Vec3.from(vector);
+      const length = v.length();
+      group.visible = length > 1e-9;
+      if (!group.visible) return;
+      const headLength = Math.min(0.2, length * 0.35);
+      shaft.scale.set(1, length - headLength, 1);
+      shaft.position.y = (length - headLength) / 2;
+      head.scale.set(1, headLength, 1);
+      head.position.y = length - headLength / 2;
+      group.position.set(from.x, from.y, from.z);
+      const q = Quaternion.fromUnitVectors({ x: 0, y: 1, z: 0 }, v.normalize());
+      group.quaternion.set(q.x, q.y, q.z, q.w);
+    },
+  };
 }
 
 /** An arrow from the origin along +Y of `length`, in `color` (rotate or place the returned group). */
