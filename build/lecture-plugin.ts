@@ -127,9 +127,28 @@ export function readSlideIndex(dir = SLIDES_DIR): { n: number; title: string; ad
   return readSlideSources(dir).map(({ n, title, added }) => ({ n, title, added }));
 }
 
+/** Watches each slide file (watching the folder itself would make Vite's dev server try to import it). */
+function watchSlideFiles(add: (file: string) => void): void {
+  for (const f of readdirSync(SLIDES_DIR)) if (/^\d+\.md$/.test(f)) add(join(SLIDES_DIR, f));
+}
+
 export function lecturePlugin(): Plugin {
   return {
     name: 'rotations-lecture',
+    configureServer(server) {
+      // A slide file added or removed changes the index and the loaders: rebuild them and reload the page.
+      server.watcher.add(SLIDES_DIR);
+      const onChange = (file: string) => {
+        if (!/[\\/]src[\\/]lecture[\\/]slides[\\/]\d+\.md$/.test(file)) return;
+        for (const id of [INDEX_ID, CONTENT_ID]) {
+          const mod = server.moduleGraph.getModuleById('\0' + id);
+          if (mod) server.moduleGraph.invalidateModule(mod);
+        }
+        server.ws.send({ type: 'full-reload' });
+      };
+      server.watcher.on('add', onChange);
+      server.watcher.on('unlink', onChange);
+    },
     resolveId(id) {
       if (id === INDEX_ID || id === CONTENT_ID || id.startsWith(SLIDE_PREFIX)) return '\0' + id;
       return undefined;
@@ -138,11 +157,11 @@ export function lecturePlugin(): Plugin {
       if (!id.startsWith('\0')) return undefined;
       const key = id.slice(1);
       if (key === INDEX_ID) {
-        this.addWatchFile(SLIDES_DIR);
+        watchSlideFiles((f) => this.addWatchFile(f));
         return `export default ${JSON.stringify(readSlideIndex())};`;
       }
       if (key === CONTENT_ID) {
-        this.addWatchFile(SLIDES_DIR);
+        watchSlideFiles((f) => this.addWatchFile(f));
         const entries = readSlideIndex().map(({ n }) => `  ${n}: () => import(${JSON.stringify(SLIDE_PREFIX + n)}),`);
         return `/** Lazy loaders, one chunk per slide. */\nexport default {\n${entries.join('\n')}\n};`;
       }
