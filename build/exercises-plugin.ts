@@ -88,8 +88,9 @@ export function exercisesPlugin(options: ExercisesPluginOptions = {}): Plugin {
   const all = (): DiscoveredExercise[] => {
     if (!cache) {
       cache = sortForList(discoverExercises(dirs));
+      // The dev server keeps going with a broken file, so say it in the terminal; a build fails with it instead.
       for (const e of cache)
-        if (e.error && !reported.has(e.error)) {
+        if (serving && e.error && !reported.has(e.error)) {
           reported.add(e.error);
           log(`[exercises] ${e.error.split('\n').join('\n[exercises] ')}`);
         }

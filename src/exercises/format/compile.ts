@@ -6,6 +6,7 @@
  */
 import { parseDocument } from 'yaml';
 import { MathRenderError, renderMarkdown, renderMarkdownInline } from '../../../build/markdown';
+import { validatePart } from '../grading';
 import type { AnswerPart, Choice, Exercise, ExerciseVariant, Misconception, Params, Tolerance } from '../types';
 import { drawParams, interpolate, InterpolationError, paramValues, type ParamSpec } from './params';
 import { DEFAULT_VARIANTS, validateFrontMatter, type FrontMatter, type RawPart } from './schema';
@@ -184,6 +185,22 @@ export function parseExerciseSource(text: string, file: string, expectedId: stri
     }
   }
   if (renderProblems.size) throw new ExerciseFormatError(file, [...renderProblems]);
+
+  // The answers written by the instructor (expected, start, misconceptions) must be readable in
+  // the answer language for every variant: a typo there fails the build, not the student.
+  const expressionProblems = new Set<string>();
+  for (const variant of variants)
+    for (const [k, part] of variant.parts.entries())
+      for (const problem of validatePart(part, { params: variant.params, seed: variant.seed })) {
+        const where = fm.answer ? 'answer' : `parts[${k}]`;
+        // The engine says `<part id>: expected "…" …`; name the field the way the file spells it.
+        const detail = problem
+          .replace(new RegExp(`^${part.id}: `), '')
+          .replace(/^misconception (\d+) (equals|pattern)/, (_m, n: string, f: string) => `misconceptions[${Number(n) - 1}].${f}`);
+        const text = /^(expected|start|misconceptions\[)/.test(detail) ? `${where}.${detail}` : `${where}: ${detail}`;
+        expressionProblems.add(randomized ? `${text} (seed ${variant.seed}, ${describeParams(variant.params)})` : text);
+      }
+  if (expressionProblems.size) throw new ExerciseFormatError(file, [...expressionProblems].slice(0, 5));
 
   const exercise: Exercise = {
     id,

@@ -93,7 +93,13 @@ const misconception = () =>
 
 const partBase = {
   id: v.optional(v.pipe(text('an id'), v.regex(/^[a-z0-9][a-z0-9-]*$/, (i) => `must be lower case letters, digits and dashes, got ${quote(i.input)}`))),
-  label: v.optional(nonEmptyText()),
+  // Plain text: it is also the accessible name of the answer field, where no formula can render.
+  label: v.optional(
+    v.pipe(
+      nonEmptyText(),
+      v.check((l) => !l.includes('$'), 'is plain text (it also names the answer field for screen readers): write formulas with Unicode (α/2, q₀, √2) or put them in the prompt'),
+    ),
+  ),
 };
 const misconceptions = { misconceptions: v.optional(list(misconception())) };
 
