@@ -1,0 +1,365 @@
+/**
+ * The answer controls of one part, per answer kind: a textbox with live preview (quaternion, vector,
+ * number), radio buttons or checkboxes (choice), a text area with a model answer to compare
+ * (explain), and a model to turn onto a ghost (orientation). Each returns a `PartUI` the widget
+ * reads when the student presses Check.
+ */
+import { h, setTrustedHtml } from '../../ui/dom';
+import { quat as Qm, type Q } from '../expr';
+import type { AnswerPart, ChoicePart, ExplainPart, OrientationPart, Params, StudentAnswer } from '../types';
+import { labelledQuaternion, previewModel, startRotation, targetRotation, type PreviewModel } from './preview-model';
+
+/** What the widget needs from each part's controls. */
+export interface PartUI {
+  readonly part: AnswerPart;
+  readonly element: HTMLElement;
+  /** The accessible name of the field: `Answer` or `Answer (a)`. */
+  readonly name: string;
+  /** The student's answer as it stands. */
+  read(): StudentAnswer;
+  /** Marks the field as unreadable (or clears the mark) and moves focus to it. */
+  markInvalid(invalid: boolean): void;
+  /** For explain parts: reveals the model answer and asks the student to judge (calls `onJudged`). */
+  reveal?(onJudged: (ok: boolean) => void): void;
+  /** Shows the preview now instead of after the debounce. */
+  flush?(): void;
+  dispose(): void;
+}
+
+/** Services the parts share with the widget. */
+export interface PartEnv {
+  readonly uid: string;
+  readonly params: Params;
+  /** Grades the whole exercise (Enter in a textbox). */
+  readonly check: () => void;
+  /** Lazily loaded modules (KaTeX, the 3D views), shared by all parts of one widget. */
+  readonly katex: () => Promise<typeof import('katex')['default']>;
+  readonly views: () => Promise<typeof import('./rotation-view')>;
+  /** True when the page may create WebGL views (the stage itself copes when WebGL is missing). */
+  readonly allow3d: boolean;
+}
+
+const PREVIEW_DELAY_MS = 250;
+
+function replace(el: HTMLElement, ...children: (Node | null)[]): void {
+  el.replaceChildren(...children.filter((c): c is Node => c !== null));
+}
+
+function fieldName(part: AnswerPart, count: number, suffix = ''): string {
+  const label = part.label ?? (count > 1 ? part.id : '');
+  return `Answer${label ? ` ${label}` : ''}${suffix}`;
+}
+
+function formatHelp(part: AnswerPart): string {
+  switch (part.kind) {
+    case 'quaternion': {
+      const vars = part.variables.length ? ` You can use ${part.variables.join(', ')}.` : '';
+      return `A quaternion in quaternion algebra, e.g. (1 + j)/sqrt(2) or cos(45°) + sin(45°) j, or its components labelled (x: …, y: …, z: …, w: …); four bare numbers are read as (x, y, z, w), real part last.${vars}`;
+    }
+    case 'vector': {
+      const vars = part.variables.length ? ` You can use ${part.variables.join(', ')}, and type the product itself, e.g. q*(x i + y j + z k)*conj(q).` : '';
+      return `A vector (a, b, c), or a i + b j + c k.${vars}`;
+    }
+    case 'number':
+      return part.unit === 'deg'
+        ? 'A number or an expression, in degrees (45 or 45°).'
+        : part.unit === 'rad'
+          ? 'A number or an expression, in radians (pi/4); type 45° if you mean degrees.'
+          : 'A number or an expression, e.g. cos(22.5°) or sqrt(2)/2.';
+    default:
+      return '';
+  }
+}
+
+/** Builds the controls of one part. */
+export function createPartUI(part: AnswerPart, count: number, env: PartEnv): PartUI {
+  switch (part.kind) {
+    case 'quaternion':
+    case 'vector':
+    case 'number':
+      return textPart(part, count, env);
+    case 'choice':
+      return choicePart(part, count, env);
+    case 'explain':
+      return explainPart(part, count, env);
+    case 'orientation':
+      return orientationPart(part, count, env);
+  }
+}
+
+function textPart(part: AnswerPart, count: number, env: PartEnv): PartUI {
+  const id = `${env.uid}-${part.id}`;
+  const name = fieldName(part, count);
+  const input = h('input', {
+    type: 'text',
+    id,
+    class: 'exercise-input',
+    autocomplete: 'off',
+    autocapitalize: 'off',
+    spellcheck: 'false',
+    'aria-describedby': `${id}-help ${id}-preview`,
+    'data-part': part.id,
+  });
+  const preview = h('div', { class: 'exercise-preview', id: `${id}-preview`, 'data-state': 'empty' });
+  const element = h(
+    'div',
+    { class: `exercise-part exercise-part--${part.kind}`, 'data-part': part.id },
+    h('label', { for: id, class: 'exercise-label' }, name),
+    h('p', { class: 'exercise-help', id: `${id}-help` }, formatHelp(part)),
+    input,
+    preview,
+  );
+  const target = env.allow3d ? targetRotation(part, env.params) : undefined;
+  let view: import('./rotation-view').CompareView | null = null;
+  let viewLoading = false;
+  let disposed = false;
+  let timer: ReturnType<typeof setTimeout> | undefined;
+  let shown = '';
+  let renderId = 0;
+
+  const ensureView = (q: Q) => {
+    if (!target || disposed) return;
+    if (view) return view.setStudent(q);
+    if (viewLoading) return;
+    viewLoading = true;
+    void env.views().then((m) => {
+      if (disposed) return;
+      view = m.createCompareView(target);
+      element.append(view.element);
+      view.setStudent(latestRotation);
+    });
+  };
+  let latestRotation: Q | null = null;
+
+  const render = (model: PreviewModel) => {
+    const mine = ++renderId;
+    preview.dataset.state = model.kind;
+    if (model.kind === 'empty') {
+      preview.replaceChildren();
+      latestRotation = null;
+      view?.setStudent(null);
+      return;
+    }
+    if (model.kind === 'error') {
+      const at = Math.min(Math.max(model.position - 1, 0), model.text.length);
+      const shownText = model.text.length > 80 ? null : model.text;
+      replace(
+        preview,
+        h('p', { class: 'exercise-preview-error' }, h('strong', {}, 'Cannot read this yet: '), model.message + '.'),
+        shownText !== null
+          ? h(
+              'p',
+              { class: 'exercise-preview-source', 'aria-hidden': 'true' },
+              h('code', {}, shownText.slice(0, at), h('mark', {}, shownText.slice(at, at + 1) || ' '), shownText.slice(at + 1)),
+            )
+          : null,
+      );
+      return;
+    }
+    const math = h('span', { class: 'exercise-preview-math' }, model.latex);
+    replace(
+      preview,
+      h('p', { class: 'exercise-preview-line' }, h('span', { class: 'exercise-preview-key' }, 'Reads as '), math),
+      h('p', { class: 'exercise-preview-line' }, h('span', { class: 'exercise-preview-key' }, 'Value '), h('span', { class: 'exercise-preview-value' }, model.valueText)),
+      model.note ? h('p', { class: 'exercise-preview-note' }, model.note) : null,
+    );
+    void env.katex().then((katex) => {
+      if (mine !== renderId) return;
+      try {
+        katex.render(model.latex, math, { throwOnError: false, output: 'htmlAndMathml' });
+      } catch {
+        math.textContent = model.latex;
+      }
+    });
+    latestRotation = model.rotation ?? null;
+    if (model.rotation) ensureView(model.rotation);
+    else view?.setStudent(null);
+  };
+
+  const update = () => {
+    timer = undefined;
+    if (input.value === shown) return;
+    shown = input.value;
+    render(previewModel(part, input.value, env.params));
+  };
+
+  input.addEventListener('input', () => {
+    input.removeAttribute('aria-invalid');
+    if (timer) clearTimeout(timer);
+    timer = setTimeout(update, PREVIEW_DELAY_MS);
+  });
+  input.addEventListener('keydown', (event) => {
+    if (event.key === 'Enter') {
+      event.preventDefault();
+      env.check();
+    }
+  });
+
+  return {
+    part,
+    element,
+    name,
+    read: () => ({ kind: 'text', text: input.value }),
+    markInvalid(invalid) {
+      if (invalid) {
+        input.setAttribute('aria-invalid', 'true');
+        input.focus();
+      } else input.removeAttribute('aria-invalid');
+    },
+    flush() {
+      if (timer) clearTimeout(timer);
+      update();
+    },
+    dispose() {
+      disposed = true;
+      if (timer) clearTimeout(timer);
+      view?.dispose();
+      view = null;
+    },
+  };
+}
+
+function choicePart(part: ChoicePart, count: number, env: PartEnv): PartUI {
+  const name = fieldName(part, count);
+  const group = `${env.uid}-${part.id}`;
+  const inputs: HTMLInputElement[] = [];
+  const options = part.choices.map((choice) => {
+    const input = h('input', { type: part.multiple ? 'checkbox' : 'radio', name: group, value: choice.id, id: `${group}-${choice.id}` });
+    inputs.push(input);
+    const text = h('span', { class: 'exercise-choice-label' });
+    setTrustedHtml(text, choice.labelHtml);
+    return h('label', { class: 'exercise-choice', for: `${group}-${choice.id}` }, input, text);
+  });
+  const element = h(
+    'fieldset',
+    { class: 'exercise-part exercise-part--choice', 'data-part': part.id },
+    h('legend', { class: 'exercise-label' }, `${name}: ${part.multiple ? 'select every right option' : 'choose one'}`),
+    ...options,
+  );
+  return {
+    part,
+    element,
+    name,
+    read: () => ({ kind: 'choices', selected: inputs.filter((i) => i.checked).map((i) => i.value) }),
+    markInvalid(invalid) {
+      if (invalid) inputs[0]?.focus();
+    },
+    dispose() {},
+  };
+}
+
+function explainPart(part: ExplainPart, count: number, env: PartEnv): PartUI {
+  const id = `${env.uid}-${part.id}`;
+  const name = fieldName(part, count, count > 1 ? '' : ' (your explanation)');
+  const area = h('textarea', { id, class: 'exercise-textarea', rows: 4, 'aria-describedby': `${id}-help` });
+  const model = h('div', { class: 'exercise-model', hidden: true });
+  const element = h(
+    'div',
+    { class: 'exercise-part exercise-part--explain', 'data-part': part.id },
+    h('label', { for: id, class: 'exercise-label' }, name),
+    h('p', { class: 'exercise-help', id: `${id}-help` }, 'Write it in your own words. This part is not graded by the computer: after Check you compare it with a model answer yourself.'),
+    area,
+    model,
+  );
+  return {
+    part,
+    element,
+    name,
+    read: () => ({ kind: 'text', text: area.value }),
+    markInvalid(invalid) {
+      if (invalid) area.focus();
+    },
+    reveal(onJudged) {
+      const body = h('div', { class: 'exercise-model-body' });
+      setTrustedHtml(body, part.modelHtml);
+      const said = h('p', { class: 'exercise-model-judged', role: 'status' });
+      const yes = h('button', { type: 'button', class: 'exercise-button' }, 'Yes, I had the main point');
+      const no = h('button', { type: 'button', class: 'exercise-button exercise-button--secondary' }, 'Not quite');
+      yes.addEventListener('click', () => {
+        said.textContent = 'Marked as understood.';
+        onJudged(true);
+      });
+      no.addEventListener('click', () => {
+        said.textContent = 'Read the model answer again, then rewrite yours.';
+        onJudged(false);
+      });
+      model.replaceChildren(h('h4', {}, 'Model answer'), body, h('p', {}, 'Does your explanation say the same?'), h('div', { class: 'exercise-actions' }, yes, no), said);
+      model.hidden = false;
+    },
+    dispose() {},
+  };
+}
+
+const STEP_DEG = 5;
+const AXES = [
+  ['X', { x: 1, y: 0, z: 0 }],
+  ['Y', { x: 0, y: 1, z: 0 }],
+  ['Z', { x: 0, y: 0, z: 1 }],
+] as const;
+
+function orientationPart(part: OrientationPart, count: number, env: PartEnv): PartUI {
+  const name = fieldName(part, count, ' (the model\u2019s orientation)');
+  const start = startRotation(part, env.params);
+  const target = targetRotation(part, env.params) ?? Qm.ONE;
+  let q: Q = start;
+  let view: import('./rotation-view').OrientationView | null = null;
+  let disposed = false;
+  const readout = h('p', { class: 'exercise-orientation-readout', 'aria-live': 'polite', 'data-testid': 'orientation-readout' });
+  const figureSlot = h('div', { class: 'exercise-orientation-figure' });
+  const set = (next: Q) => {
+    q = Qm.normalize(next) ?? Qm.ONE;
+    readout.textContent = `Model rotation: ${labelledQuaternion(q)}`;
+    view?.set(q);
+  };
+  const turn = (delta: Q) => set(Qm.mul(delta, q));
+  const buttons = AXES.flatMap(([axisName, axis]) =>
+    [-STEP_DEG, STEP_DEG].map((deg) => {
+      const b = h(
+        'button',
+        { type: 'button', class: 'exercise-button exercise-turn', 'aria-label': `Turn ${deg > 0 ? '+' : '−'}${STEP_DEG}° about ${axisName}` },
+        `${axisName} ${deg > 0 ? '+' : '−'}${STEP_DEG}°`,
+      );
+      b.addEventListener('click', () => turn(Qm.fromAxisAngle(axis, (deg * Math.PI) / 180)));
+      return b;
+    }),
+  );
+  const reset = h('button', { type: 'button', class: 'exercise-button exercise-button--secondary' }, 'Back to the start');
+  reset.addEventListener('click', () => set(start));
+  const controls = h('div', { class: 'exercise-turns', role: 'group', 'aria-label': `${name}: turn the model` }, ...buttons, reset);
+  const element = h(
+    'div',
+    { class: 'exercise-part exercise-part--orientation', 'data-part': part.id },
+    h('p', { class: 'exercise-label', id: `${env.uid}-${part.id}-label` }, name),
+    h(
+      'p',
+      { class: 'exercise-help' },
+      'Turn the solid aircraft until it covers the see-through ghost: drag it, use the arrow keys on the view (Shift for 15° steps), or the buttons, which turn ±5° about the world X, Y and Z axes. Then press Check.',
+    ),
+    figureSlot,
+    controls,
+    readout,
+  );
+  set(start);
+  if (env.allow3d) {
+    void env.views().then((m) => {
+      if (disposed) return;
+      view = m.createOrientationView(target, turn);
+      figureSlot.append(view.element);
+      view.set(q);
+    });
+  }
+  return {
+    part,
+    element,
+    name,
+    read: () => ({ kind: 'rotation', q: { x: q.x, y: q.y, z: q.z, w: q.w } }),
+    markInvalid(invalid) {
+      if (invalid) buttons[0]?.focus();
+    },
+    dispose() {
+      disposed = true;
+      view?.dispose();
+      view = null;
+    },
+  };
+}

@@ -1,0 +1,90 @@
+/**
+ * What the live preview shows for a typed answer, as plain data (no DOM), so it is unit-tested:
+ * the parsed expression as LaTeX, its value in words and labelled numbers, and for rotation answers
+ * the rotation to draw beside the target. Unreadable input gives the message and the position.
+ */
+import { formatShort, parse, quat as Qm, toLatex, usesDegrees, evaluate, type Q } from '../expr';
+import { describeRotation } from '../grading';
+import type { AnswerPart, Params } from '../types';
+
+/** A friendly point for showing a symbolic value (the grader uses random points; this is only for display). */
+const DISPLAY_POINT = [1, 2, 3];
+
+export type PreviewModel =
+  | { readonly kind: 'empty' }
+  | { readonly kind: 'error'; readonly message: string; readonly position: number; readonly text: string }
+  | {
+      readonly kind: 'value';
+      readonly latex: string;
+      /** Labelled value, e.g. `x = 0, y = 0.7071, z = 0, w = 0.7071`. */
+      readonly valueText: string;
+      /** Extra words: `|q| = 1 · a rotation by 90° about +Y (a turn to the left)`. */
+      readonly note?: string;
+      /** For rotation answers: the (normalized) rotation to draw. */
+      readonly rotation?: Q;
+    };
+
+const n = (v: number) => formatShort(Math.abs(v) < 5e-13 ? 0 : v);
+
+/** Labelled components, real part last (DESIGN.md: four bare numbers must be labelled). */
+export function labelledQuaternion(q: Q): string {
+  return `x = ${n(q.x)}, y = ${n(q.y)}, z = ${n(q.z)}, w = ${n(q.w)}`;
+}
+
+/** The preview of `text` for a text-answer part (quaternion, vector, number). */
+export function previewModel(part: AnswerPart, text: string, params: Params = {}): PreviewModel {
+  if (text.trim() === '') return { kind: 'empty' };
+  const variables = 'variables' in part ? part.variables : [];
+  const parsed = parse(text, { variables });
+  if (!parsed.ok) return { kind: 'error', message: parsed.error.message, position: parsed.error.position, text };
+  const env: Record<string, number> = { ...params };
+  variables.forEach((v, i) => (env[v] = DISPLAY_POINT[i % DISPLAY_POINT.length] + Math.floor(i / 3)));
+  const value = evaluate(parsed.node, env);
+  const latex = toLatex(parsed.node);
+  if (!value.ok) return { kind: 'error', message: value.error.message, position: value.error.position, text };
+  const q = value.value;
+  const at = variables.length ? `at ${variables.map((v) => `${v} = ${env[v]}`).join(', ')}: ` : '';
+  switch (part.kind) {
+    case 'number': {
+      if (!Qm.isReal(q)) return { kind: 'value', latex, valueText: labelledQuaternion(q), note: 'this is a quaternion, but the answer is a single number' };
+      const deg = usesDegrees(parsed.node);
+      const note = part.unit === 'deg' && deg ? `${n((q.w * 180) / Math.PI)}°` : part.unit === 'rad' && deg ? `${n(q.w)} rad` : undefined;
+      return note ? { kind: 'value', latex, valueText: n(q.w), note: `read as ${note}` } : { kind: 'value', latex, valueText: n(q.w) };
+    }
+    case 'vector': {
+      const pure = Math.abs(q.w) < 1e-12;
+      return pure
+        ? { kind: 'value', latex, valueText: `${at}(${n(q.x)}, ${n(q.y)}, ${n(q.z)})` }
+        : { kind: 'value', latex, valueText: `${at}${labelledQuaternion(q)}`, note: 'it has a real part, so it is not a point' };
+    }
+    case 'quaternion': {
+      const norm = Qm.norm(q);
+      const valueText = `${at}${labelledQuaternion(q)}`;
+      if (!part.unit || variables.length > 0 || norm === 0) return { kind: 'value', latex, valueText, note: `|q| = ${n(norm)}` };
+      const unitNote = Math.abs(norm - 1) > 1e-9 ? ` (not 1: drawn normalized)` : '';
+      return { kind: 'value', latex, valueText, note: `|q| = ${n(norm)}${unitNote} · ${describeRotation(q)}`, rotation: Qm.normalize(q)! };
+    }
+    default:
+      return { kind: 'value', latex, valueText: labelledQuaternion(q) };
+  }
+}
+
+/** The target rotation of a part (its expected answer), for the 3D view; undefined if not a rotation. */
+export function targetRotation(part: AnswerPart, params: Params = {}): Q | undefined {
+  if (part.kind !== 'quaternion' && part.kind !== 'orientation') return undefined;
+  if (part.kind === 'quaternion' && (!part.unit || part.variables.length > 0)) return undefined;
+  const names = Object.keys(params);
+  const parsed = parse(part.expected, { variables: names });
+  if (!parsed.ok) return undefined;
+  const value = evaluate(parsed.node, params);
+  return value.ok ? Qm.normalize(value.value) : undefined;
+}
+
+/** The start rotation of an orientation part (identity by default). */
+export function startRotation(part: AnswerPart, params: Params = {}): Q {
+  if (part.kind !== 'orientation' || !part.start) return Qm.ONE;
+  const parsed = parse(part.start, { variables: Object.keys(params) });
+  if (!parsed.ok) return Qm.ONE;
+  const value = evaluate(parsed.node, params);
+  return (value.ok && Qm.normalize(value.value)) || Qm.ONE;
+}

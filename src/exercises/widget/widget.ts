@@ -1,0 +1,278 @@
+/**
+ * The exercise widget: prompt, one answer control per part with live preview, Check, the verdict in
+ * a `role="status"` region ("Correct…" / "Not yet…" + feedback that names the mistake), progressive
+ * hints, the worked solution once solved (with "verify it in the demo"), and progress that survives
+ * a reload. Contract with the tests: DESIGN.md, "Exercise widgets".
+ */
+import 'katex/dist/katex.min.css';
+import '../exercises.css';
+import { h, setTrustedHtml } from '../../ui/dom';
+import { gradePart } from '../grading';
+import { NOT_SAVED_MESSAGE, progressStore, type ProgressResult, type ProgressStore } from '../progress';
+import type { AnswerPart, CustomGrader, Exercise, ExerciseVariant, GradeContext, StudentAnswer, Verdict } from '../types';
+import { createPartUI, type PartEnv, type PartUI } from './parts';
+
+/** Options of `mountExerciseWidget`. */
+export interface WidgetOptions {
+  /** Variant seed (from `?seed=N`); the first variant when absent or unknown. */
+  readonly seed?: number;
+  /** True inside a slide: smaller heading, link to the exercise's own page. */
+  readonly embedded: boolean;
+  /** The exercise's custom grader (exercises/<id>.grader.ts), if any. */
+  readonly grader?: CustomGrader;
+  /** Progress store (tests pass their own). */
+  readonly store?: ProgressStore;
+  /** False to skip the 3D views (unit tests in a DOM without WebGL). */
+  readonly allow3d?: boolean;
+}
+
+/** A mounted widget. */
+export interface WidgetHandle {
+  readonly root: HTMLElement;
+  readonly variant: ExerciseVariant;
+  dispose(): void;
+}
+
+/** The convention every exercise states (DESIGN.md, "Conventions"). */
+export const CONVENTION_TEXT =
+  'Convention: right-handed coordinates with Y up; a positive angle about +Y turns counter-clockwise seen from above, which is a turn to the left. Quaternions are written q = x i + y j + z k + w (real part last), with i j = k.';
+
+/** Picks the variant for `seed`: the one with that seed, else the first. */
+export function pickVariant(exercise: Exercise, seed: number | undefined): ExerciseVariant {
+  return (seed !== undefined && exercise.variants.find((v) => v.seed === seed)) || exercise.variants[0];
+}
+
+/** Grades with the custom grader when the exercise has one (it may defer with undefined; a throw defers too). */
+function grade(part: AnswerPart, answer: StudentAnswer, ctx: GradeContext, grader?: CustomGrader): Verdict {
+  if (grader) {
+    try {
+      const v = grader(part, answer, ctx, gradePart);
+      if (v) return v;
+    } catch (error) {
+      console.error('custom grader failed; using the built-in grader', error);
+    }
+  }
+  return gradePart(part, answer, ctx);
+}
+
+let widgetCount = 0;
+
+/** Mounts the widget for `exercise` into `host`. */
+export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, options: WidgetOptions): WidgetHandle {
+  const store = options.store ?? progressStore;
+  const variant = pickVariant(exercise, options.seed);
+  const ctx: GradeContext = { params: variant.params, seed: variant.seed };
+  const uid = `ex${++widgetCount}-${exercise.id}`;
+  let katexPromise: Promise<typeof import('katex')['default']> | undefined;
+  let viewsPromise: Promise<typeof import('./rotation-view')> | undefined;
+  const env: PartEnv = {
+    uid,
+    params: variant.params,
+    check: () => check(),
+    katex: () => (katexPromise ??= import('katex').then((m) => m.default)),
+    views: () => (viewsPromise ??= import('./rotation-view')),
+    allow3d: options.allow3d !== false,
+  };
+
+  const headingTag = options.embedded ? 'h2' : 'h1';
+  const heading = h(headingTag, { class: 'exercise-title', id: `${uid}-title` }, options.embedded ? h('a', { href: `#/exercise/${exercise.id}` }, exercise.title) : exercise.title);
+  const meta: (string | Node)[] = [];
+  if (exercise.slide !== undefined) meta.push(h('a', { href: `#/slide/${exercise.slide}` }, `Slide ${exercise.slide}`));
+  meta.push(exercise.difficulty);
+  if (exercise.minutes) meta.push(`about ${exercise.minutes} min`);
+  if (exercise.variants.length > 1) {
+    const index = exercise.variants.indexOf(variant);
+    const next = exercise.variants[(index + 1) % exercise.variants.length];
+    meta.push(`variant ${index + 1} of ${exercise.variants.length}`);
+    meta.push(h('a', { href: `#/exercise/${exercise.id}?seed=${next.seed}`, class: 'exercise-next-variant' }, 'another variant'));
+  }
+  const metaLine = h('p', { class: 'exercise-meta' });
+  meta.forEach((m, i) => metaLine.append(...(i ? [' · ', m] : [m])));
+
+  const prompt = h('div', { class: 'exercise-prompt' });
+  setTrustedHtml(prompt, variant.promptHtml);
+
+  const parts: PartUI[] = variant.parts.map((p) => createPartUI(p, variant.parts.length, env));
+  const checkButton = h('button', { type: 'submit', class: 'exercise-button exercise-check' }, 'Check');
+  const hintButton = h('button', { type: 'button', class: 'exercise-button exercise-button--secondary' });
+  const solutionButton = h('button', { type: 'button', class: 'exercise-button exercise-button--secondary', hidden: true }, 'Show the worked solution');
+  const form = h(
+    'form',
+    { class: 'exercise-form', novalidate: true, 'aria-labelledby': `${uid}-title` },
+    ...parts.map((p) => p.element),
+    h('div', { class: 'exercise-actions' }, checkButton, variant.hintsHtml.length ? hintButton : null, solutionButton),
+  );
+  const status = h('div', { class: 'exercise-status', role: 'status', 'aria-live': 'polite', 'data-state': 'idle' });
+  const hints = h('ol', { class: 'exercise-hints', 'aria-label': 'Hints' });
+  const solution = h('section', { class: 'exercise-solution', hidden: true, 'aria-labelledby': `${uid}-solution` });
+  const attemptsText = h('span', { class: 'exercise-attempts' });
+  const resetButton = h('button', { type: 'button', class: 'exercise-button exercise-button--small' }, 'Reset progress');
+  const storageNote = h('p', { class: 'exercise-storage-note', hidden: true });
+  const progressLine = h('div', { class: 'exercise-progress' }, attemptsText, resetButton, storageNote);
+
+  const root = h(
+    'article',
+    { class: `exercise ${options.embedded ? 'exercise--embedded' : 'exercise--page'}`, 'data-exercise': exercise.id, 'data-seed': variant.seed, 'aria-labelledby': `${uid}-title` },
+    h('header', { class: 'exercise-header' }, heading, metaLine),
+    h('p', { class: 'exercise-convention' }, CONVENTION_TEXT),
+    prompt,
+    form,
+    status,
+    hints,
+    solution,
+    progressLine,
+  );
+  host.append(root);
+
+  // ---- progress
+  let solvedNow = false;
+  const showProgress = (r: ProgressResult) => {
+    const { attempts, solved } = r.progress;
+    attemptsText.textContent = `Attempts: ${attempts} · ${solved ? 'Solved' : 'Not solved yet'}`;
+    root.dataset.solved = String(solved);
+    storageNote.hidden = r.saved;
+    storageNote.textContent = r.saved ? '' : `${NOT_SAVED_MESSAGE} (${r.problem ?? 'unknown problem'})`;
+    if (solved && !solvedNow && solution.hidden) solutionButton.hidden = false;
+    if (!solved && attempts >= 3 && solution.hidden) solutionButton.hidden = false;
+  };
+  showProgress(store.get(exercise.id));
+  resetButton.addEventListener('click', () => {
+    const r = store.reset(exercise.id);
+    solvedNow = false;
+    solution.hidden = true;
+    solutionButton.hidden = true;
+    showProgress(r);
+    setStatus('idle', [h('p', {}, r.saved ? 'Progress reset: attempts are back to 0.' : 'Progress could not be reset in this browser.')]);
+  });
+
+  // ---- hints
+  let hintsShown = 0;
+  const updateHintButton = () => {
+    const total = variant.hintsHtml.length;
+    hintButton.textContent = hintsShown < total ? `Show a hint (${hintsShown + 1} of ${total})` : 'No more hints';
+    hintButton.disabled = hintsShown >= total;
+  };
+  updateHintButton();
+  hintButton.addEventListener('click', () => {
+    if (hintsShown >= variant.hintsHtml.length) return;
+    const li = h('li', { class: 'exercise-hint', tabindex: '-1' });
+    setTrustedHtml(li, variant.hintsHtml[hintsShown]);
+    li.prepend(h('strong', {}, `Hint ${hintsShown + 1}: `));
+    hints.append(li);
+    hintsShown++;
+    updateHintButton();
+    li.focus();
+  });
+
+  // ---- solution
+  const showSolution = () => {
+    if (!solution.hidden) return;
+    const body = h('div', { class: 'exercise-solution-body' });
+    setTrustedHtml(body, variant.solutionHtml);
+    solution.replaceChildren(h('h3', { id: `${uid}-solution` }, 'Worked solution'), body);
+    if (variant.verifyDemo) solution.append(h('p', { class: 'exercise-verify' }, h('a', { href: variant.verifyDemo }, 'Verify it in the demo')));
+    solution.hidden = false;
+    solutionButton.hidden = true;
+  };
+  solutionButton.addEventListener('click', showSolution);
+
+  // ---- checking
+  function setStatus(state: string, children: Node[]) {
+    status.dataset.state = state;
+    status.replaceChildren(...children);
+  }
+
+  const feedbackNodes = (v: Verdict): Node[] => {
+    if (v.status !== 'correct' && v.status !== 'incorrect') return [];
+    return v.feedback.map((f) => {
+      const p = h('div', { class: 'exercise-feedback', 'data-rule': f.rule });
+      if (f.html) setTrustedHtml(p, f.html);
+      else p.textContent = f.text ?? '';
+      return p;
+    });
+  };
+
+  let explainJudged = new Map<string, boolean>();
+
+  function check(): void {
+    parts.forEach((p) => p.flush?.());
+    const results = parts.map((p) => {
+      const answer = p.read();
+      if (p.part.kind === 'explain') {
+        const written = answer.kind === 'text' && answer.text.trim() !== '';
+        return { ui: p, verdict: (written ? { status: 'self-assessed' } : { status: 'unreadable', message: 'write your explanation first, then compare it with the model answer' }) as Verdict };
+      }
+      return { ui: p, verdict: grade(p.part, answer, ctx, options.grader) };
+    });
+    const graded = results.filter((r) => r.ui.part.kind !== 'explain');
+    const explains = results.filter((r) => r.ui.part.kind === 'explain');
+    // Unreadable input is not a wrong answer: say what and where, count nothing (DESIGN.md).
+    const blocking = results.filter((r) => r.verdict.status === 'unreadable' && (r.ui.part.kind !== 'explain' || graded.length === 0));
+    parts.forEach((p) => p.markInvalid(false));
+    if (blocking.length > 0) {
+      const first = blocking[0];
+      const v = first.verdict as Extract<Verdict, { status: 'unreadable' }>;
+      setStatus('unreadable', [
+        h('p', { class: 'exercise-verdict' }, h('strong', {}, `Could not read ${first.ui.name}: `), `${v.message}.`),
+        ...blocking.slice(1).map((b) => h('p', {}, `Could not read ${b.ui.name} either: ${(b.verdict as { message: string }).message}.`)),
+        h('p', { class: 'exercise-no-attempt' }, 'Nothing was counted: fix it and press Check again.'),
+      ]);
+      first.ui.markInvalid(true);
+      return;
+    }
+    for (const e of explains) {
+      if (e.verdict.status === 'self-assessed') {
+        e.ui.reveal?.((ok) => {
+          explainJudged.set(e.ui.part.id, ok);
+          if (graded.length === 0 && ok) {
+            showProgress(store.markSolved(exercise.id));
+            solvedNow = true;
+            showSolution();
+          }
+        });
+      }
+    }
+    if (graded.length === 0) {
+      setStatus('self-assessed', [h('p', { class: 'exercise-verdict' }, h('strong', {}, 'Compare: '), 'the model answer is below your explanation. Judge for yourself whether you had the main point.')]);
+      return;
+    }
+    const allCorrect = graded.every((r) => r.verdict.status === 'correct');
+    const progress = store.recordAttempt(exercise.id, allCorrect);
+    const children: Node[] = [];
+    if (graded.length === 1) {
+      children.push(h('p', { class: 'exercise-verdict' }, h('strong', {}, allCorrect ? 'Correct.' : 'Not yet.'), allCorrect ? ' Well done.' : ''));
+      children.push(...feedbackNodes(graded[0].verdict));
+    } else {
+      const right = graded.filter((r) => r.verdict.status === 'correct').length;
+      children.push(
+        h('p', { class: 'exercise-verdict' }, h('strong', {}, allCorrect ? 'Correct.' : 'Not yet.'), allCorrect ? ' Every part is right.' : ` ${right} of ${graded.length} parts are right.`),
+      );
+      for (const r of graded) {
+        children.push(h('p', { class: 'exercise-part-verdict' }, `${r.ui.name}: ${r.verdict.status === 'correct' ? 'right' : 'not yet'}.`), ...feedbackNodes(r.verdict));
+      }
+    }
+    if (explains.some((e) => e.verdict.status === 'self-assessed')) children.push(h('p', {}, 'Compare your explanation with the model answer shown below it.'));
+    if (!progress.saved) children.push(h('p', { class: 'exercise-storage-inline' }, 'Progress could not be saved.'));
+    setStatus(allCorrect ? 'correct' : 'incorrect', children);
+    if (allCorrect) {
+      solvedNow = true;
+      showSolution();
+    }
+    showProgress(progress);
+  }
+
+  form.addEventListener('submit', (event) => {
+    event.preventDefault();
+    check();
+  });
+
+  return {
+    root,
+    variant,
+    dispose() {
+      parts.forEach((p) => p.dispose());
+      explainJudged = new Map();
+      root.remove();
+    },
+  };
+}
