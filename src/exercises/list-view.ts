@@ -297,7 +297,11 @@ function renderSheetItem(exercise: Exercise, seed: number, number: number, withS
   const variant = variantFor(exercise, seed);
   const prompt = h('div', { class: 'sheet-prompt' });
   setTrustedHtml(prompt, variant.promptHtml);
-  const parts = h('ol', { class: 'sheet-parts' }, ...variant.parts.map((p) => renderSheetPart(p, withSolutions)));
+  // One unlabelled part needs no numbering; several parts are (a), (b)… by their labels.
+  const parts =
+    variant.parts.length === 1
+      ? h('div', { class: 'sheet-parts single' }, renderSheetPart(variant.parts[0], withSolutions, 'div'))
+      : h('ol', { class: 'sheet-parts' }, ...variant.parts.map((p) => renderSheetPart(p, withSolutions, 'li')));
   const where = [
     exercise.slide !== undefined ? `slide ${exercise.slide}` : undefined,
     exercise.variants.length > 1 ? `variant ${variant.seed} of ${exercise.variants.length} (#/exercise/${exercise.id}?seed=${variant.seed})` : `#/exercise/${exercise.id}`,
@@ -318,8 +322,8 @@ function renderSheetItem(exercise: Exercise, seed: number, number: number, withS
   return item;
 }
 
-function renderSheetPart(part: AnswerPart, withSolutions: boolean): HTMLElement {
-  const li = h('li', { class: `sheet-part sheet-${part.kind}` });
+function renderSheetPart(part: AnswerPart, withSolutions: boolean, tag: 'li' | 'div'): HTMLElement {
+  const li = h(tag, { class: `sheet-part sheet-${part.kind}` });
   if (part.label) li.append(h('p', { class: 'sheet-label' }, part.label));
   switch (part.kind) {
     case 'choice': {

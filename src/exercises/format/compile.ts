@@ -82,6 +82,21 @@ export function parseExerciseSource(text: string, file: string, expectedId: stri
     if (error instanceof SourceLayoutError) throw new ExerciseFormatError(file, [error.message]);
     throw error;
   }
+  // In YAML a value that starts with "{" is a mapping, so an unquoted {{theta}} silently becomes
+  // one. Catch that before YAML does something surprising with it.
+  const braceLines = layout.frontMatter
+    .split('\n')
+    .map((line, i) => ({ line, n: i + layout.frontMatterLine }))
+    .filter(({ line }) => {
+      const code = line.replace(/\s#.*$/, '');
+      // `key: {{x}}`, `- {{x}}`, or an item of a flow list `[{{x}}, …]` (not `(-{{x}}, {{y}})`).
+      return /(?::\s+|^\s*-\s+)\{\{/.test(code) || /\[\s*(?:[^\]"'\s][^\]"']*,\s*)?\{\{/.test(code);
+    });
+  if (braceLines.length)
+    throw new ExerciseFormatError(
+      file,
+      braceLines.map(({ n }) => `line ${n}: a value that starts with "{{" must be put in quotes, like "{{theta}}" (in YAML an opening brace starts a mapping)`),
+    );
   const doc = parseDocument(layout.frontMatter, { prettyErrors: true, uniqueKeys: true });
   if (doc.errors.length) {
     throw new ExerciseFormatError(
@@ -92,7 +107,9 @@ export function parseExerciseSource(text: string, file: string, expectedId: stri
         // The usual cause for instructors: a colon followed by a space inside unquoted text.
         const tip = /compact mappings|mapping values are not allowed|Implicit map keys/i.test(reason)
           ? ' (text that contains ": " must be put in quotes, or written on the next lines after "feedback: |")'
-          : '';
+          : /flow|Unexpected scalar/i.test(reason) && layout.frontMatter.includes('{{')
+            ? ' (a value that starts with "{{" must be put in quotes, and lists of such values written as lines starting with "- ", not [ … ])'
+            : '';
         return `${line ? `line ${line + layout.frontMatterLine - 1}: ` : ''}the front matter is not valid YAML: ${reason}${tip}`;
       }),
     );
@@ -158,7 +175,7 @@ export function parseExerciseSource(text: string, file: string, expectedId: stri
 
   const variants: ExerciseVariant[] = [];
   const variantTests: VariantTests[] = [];
-  const renderProblems = new Set<string>();
+  const renderProblems = new Map<string, string>();
   const conventionHtml = fm.convention === false ? '' : `<p class="exercise-convention">${renderMarkdownInline(CONVENTION_MARKDOWN, file)}</p>`;
   for (let seed = 1; seed <= variantCount; seed++) {
     const p = drawParams(params, id, seed);
@@ -180,15 +197,16 @@ export function parseExerciseSource(text: string, file: string, expectedId: stri
       });
     } catch (error) {
       if (!(error instanceof RenderProblem)) throw error;
-      renderProblems.add(randomized ? `${error.message} (seed ${seed}, ${describeParams(p)})` : error.message);
+      // The same problem in every variant is reported once, with the first seed that showed it.
+      if (!renderProblems.has(error.message)) renderProblems.set(error.message, randomized ? ` (seed ${seed}, ${describeParams(p)})` : '');
       if (renderProblems.size >= 5) break;
     }
   }
-  if (renderProblems.size) throw new ExerciseFormatError(file, [...renderProblems]);
+  if (renderProblems.size) throw new ExerciseFormatError(file, [...renderProblems].map(([message, where]) => message + where));
 
   // The answers written by the instructor (expected, start, misconceptions) must be readable in
   // the answer language for every variant: a typo there fails the build, not the student.
-  const expressionProblems = new Set<string>();
+  const expressionProblems = new Map<string, string>();
   for (const variant of variants)
     for (const [k, part] of variant.parts.entries())
       for (const problem of validatePart(part, { params: variant.params, seed: variant.seed })) {
@@ -198,9 +216,10 @@ export function parseExerciseSource(text: string, file: string, expectedId: stri
           .replace(new RegExp(`^${part.id}: `), '')
           .replace(/^misconception (\d+) (equals|pattern)/, (_m, n: string, f: string) => `misconceptions[${Number(n) - 1}].${f}`);
         const text = /^(expected|start|misconceptions\[)/.test(detail) ? `${where}.${detail}` : `${where}: ${detail}`;
-        expressionProblems.add(randomized ? `${text} (seed ${variant.seed}, ${describeParams(variant.params)})` : text);
+        if (!expressionProblems.has(text)) expressionProblems.set(text, randomized ? ` (seed ${variant.seed}, ${describeParams(variant.params)})` : '');
       }
-  if (expressionProblems.size) throw new ExerciseFormatError(file, [...expressionProblems].slice(0, 5));
+  if (expressionProblems.size)
+    throw new ExerciseFormatError(file, [...expressionProblems].slice(0, 5).map(([message, where]) => message + where));
 
   const exercise: Exercise = {
     id,
