@@ -192,9 +192,9 @@ export function describeSequence(seq: EulerSequence): string {
   const intrinsic = seq === seq.toUpperCase();
   const kind = isProperEuler(seq) ? 'proper Euler' : 'Tait–Bryan';
   if (intrinsic) {
-    return `intrinsic ${kind}: turn about ${letters[0]}, then about the turned ${letters[1]}, then about the twice-turned ${letters[2]} (R = R${letters[0]}·R${letters[1]}·R${letters[2]}${isProperEuler(seq) ? '' : `, three.js order '${seq}'`})`;
+    return `intrinsic ${kind}: turn about ${letters[0]}, then about the turned ${letters[1]}, then about the twice-turned ${letters[2]} (R = R${letters[0]!.toLowerCase()}·R${letters[1]!.toLowerCase()}·R${letters[2]!.toLowerCase()}${isProperEuler(seq) ? '' : `, three.js order '${seq}'`})`;
   }
-  return `extrinsic ${kind}: turn about the fixed ${letters[0]}, then the fixed ${letters[1]}, then the fixed ${letters[2]} (R = R${letters[2]}·R${letters[1]}·R${letters[0]})`;
+  return `extrinsic ${kind}: turn about the fixed ${letters[0]}, then the fixed ${letters[1]}, then the fixed ${letters[2]} (R = R${letters[2]!.toLowerCase()}·R${letters[1]!.toLowerCase()}·R${letters[0]!.toLowerCase()})`;
 }
 
 /** Euler angles in degrees in the page's sequence (SciPy names: upper case intrinsic, lower case extrinsic). */

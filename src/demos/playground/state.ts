@@ -16,9 +16,9 @@ export interface PlaygroundState {
   readonly digits: number;
 }
 
-/** The state a fresh page starts with: the 90° left turn of slide 59, intrinsic XYZ, 4 decimals. */
+/** The state a fresh page starts with: a generic rotation (yaw 30°, pitch 20°, roll 10°, no zero in any field), intrinsic XYZ, 4 decimals. */
 export const DEFAULT_STATE: PlaygroundState = Object.freeze({
-  q: Quaternion.fromAxisAngle({ x: 0, y: 1, z: 0 }, Math.PI / 2),
+  q: Quaternion.fromEuler([Math.PI / 6, Math.PI / 9, Math.PI / 18], 'YXZ'),
   seq: 'XYZ',
   digits: 4,
 });
