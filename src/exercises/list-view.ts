@@ -11,43 +11,11 @@ import { h, setTrustedHtml } from '../ui/dom';
 import type { Query } from '../ui/router';
 import type { AppContext, MountView, PageRoute } from '../ui/view';
 import type { AnswerPart, Exercise, ExerciseVariant } from './types';
+import { readProgress, type Progress } from './progress';
 import './list-view.css';
 
-/** Progress of one exercise as the list shows it. */
-export interface ListProgress {
-  readonly attempts: number;
-  readonly solved: boolean;
-}
-
-/**
- * Reads the progress the exercise widget saved, never throwing: storage may be disabled, full or
- * hold anything. The widget's store (src/exercises/progress.ts) keeps one JSON record per exercise.
- */
-export function readProgress(id: string, storage: Pick<Storage, 'getItem'> | undefined = safeStorage()): ListProgress | undefined {
-  if (!storage) return undefined;
-  try {
-    const raw = storage.getItem(`${PROGRESS_PREFIX}${id}`);
-    if (!raw) return undefined;
-    const data = JSON.parse(raw) as unknown;
-    if (typeof data !== 'object' || data === null) return undefined;
-    const { attempts, solved } = data as { attempts?: unknown; solved?: unknown };
-    const n = typeof attempts === 'number' && Number.isFinite(attempts) && attempts >= 0 ? Math.floor(attempts) : 0;
-    return { attempts: n, solved: solved === true };
-  } catch {
-    return undefined;
-  }
-}
-
-/** The key prefix of the widget's progress records (one per exercise id). */
-export const PROGRESS_PREFIX = 'rotations:exercise:';
-
-function safeStorage(): Storage | undefined {
-  try {
-    return window.localStorage;
-  } catch {
-    return undefined;
-  }
-}
+/** Progress of one exercise as the list shows it (attempts, solved). */
+export type ListProgress = Pick<Progress, 'attempts' | 'solved'>;
 
 /** The filters of the list, as in the query (`slide=59&tag=quaternions&status=unsolved`). */
 export interface ListFilters {

@@ -4,7 +4,7 @@
  */
 import { quat as Qm, type Q } from '../expr';
 import type { FeedbackItem, GradeContext, OrientationPart, Verdict } from '../types';
-import { expectedValues, fmt } from './common';
+import { expectedValues, exerciseMisconceptions, fmt } from './common';
 import { describeRotation } from './rules';
 import { samplePoints } from './sample';
 
@@ -21,7 +21,10 @@ export function gradeOrientation(part: OrientationPart, student: Q, ctx: GradeCo
   if (off <= part.toleranceDeg) {
     return { status: 'correct', feedback: [{ rule: 'orientation-off', text: `Your model is within ${fmt(off)}° of the target (tolerance ${fmt(part.toleranceDeg)}°).` }] };
   }
-  const feedback: FeedbackItem[] = [];
+  // The exercise's own misconceptions first: a listed wrong orientation matches within the same tolerance.
+  const feedback: FeedbackItem[] = exerciseMisconceptions(part.misconceptions, '', [], ctx, points, (values) =>
+    Qm.rotationAngleBetween(s, values[0]) * RAD_TO_DEG <= part.toleranceDeg,
+  );
   const start = part.start ? expectedValues(part.start, [], ctx, points, `${part.id}: the start orientation`)[0] : Qm.ONE;
   const startOff = Qm.rotationAngleBetween(s, start) * RAD_TO_DEG;
   if (startOff <= part.toleranceDeg) {

@@ -250,7 +250,7 @@ function choicePart(part: ChoicePart, count: number, env: PartEnv): PartUI {
 
 function explainPart(part: ExplainPart, count: number, env: PartEnv): PartUI {
   const id = `${env.uid}-${part.id}`;
-  const name = fieldName(part, count, count > 1 ? '' : ' (your explanation)');
+  const name = fieldName(part, count, count > 1 || part.label ? '' : ' (your explanation)');
   const area = h('textarea', { id, class: 'exercise-textarea', rows: 4, 'aria-describedby': `${id}-help` });
   const model = h('div', { class: 'exercise-model', hidden: true });
   const element = h(
@@ -298,7 +298,7 @@ const AXES = [
 ] as const;
 
 function orientationPart(part: OrientationPart, count: number, env: PartEnv): PartUI {
-  const name = fieldName(part, count, ' (the model\u2019s orientation)');
+  const name = fieldName(part, count, part.label ? '' : ' (the model\u2019s orientation)');
   const start = startRotation(part, env.params);
   const target = targetRotation(part, env.params) ?? Qm.ONE;
   let q: Q = start;
@@ -325,7 +325,7 @@ function orientationPart(part: OrientationPart, count: number, env: PartEnv): Pa
   );
   const reset = h('button', { type: 'button', class: 'exercise-button exercise-button--secondary' }, 'Back to the start');
   reset.addEventListener('click', () => set(start));
-  const controls = h('div', { class: 'exercise-turns', role: 'group', 'aria-label': `${name}: turn the model` }, ...buttons, reset);
+  const controls = h('div', { class: 'exercise-turns-row' }, h('div', { class: 'exercise-turns', role: 'group', 'aria-label': `${name}: turn the model` }, ...buttons), reset);
   const element = h(
     'div',
     { class: 'exercise-part exercise-part--orientation', 'data-part': part.id },

@@ -16,7 +16,7 @@ import type { Q } from '../expr';
 const EYE: [number, number, number] = [3.4, 2.6, 4.6];
 
 function addModelScene(stage: Stage, element: HTMLElement): { model: Group; view: ReturnType<Stage['addView']> } {
-  const view = stage.addView(element, { fov: 36, fitRadius: 2.3 });
+  const view = stage.addView(element, { fov: 36, fitRadius: 1.9 });
   placeCamera(view.camera, EYE);
   view.scene.add(...createLights(), createAxes(1.5));
   const model = createAircraft();

@@ -114,7 +114,8 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
     'article',
     { class: `exercise ${options.embedded ? 'exercise--embedded' : 'exercise--page'}`, 'data-exercise': exercise.id, 'data-seed': variant.seed, 'aria-labelledby': `${uid}-title` },
     h('header', { class: 'exercise-header' }, heading, metaLine),
-    h('p', { class: 'exercise-convention' }, CONVENTION_TEXT),
+    // The exercise format appends the convention to the prompt; state it here only if it did not.
+    variant.promptHtml.includes('exercise-convention') ? null : h('p', { class: 'exercise-convention' }, CONVENTION_TEXT),
     prompt,
     form,
     status,

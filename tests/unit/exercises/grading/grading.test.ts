@@ -281,6 +281,11 @@ describe('orientation grader', () => {
     expect(rules(gradePart(part, rot(180), CTX))).toEqual(['full-angle', 'orientation-off']);
   });
 
+  test("the exercise's own misconceptions match within the tolerance, before the built-in rules", () => {
+    const withMisconception = { ...part, misconceptions: [{ equals: 'cos(45°) - sin(45°) j', feedbackHtml: '<p>to the right</p>' }] };
+    expect(rules(gradePart(withMisconception, rot(-88), CTX))).toEqual(['exercise', 'sign', 'orientation-off']);
+  });
+
   test('a typed quaternion also works (for check-exercises)', () => {
     expect(gradeTestAnswer(part, '(1 + j)/sqrt(2)', CTX).status).toBe('correct');
     expect(answerFromString(part, 'j')).toEqual({ kind: 'rotation', q: { x: 0, y: 1, z: 0, w: 0 } });
