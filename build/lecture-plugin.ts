@@ -13,12 +13,14 @@
  */
 import { readdirSync, readFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
 import type { Plugin } from 'vite';
 import { parse as parseYaml } from 'yaml';
 import { DEMO_NAMES } from '../src/demos/names';
 import { renderMarkdown, renderMarkdownInline } from './markdown';
 
-const SLIDES_DIR = resolve(__dirname, '../src/lecture/slides');
+// import.meta.url, not __dirname: this file is also loaded as an ES module (Playwright specs import it).
+const SLIDES_DIR = resolve(fileURLToPath(new URL('.', import.meta.url)), '../src/lecture/slides');
 const INDEX_ID = 'virtual:slides-index';
 const CONTENT_ID = 'virtual:slides-content';
 const SLIDE_PREFIX = 'virtual:slide/';
@@ -102,6 +104,15 @@ function wrapTables(html: string): string {
     .replace(/<\/table>/g, '</table></div>');
 }
 
+/**
+ * Lets long inline code (API names such as `Quaternion.FromToRotation(from, to)`) wrap after a dot or a
+ * parenthesis on a phone instead of at an arbitrary letter. Inline code is `<code>` without attributes
+ * (code blocks are `<pre><code class=…>`), and its text is already HTML-escaped by marked.
+ */
+function breakableCode(html: string): string {
+  return html.replace(/<code>([^<]*)<\/code>/g, (_, inner: string) => `<code>${inner.replace(/([.(])(?=[^\s)])/g, '$1<wbr>')}</code>`);
+}
+
 /** Renders one slide source to HTML (math by KaTeX at build time, throwOnError). */
 export function renderSlide(source: SlideSource, file = `${source.n}.md`): RenderedSlide {
   return {
@@ -109,7 +120,7 @@ export function renderSlide(source: SlideSource, file = `${source.n}.md`): Rende
     title: source.title,
     added: source.added,
     titleHtml: renderMarkdownInline(source.title, file),
-    html: wrapTables(renderMarkdown(source.body, file)),
+    html: breakableCode(wrapTables(renderMarkdown(source.body, file))),
     notesHtml: source.notes ? renderMarkdown(source.notes, `${file} (notes)`) : '',
   };
 }

@@ -1,0 +1,194 @@
+/**
+ * The lecture deck end to end (issue 4): keyboard walk through every slide and back, deep links, the
+ * overview, the product table, presenter and print views, the phone layout and keyboard accessibility.
+ */
+import AxeBuilder from '@axe-core/playwright';
+import type { Page } from '@playwright/test';
+import { readSlideIndex, readSlideSources, renderSlide } from '../../build/lecture-plugin';
+import { expect, openRoute, test } from './fixtures';
+
+const SLIDES = readSlideIndex();
+const FIRST = SLIDES[0];
+const LAST = SLIDES[SLIDES.length - 1];
+const FORMULA_COUNT = readSlideSources().reduce((sum, s) => sum + (renderSlide(s).html.match(/class="katex"/g) ?? []).length, 0);
+
+async function expectSlide(page: Page, n: number): Promise<void> {
+  const info = SLIDES.find((s) => s.n === n)!;
+  await expect(page).toHaveURL(new RegExp(`#/slide/${n}(\\?|$)`));
+  const h1 = page.locator('article.slide h1');
+  await expect(h1).toHaveText(info.title);
+  await expect(h1).toBeVisible();
+  await expect(page.locator('article.slide')).toHaveCount(1);
+  await expect(page.locator('.katex-error')).toHaveCount(0);
+  await expect(page).toHaveTitle(new RegExp(`^${n}\\. `));
+}
+
+test.describe('the lecture deck', () => {
+  test('walks every slide by keyboard from the first to the last and back', async ({ page }) => {
+    test.setTimeout(180_000);
+    await openRoute(page, `#/slide/${FIRST.n}`);
+    await expectSlide(page, FIRST.n);
+    const keys = ['ArrowRight', 'PageDown', ' '];
+    for (let i = 1; i < SLIDES.length; i++) {
+      await page.keyboard.press(keys[i % keys.length]);
+      await expectSlide(page, SLIDES[i].n);
+    }
+    // At the end, "next" stays on the last slide.
+    await page.keyboard.press('ArrowRight');
+    await expectSlide(page, LAST.n);
+    const back = ['ArrowLeft', 'PageUp'];
+    for (let i = SLIDES.length - 2; i >= 0; i--) {
+      await page.keyboard.press(back[i % back.length]);
+      await expectSlide(page, SLIDES[i].n);
+    }
+    await page.keyboard.press('End');
+    await expectSlide(page, LAST.n);
+    await page.keyboard.press('Home');
+    await expectSlide(page, FIRST.n);
+  });
+
+  test('a deep link opens its slide, and the deck then updates in place', async ({ page }) => {
+    await openRoute(page, '#/slide/56');
+    await expectSlide(page, 56);
+    await page.locator('section.deck').evaluate((el) => el.setAttribute('data-marker', 'same'));
+    await page.getByRole('button', { name: /^Next slide/ }).click();
+    await expectSlide(page, 57);
+    await expect(page.locator('section.deck[data-marker="same"]')).toHaveCount(1);
+    await expect(page.locator('#announcer')).toContainText('Slide 57');
+    await page.goBack();
+    await expectSlide(page, 56);
+  });
+
+  test('the overview lists every slide with its number and title, and opens one', async ({ page }) => {
+    await openRoute(page, '#/slide/40');
+    await page.keyboard.press('o');
+    const dialog = page.getByRole('dialog', { name: /Contents/ });
+    await expect(dialog).toBeVisible();
+    const links = dialog.getByRole('link');
+    await expect(links).toHaveCount(SLIDES.length);
+    for (const [i, s] of SLIDES.entries()) await expect(links.nth(i)).toContainText(`${s.n} ${s.title}`);
+    await expect(dialog.locator('a[aria-current="page"]')).toBeFocused();
+    await dialog.getByRole('link', { name: /^62 / }).click();
+    await expect(dialog).toBeHidden();
+    await expectSlide(page, 62);
+    // The button opens it too, and Escape closes it.
+    await page.getByRole('button', { name: 'Contents' }).click();
+    await expect(dialog).toBeVisible();
+    await page.keyboard.press('Escape');
+    await expect(dialog).toBeHidden();
+  });
+
+  test('the product table shows i·j = k and j·i = −k with the reason', async ({ page }) => {
+    await openRoute(page, '#/slide/50');
+    const detail = page.locator('quaternion-product-table .pt-detail');
+    await page.getByRole('button', { name: 'i·j = k' }).hover();
+    await expect(detail).toContainText('i·j = k');
+    await expect(detail).toContainText('ijk = −1');
+    await page.getByRole('button', { name: 'j·i = −k' }).focus();
+    await expect(detail).toContainText('j·i = −k');
+    await expect(page.getByRole('button', { name: 'j·i = −k' })).toHaveText('−k');
+  });
+
+  test('slide 52: the derivation goes step by step and the calculator multiplies what is typed', async ({ page }) => {
+    await openRoute(page, '#/slide/52');
+    const steps = page.locator('lecture-steps li');
+    await expect(steps.nth(0)).toBeVisible();
+    await expect(steps.nth(1)).toBeHidden();
+    await page.getByRole('button', { name: 'Next step →' }).click();
+    await expect(steps.nth(1)).toBeVisible();
+    await page.getByRole('button', { name: 'Show all' }).click();
+    await expect(steps.last()).toBeVisible();
+
+    const p = page.getByLabel('p =');
+    const q = page.getByLabel('q =');
+    await p.fill('i');
+    await q.fill('j');
+    await expect(page.getByTestId('pq')).toHaveText('k');
+    await expect(page.getByTestId('qp')).toHaveText('−k');
+    // Typing spaces and arrows in the field must not turn the slide.
+    await p.fill('');
+    await p.pressSequentially('2i - j + 0.5k + 1');
+    await p.press('ArrowLeft');
+    await p.press('Home');
+    await p.press('End');
+    await expect(page).toHaveURL(/#\/slide\/52$/);
+    await q.fill('2x');
+    await expect(page.locator('.qcalc-msg').nth(1)).toContainText('Cannot read this');
+  });
+
+  test('presenter view shows the speaker notes and keeps them while navigating', async ({ page }) => {
+    await openRoute(page, '#/slide/55');
+    await expect(page.locator('.presenter-panel')).toBeHidden();
+    await page.keyboard.press('p');
+    await expect(page).toHaveURL(/#\/slide\/55\?presenter$/);
+    await expect(page.getByRole('complementary', { name: 'Presenter view' })).toContainText('half angle');
+    await page.keyboard.press('ArrowRight');
+    await expect(page).toHaveURL(/#\/slide\/56\?presenter$/);
+    await expect(page.locator('.presenter-notes')).toContainText('720°');
+    await page.getByRole('button', { name: 'Presenter' }).click();
+    await expect(page.locator('.presenter-panel')).toBeHidden();
+    await expect(page).toHaveURL(/#\/slide\/56$/);
+  });
+
+  test('large-type mode makes the slide text bigger', async ({ page }) => {
+    await openRoute(page, '#/slide/60');
+    const size = () => page.locator('article.slide').evaluate((el) => parseFloat(getComputedStyle(el).fontSize));
+    const before = await size();
+    await page.keyboard.press('l');
+    await expect(page).toHaveURL(/\?large$/);
+    await expect.poll(size).toBeGreaterThan(before * 1.3);
+  });
+
+  test('the print view has one page per slide, every formula, and descriptions instead of demos', async ({ page }) => {
+    await openRoute(page, '#/slide/40?print');
+    await expect(page.locator('article.slide')).toHaveCount(SLIDES.length);
+    await page.emulateMedia({ media: 'print' });
+    const breaks = await page.locator('article.slide').evaluateAll((els) => els.map((el) => getComputedStyle(el).breakAfter));
+    expect(breaks.slice(0, -1).every((b) => b === 'page')).toBe(true);
+    expect(breaks.filter((b) => b === 'page')).toHaveLength(SLIDES.length - 1);
+    await expect(page.locator('.deck-toolbar')).toBeHidden();
+    await expect(page.locator('rotation-demo')).toHaveCount(0);
+    await expect(page.locator('.demo-print').first()).toBeVisible();
+    await expect(page.locator('.katex-error')).toHaveCount(0);
+    // Exactly as many formulas as the build rendered (each $…$ or $$…$$ is one .katex element).
+    await expect(page.locator('.katex')).toHaveCount(FORMULA_COUNT);
+    // Every slide's h1 is there, in order.
+    await expect(page.locator('article.slide h1')).toHaveText(SLIDES.map((s) => s.title));
+  });
+
+  test('on a 375-px phone no slide content is wider than the screen (wide tables and formulas scroll in their box)', async ({ page }) => {
+    test.setTimeout(120_000);
+    await page.setViewportSize({ width: 375, height: 740 });
+    await openRoute(page, `#/slide/${FIRST.n}`);
+    // Elements sticking out past the right edge, except inside a scroll box (tables, display math, code)
+    // and inside embedded demos and exercises, which their own issues test.
+    const overflowing = () =>
+      page.evaluate(() =>
+        [...document.querySelectorAll('body *')]
+          .filter((el) => el.getBoundingClientRect().right > window.innerWidth + 0.5)
+          .filter((el) => !el.parentElement?.closest('.table-scroll, .math-display, pre, .katex, rotation-demo, rotation-exercise'))
+          .map((el) => `${el.tagName.toLowerCase()}.${el.getAttribute('class') ?? ''}`),
+      );
+    for (const s of SLIDES) {
+      if (s.n !== FIRST.n) await page.getByRole('button', { name: /^Next slide/ }).click();
+      await expectSlide(page, s.n);
+      await expect.poll(overflowing, { message: `slide ${s.n} has content wider than the phone` }).toEqual([]);
+    }
+  });
+
+  test('controls are reachable by keyboard with a visible focus ring, and text slides pass axe', async ({ page }) => {
+    await openRoute(page, '#/slide/47');
+    const next = page.getByRole('button', { name: /^Next slide/ });
+    await next.focus();
+    const outline = await next.evaluate((el) => getComputedStyle(el).outlineStyle);
+    expect(outline).not.toBe('none');
+    await page.keyboard.press('Enter');
+    await expectSlide(page, 48);
+    for (const n of [47, 50, 62, 67, 72]) {
+      await openRoute(page, `#/slide/${n}`);
+      await expect(page.locator('article.slide h1')).toBeVisible();
+      const results = await new AxeBuilder({ page }).include('section.deck').exclude('rotation-demo').exclude('rotation-exercise').withTags(['wcag2a', 'wcag2aa']).analyze();
+      expect(results.violations.map((v) => `${n}: ${v.id}: ${v.nodes.map((x) => x.target.join(' ')).join(', ')}`)).toEqual([]);
+    }
+  });
+});
