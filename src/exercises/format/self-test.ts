@@ -74,7 +74,8 @@ function dropElements(html: string, opening: string): string {
   }
 }
 
-const normalize = (s: string) => s.toLowerCase().replace(/\s+/g, ' ').trim();
+// Formulas count by their TeX without the dollars, so `feedback: Z axis` matches "the $Z$ axis".
+const normalize = (s: string) => s.toLowerCase().replace(/\$/g, '').replace(/\s+/g, ' ').trim();
 
 function describe(verdict: Verdict): string {
   switch (verdict.status) {
