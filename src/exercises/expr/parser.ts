@@ -274,10 +274,12 @@ class Parser {
 
   private unknownNameMessage(name: string, t: Token): string {
     const at = `at character ${t.start + 1}`;
+    const close = FUNCTION_NAMES.find((f) => editDistanceAtMostOne(f, name.toLowerCase()));
+    // `sine(…)` is a misspelt function; `sinx` is a function without its brackets.
+    if (close && this.peek().type === 'lparen') return `unknown name ${quote(name)} ${at}: did you mean ${close}(…)?`;
     for (const f of FUNCTION_NAMES) {
       if (name.startsWith(f) && name.length > f.length) return `${f} needs brackets around its argument: ${f}(…) (at character ${t.start + 1})`;
     }
-    const close = FUNCTION_NAMES.find((f) => editDistanceAtMostOne(f, name.toLowerCase()));
     if (close) return `unknown name ${quote(name)} ${at}: did you mean ${close}(…)?`;
     const vars = [...this.variables];
     const allowed = vars.length ? `the variables ${vars.join(', ')}, ` : '';

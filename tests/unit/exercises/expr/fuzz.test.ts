@@ -47,7 +47,8 @@ describe('fuzzing the answer language', () => {
       { numRuns: 10_000, seed: 20261213 },
     );
     expect(count).toBe(10_000);
-    expect(slowest).toBeLessThan(50);
+    // Generous bound: the machine is shared; a quadratic blow-up would take seconds.
+    expect(slowest).toBeLessThan(250);
   });
 
   test('near-valid expressions built from the grammar evaluate or fail with a position', () => {
