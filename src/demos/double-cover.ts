@@ -386,9 +386,14 @@ export const mount: MountDemo = (host, { embedded, state }) => {
   function play(): void {
     stopAnimations();
     if (alphaDeg >= MAX_ALPHA_DEG) alphaDeg = 0;
+    // Driven by the clock, not by frame count, so a slow device still turns at PLAY_DEG_PER_S.
+    let last = performance.now();
     let carry = 0;
     let hold = 0;
-    const stop = stage.animate((dt) => {
+    const stop = stage.animate(() => {
+      const now = performance.now();
+      const dt = now - last;
+      last = now;
       if (hold > 0) {
         hold -= dt;
         return true;
@@ -419,9 +424,9 @@ export const mount: MountDemo = (host, { embedded, state }) => {
     stopAnimations();
     const from = untangle >= 1 ? 0 : untangle;
     untangle = from;
-    let elapsed = 0;
-    const stop = stage.animate((dt) => {
-      elapsed += dt;
+    const start = performance.now();
+    const stop = stage.animate(() => {
+      const elapsed = performance.now() - start;
       untangle = stage.reducedMotion ? 1 : Math.min(1, from + elapsed / 3000);
       const done = untangle >= 1;
       if (done) stopSwing = null;

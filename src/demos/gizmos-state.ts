@@ -116,8 +116,8 @@ export function clampScale(s: Vec3Like): Vec3 {
 
 /** Euler sequences the readout offers, with the words that say what each means. */
 export const EULER_CHOICES: readonly { seq: EulerSequence; label: string }[] = [
-  { seq: 'XYZ', label: 'XYZ intrinsic (three.js default order)' },
-  { seq: 'YXZ', label: 'YXZ intrinsic: yaw, pitch, roll (Unity-like)' },
+  { seq: 'XYZ', label: 'XYZ intrinsic (three.js default)' },
+  { seq: 'YXZ', label: 'YXZ intrinsic (yaw, pitch, roll)' },
   { seq: 'ZYX', label: 'ZYX intrinsic' },
   { seq: 'xyz', label: 'xyz extrinsic' },
 ];
@@ -190,4 +190,74 @@ export function formatNumber(v: number, digits = 3): string {
   const s = v.toFixed(digits);
   const zero = Number(s) === 0;
   return (zero ? (0).toFixed(digits) : s).replace('-', '−');
+}
+
+/** What a key pressed on the 3D view asks for (see `keyAction`). */
+export type KeyAction =
+  | { readonly kind: 'mode'; readonly mode: GizmoMode }
+  | { readonly kind: 'space' }
+  | { readonly kind: 'nudge'; readonly axis: AxisName | 'uniform'; readonly sign: 1 | -1 }
+  | { readonly kind: 'reset' };
+
+/**
+ * The editor's keyboard map, so the gizmos work without a mouse: W / E / R pick translate / rotate /
+ * scale (as in Unity and three.js's TransformControls example), Q toggles world / local axes,
+ * ←/→ act on X, ↓/↑ on Y, Page Down/Page Up on Z (rotate: turn about that axis; translate: move
+ * along it; scale: shrink/grow along it), − / + scale uniformly, Home resets. Other keys: null.
+ */
+export function keyAction(key: string): KeyAction | null {
+  switch (key) {
+    case 'w':
+    case 'W':
+      return { kind: 'mode', mode: 'translate' };
+    case 'e':
+    case 'E':
+      return { kind: 'mode', mode: 'rotate' };
+    case 'r':
+    case 'R':
+      return { kind: 'mode', mode: 'scale' };
+    case 'q':
+    case 'Q':
+      return { kind: 'space' };
+    case 'ArrowLeft':
+      return { kind: 'nudge', axis: 'x', sign: -1 };
+    case 'ArrowRight':
+      return { kind: 'nudge', axis: 'x', sign: 1 };
+    case 'ArrowDown':
+      return { kind: 'nudge', axis: 'y', sign: -1 };
+    case 'ArrowUp':
+      return { kind: 'nudge', axis: 'y', sign: 1 };
+    case 'PageDown':
+      return { kind: 'nudge', axis: 'z', sign: -1 };
+    case 'PageUp':
+      return { kind: 'nudge', axis: 'z', sign: 1 };
+    case '-':
+    case '_':
+      return { kind: 'nudge', axis: 'uniform', sign: -1 };
+    case '+':
+    case '=':
+      return { kind: 'nudge', axis: 'uniform', sign: 1 };
+    case 'Home':
+      return { kind: 'reset' };
+    default:
+      return null;
+  }
+}
+
+/** Step sizes of one nudge: degrees for rotation, scene units for translation, a factor for scale. */
+export const NUDGE = { rotateDeg: 15, translate: 0.25, scaleFactor: 1.25 } as const;
+
+/**
+ * Applies one nudge to a transform in the given gizmo mode: rotate about / translate along / scale
+ * along `axis` by one step in direction `sign`. Uniform nudges scale in every mode (the middle handle
+ * of slide 71); in rotate and translate mode they scale too, so + / − always mean "bigger / smaller".
+ */
+export function applyNudge(transform: Transform, mode: GizmoMode, axis: AxisName | 'uniform', sign: 1 | -1, space: Space): Transform {
+  if (axis === 'uniform' || mode === 'scale') {
+    return { ...transform, scale: nudgeScale(transform.scale, axis, sign > 0 ? NUDGE.scaleFactor : 1 / NUDGE.scaleFactor) };
+  }
+  if (mode === 'rotate') {
+    return { ...transform, quaternion: nudgeRotation(transform.quaternion, axis, sign * degToRad(NUDGE.rotateDeg), space) };
+  }
+  return { ...transform, position: nudgeTranslation(transform.position, axis, sign * NUDGE.translate, space, transform.quaternion) };
 }

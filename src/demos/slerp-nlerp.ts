@@ -120,8 +120,8 @@ export const mount: MountDemo = (host, { embedded, state }) => {
     const model = createAircraft();
     model.scale.setScalar(0.85);
     const sphere = new Mesh(
-      new SphereGeometry(SPHERE_RADIUS, 32, 20),
-      new MeshBasicMaterial({ color: 0x94a3b8, wireframe: true, transparent: true, opacity: 0.18 }),
+      new SphereGeometry(SPHERE_RADIUS, 24, 14),
+      new MeshBasicMaterial({ color: 0x94a3b8, wireframe: true, transparent: true, opacity: 0.13 }),
     );
     const color = METHOD_COLORS[method];
     const tickMesh = new InstancedMesh(tickGeometry, new MeshStandardMaterial({ color }), TICKS);
@@ -278,7 +278,7 @@ export const mount: MountDemo = (host, { embedded, state }) => {
   layout.controls.append(presetSelect.element, h('div', { class: 'demo-buttons' }, negateButton), keyDetails);
 
   // Each narrow view gets a camera distance that fits the sphere and its labels in both directions.
-  const FIT_RADIUS = 1.75;
+  const FIT_RADIUS = 1.6;
   const VIEW_DIRECTION = new Vector3(2.6, 2.2, 4.6).normalize();
   function fitCameras(): void {
     for (const mv of views) {
@@ -382,15 +382,16 @@ export const mount: MountDemo = (host, { embedded, state }) => {
   function play(): void {
     stopAnimation();
     if (t >= 1) t = 0;
-    let carry = 0;
-    const stop = stage.animate((dt) => {
+    // Driven by the clock, not by frame count, so a slow device still finishes in PLAY_MS.
+    const t0 = t;
+    const start = performance.now();
+    const stop = stage.animate(() => {
+      const elapsed = performance.now() - start;
       if (stage.reducedMotion) {
-        carry += dt;
-        if (carry < REDUCED_STEP_MS) return true;
-        carry = 0;
-        t = Math.min(1, Math.round((t + REDUCED_STEP) * 100) / 100);
+        // Reduced motion: discrete steps of 0.1, no continuous motion.
+        t = Math.min(1, Math.round((t0 + REDUCED_STEP * Math.floor(elapsed / REDUCED_STEP_MS)) * 100) / 100);
       } else {
-        t = Math.min(1, t + dt / PLAY_MS);
+        t = Math.min(1, t0 + elapsed / PLAY_MS);
       }
       const done = t >= 1;
       if (done) stopPlay = null;

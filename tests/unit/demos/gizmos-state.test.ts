@@ -2,6 +2,9 @@ import { describe, expect, test } from 'vitest';
 import { Quaternion, Vec3, degToRad } from '../../../src/math';
 import {
   MAX_OFFSET,
+  NUDGE,
+  applyNudge,
+  keyAction,
   MAX_SCALE,
   MIN_SCALE,
   formatNumber,
@@ -114,5 +117,36 @@ describe('readouts', () => {
     expect(formatNumber(-0.5)).toBe('−0.500');
     expect(formatNumber(-0.0001)).toBe('0.000');
     expect(formatNumber(1, 1)).toBe('1.0');
+  });
+});
+
+describe('keyboard operation', () => {
+  test('W, E, R pick the gizmo and Q toggles the space', () => {
+    expect(keyAction('w')).toEqual({ kind: 'mode', mode: 'translate' });
+    expect(keyAction('E')).toEqual({ kind: 'mode', mode: 'rotate' });
+    expect(keyAction('r')).toEqual({ kind: 'mode', mode: 'scale' });
+    expect(keyAction('q')).toEqual({ kind: 'space' });
+  });
+
+  test('arrows and Page Up/Down choose the axis and the direction; other keys do nothing', () => {
+    expect(keyAction('ArrowRight')).toEqual({ kind: 'nudge', axis: 'x', sign: 1 });
+    expect(keyAction('ArrowDown')).toEqual({ kind: 'nudge', axis: 'y', sign: -1 });
+    expect(keyAction('PageUp')).toEqual({ kind: 'nudge', axis: 'z', sign: 1 });
+    expect(keyAction('+')).toEqual({ kind: 'nudge', axis: 'uniform', sign: 1 });
+    expect(keyAction('a')).toBeNull();
+  });
+
+  test('a nudge rotates, moves or scales depending on the mode', () => {
+    const start = identityTransform();
+    const turned = applyNudge(start, 'rotate', 'y', 1, 'world');
+    expect(turned.quaternion.toAxisAngle().angle).toBeCloseTo(deg(NUDGE.rotateDeg), 14);
+    expect(turned.position).toEqualVec3(start.position);
+    const moved = applyNudge(start, 'translate', 'z', -1, 'world');
+    expect(moved.position).toEqualVec3(new Vec3(0, 0, -NUDGE.translate));
+    const scaled = applyNudge(start, 'scale', 'x', 1, 'local');
+    expect(scaled.scale).toEqualVec3(new Vec3(NUDGE.scaleFactor, 1, 1));
+    const uniform = applyNudge(start, 'rotate', 'uniform', -1, 'world');
+    expect(uniform.scale.x).toBeCloseTo(1 / NUDGE.scaleFactor, 14);
+    expect(uniform.quaternion).toEqualQuaternion(start.quaternion);
   });
 });
