@@ -47,6 +47,9 @@ function slideContent(slide: RenderedSlide, print: boolean): DocumentFragment {
     else demo.after(figure);
   }
   if (print) {
+    for (const calc of holder.querySelectorAll('quaternion-calculator')) {
+      calc.replaceWith(h('p', { class: 'exercise-print' }, 'Interactive calculator (on the site): type two quaternions p and q and see p·q and q·p, computed with the Hamilton product.'));
+    }
     for (const ex of holder.querySelectorAll('rotation-exercise')) {
       const id = ex.getAttribute('name') ?? '';
       ex.replaceWith(h('p', { class: 'exercise-print' }, 'Exercise ', h('code', {}, id), ': answer it online at ', h('code', {}, `#/exercise/${id}`), '.'));
