@@ -21,7 +21,7 @@ const NAME_PATTERN = /^[A-Za-z][A-Za-z0-9_]*$/;
 /** Names that already mean something in the answer language, so a parameter may not take them. */
 export const RESERVED_NAMES: readonly string[] = [
   'i', 'j', 'k', 'e', 'pi', 'deg', 'sqrt', 'sin', 'cos', 'tan', 'asin', 'acos', 'atan', 'atan2', 'exp', 'log',
-  'abs', 'conj', 'norm', 'inv', 'normalize',
+  'ln', 'abs', 'conj', 'norm', 'inv', 'normalize',
 ];
 
 const quote = (x: unknown): string => {

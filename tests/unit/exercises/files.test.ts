@@ -110,3 +110,23 @@ describe('the self-test itself', () => {
     expect((await selfTest(entry)).failures).toEqual([]);
   });
 });
+
+describe('the authoring guide exercises/README.md', () => {
+  const guide = readFileSync(join(REPO_ROOT, 'exercises/README.md'), 'utf8');
+  const examples = [...guide.matchAll(/```markdown\n(---\n[\s\S]*?)```/g)].map((m) => m[1]);
+
+  test('has a complete example for every answer kind', () => {
+    const kinds = examples.map((text) => /^\s*kind: (\w+)/m.exec(text)?.[1]);
+    expect(new Set(kinds)).toEqual(new Set(['quaternion', 'vector', 'number', 'choice', 'orientation']));
+    expect(examples.some((text) => text.includes('kind: explain'))).toBe(true);
+  });
+
+  examples.forEach((text, n) => {
+    test(`example ${n + 1} parses and passes its own test answers`, async () => {
+      const id = `readme-example-${n + 1}`;
+      const parsed = parseExerciseSource(text, `exercises/README.md (example ${n + 1})`, id);
+      const result = await selfTest({ id, path: '/nowhere', file: 'exercises/README.md', parsed });
+      expect(result.failures).toEqual([]);
+    });
+  });
+});
