@@ -212,7 +212,9 @@ export const mount: MountDemo = (host, options) => {
   const question = h('p', { class: 'cp-question' }, 'Wouldn’t it be cool to have the same for 3D rotations?');
   layout.readouts.append(table, anglesRule.element, magsRule.element);
   layout.panel.prepend(status);
-  layout.panel.append(walkNote, question);
+  layout.panel.append(walkNote);
+  // On slide 43 the slide itself ends with this question; the demo's own page asks it.
+  if (!options.embedded) layout.panel.append(question);
   if (parsed.problems.length) layout.panel.append(h('p', { class: 'demo-note', role: 'note' }, `Ignored in the link: ${parsed.problems.join('; ')}.`));
 
   // --- Dragging and keys.

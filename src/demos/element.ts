@@ -26,6 +26,25 @@ export function stateFromAttributes(element: Element): Record<string, string> {
   return state;
 }
 
+/** Where the exact height of a demo shown before at this width is kept (so the next placeholder matches it). */
+function heightKey(name: DemoName, width: number): string {
+  return `rotation-demo-height:${name}:${Math.round(width / 20) * 20}`;
+}
+function rememberedHeight(name: DemoName, width: number): number {
+  try {
+    return Number(sessionStorage.getItem(heightKey(name, width))) || 0;
+  } catch {
+    return 0; // storage can be unavailable (privacy settings): fall back to the CSS estimate
+  }
+}
+function rememberHeight(name: DemoName, width: number, height: number): void {
+  try {
+    sessionStorage.setItem(heightKey(name, width), String(Math.round(height)));
+  } catch {
+    // not stored: the CSS estimate is used next time
+  }
+}
+
 /** How far outside the viewport a demo is already mounted, so it is ready when scrolled to. */
 const ROOT_MARGIN = '200px 0px';
 
@@ -74,8 +93,9 @@ class RotationDemoElement extends HTMLElement {
     box.className = 'rotation-demo-placeholder';
     box.setAttribute('role', 'status');
     box.textContent = `Demo: ${DEMO_TITLES[name]} (loading when it scrolls into view…)`;
-    // Keep the height the demo had, so leaving and coming back never moves the text around it.
-    if (this.#lastHeight > 0) box.style.height = `${this.#lastHeight}px`;
+    // Keep the height the demo had (here, or earlier at this width), so the text around it never moves.
+    const height = this.#lastHeight || rememberedHeight(name, this.clientWidth);
+    if (height > 0) box.style.height = `${height}px`;
     this.replaceChildren(box);
   }
 
@@ -96,6 +116,8 @@ class RotationDemoElement extends HTMLElement {
       this.#handle = handle;
       this.replaceChildren(host);
       this.dataset.state = 'mounted';
+      const height = this.getBoundingClientRect().height;
+      if (height > 0) rememberHeight(name, this.clientWidth, height);
     } catch (error) {
       if (mine !== this.#generation) return;
       this.#host = null;
@@ -108,7 +130,10 @@ class RotationDemoElement extends HTMLElement {
   #unmount(name: DemoName): void {
     this.#generation++;
     const height = this.getBoundingClientRect().height;
-    if (this.#handle && height > 0) this.#lastHeight = height;
+    if (this.#handle && height > 0) {
+      this.#lastHeight = height;
+      rememberHeight(name, this.clientWidth, height);
+    }
     this.#handle?.dispose();
     this.#handle = null;
     this.#host = null;

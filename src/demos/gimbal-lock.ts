@@ -234,9 +234,9 @@ export const mount: MountDemo = (host, options) => {
 
   const eulerReadout = readout('Euler', ['a', 'b', 'c']);
   const quatReadout = quaternionReadout('q');
-  const axisA = vectorReadout('a turns about');
-  const axisC = vectorReadout('c turns about');
-  const between = readout('a vs c axes', ['angle']);
+  const axisA = vectorReadout('axis of a');
+  const axisC = vectorReadout('axis of c');
+  const between = readout('a∠c', ['angle']);
   const notes = parsed.problems.length
     ? h('p', { class: 'demo-note', role: 'note' }, `Ignored in the link: ${parsed.problems.join('; ')}.`)
     : null;

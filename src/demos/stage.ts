@@ -23,6 +23,7 @@ import {
   Object3D,
   PerspectiveCamera,
   Scene,
+  Vector2,
   WebGLRenderer,
   type Camera,
   type Material,
@@ -160,6 +161,7 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
     root.classList.toggle('demo-stage--no-webgl', text !== null);
   };
 
+  const sizeScratch = new Vector2();
   const reduceQuery = typeof matchMedia === 'function' ? matchMedia('(prefers-reduced-motion: reduce)') : null;
 
   // Get the context ourselves, so a browser without WebGL gives null here instead of three.js logging
@@ -216,7 +218,10 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
     const width = root.clientWidth;
     const height = root.clientHeight;
     if (width === 0 || height === 0) return;
-    renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO));
+    const ratio = Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO);
+    const size = renderer.getSize(sizeScratch);
+    if (size.x === width && size.y === height && renderer.getPixelRatio() === ratio) return; // setSize would clear the buffer
+    renderer.setPixelRatio(ratio);
     renderer.setSize(width, height, false);
   }
 
@@ -229,6 +234,10 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
     if (animations.size > 0) frameRequest = requestAnimationFrame(draw);
     else lastTime = 0;
     if (!renderer || contextLost) return;
+    // The demo may have been built before its element was in the page (the <rotation-demo> element
+    // mounts off-screen, then swaps it in): size the drawing buffer here rather than trusting that the
+    // ResizeObserver ran first.
+    resize();
     const start = performance.now();
     // Clear the whole canvas first: gaps between views show the page's panel colour, not black.
     renderer.setScissor(0, 0, root.clientWidth, root.clientHeight);

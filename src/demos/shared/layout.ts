@@ -45,7 +45,9 @@ export function createLayout(host: HTMLElement, options: LayoutOptions): DemoLay
   const views = captions.map((caption) =>
     h('div', { class: 'demo-view' }, caption ? h('span', { class: 'demo-view-caption', 'aria-hidden': 'true' }, caption) : null),
   );
-  const description = h('p', { class: 'demo-description', id: `${id}-description` });
+  // In a slide the description is for screen readers only (the slide's text says what to look at);
+  // on the demo's own page everyone sees it.
+  const description = h('p', { class: options.embedded ? 'demo-description visually-hidden' : 'demo-description', id: `${id}-description` });
   const figure = h('div', { class: 'demo-figure', 'data-views': views.length, 'aria-describedby': `${id}-description` }, ...views);
   const readouts = h('div', { class: 'demo-readouts' });
   const controls = h('div', { class: 'demo-controls' });
