@@ -299,7 +299,7 @@ export const mount: MountDemo = (host, options) => {
 
   // Editing a field.
   for (const field of fields) {
-    const onEdit = (commit: boolean): void => {
+    const onEdit = (): void => {
       const r = field.read();
       if (!r.ok) {
         markInvalid(field, r.invalid);
@@ -308,16 +308,12 @@ export const mount: MountDemo = (host, options) => {
       }
       markInvalid(field, []);
       messageFor(field, r.note ?? '', r.note ? 'note' : '');
+      // The field keeps the text as typed (a student typing an axis box by box must not be overwritten,
+      // and typed Euler angles at gimbal lock stay as chosen); its note says what was normalized.
       if (!r.q.equals(state.q, 0)) setRotation(r.q, field, '');
-      // On commit, show the field in its canonical form, except angles the user typed: at gimbal lock
-      // their choice of the family is kept, and the note says which one toEuler would pick.
-      if (commit && field.id !== 'euler' && field.id !== 'rpy') {
-        field.render(state.q);
-      }
     };
     for (const input of field.inputs) {
-      input.addEventListener('input', () => onEdit(false));
-      input.addEventListener('change', () => onEdit(true));
+      input.addEventListener('input', onEdit);
     }
   }
 

@@ -1,0 +1,195 @@
+import { test, expect, openRoute } from './fixtures';
+import type { Locator, Page } from '@playwright/test';
+
+// The representations playground (issue 8): one rotation, every field, the model, the URL, the engines.
+
+const S = '0.7071';
+
+function field(page: Page, id: string): Locator {
+  return page.locator(`fieldset[data-field="${id}"]`);
+}
+
+async function values(page: Page, id: string): Promise<string[]> {
+  return field(page, id).locator('input').evaluateAll((inputs) => inputs.map((i) => (i as HTMLInputElement).value));
+}
+
+/** The quaternion the 3D model was last drawn with (x, y, z, w), up to sign. */
+async function modelQuaternion(page: Page): Promise<number[]> {
+  const text = await page.locator('.demo-figure').getAttribute('data-model-quaternion');
+  const q = (text ?? '').split(',').map(Number);
+  const flip = q[3]! < 0 || (q[3] === 0 && q.find((v) => v !== 0)! < 0) ? -1 : 1;
+  return q.map((v) => +(v * flip).toFixed(4) + 0);
+}
+
+/** Every field and the model show the 90° left turn (+90° about +Y), except `except` (the one typed in). */
+async function expectLeftTurnEverywhere(page: Page, except: string): Promise<void> {
+  const expected: Record<string, string[]> = {
+    algebraic: [`${S} j + ${S}`],
+    components: ['0', S, '0', S],
+    axisAngle: ['0', '1', '0', '90'],
+    rotationVector: ['0', '1.5708', '0'],
+    euler: ['0', '90', '0'],
+    matrix: ['0', '0', '1', '0', '1', '0', '-1', '0', '0'],
+    rpy: ['90', '0', '0'],
+  };
+  for (const [id, want] of Object.entries(expected)) {
+    if (id === except) continue;
+    await expect.poll(() => values(page, id), { message: `field ${id} after typing in ${except}` }).toEqual(want);
+  }
+  await expect.poll(() => modelQuaternion(page)).toEqual([0, 0.7071, 0, 0.7071]);
+}
+
+async function typeInto(page: Page, id: string, texts: string[]): Promise<void> {
+  const inputs = field(page, id).locator('input');
+  for (let i = 0; i < texts.length; i++) await inputs.nth(i).fill(texts[i]!);
+}
+
+test.describe('typing in each field updates every other field and the model', () => {
+  const cases: [string, string[]][] = [
+    ['algebraic', ['(√2/2)(j + 1)']],
+    ['components', ['0', '1', '0', '1']],
+    ['axisAngle', ['0', '1', '0', '90']],
+    ['rotationVector', ['0', 'pi/2', '0']],
+    ['euler', ['0', '90', '0']],
+    ['matrix', ['0', '0', '1', '0', '1', '0', '-1', '0', '0']],
+    ['rpy', ['90', '0', '0']],
+  ];
+  for (const [id, texts] of cases) {
+    test(`${id}`, async ({ page }) => {
+      await openRoute(page, '#/demo/playground?q=0,0,0,1');
+      await expect(field(page, 'components').locator('input').nth(3)).toHaveValue('1');
+      await typeInto(page, id, texts);
+      await expectLeftTurnEverywhere(page, id);
+      // The edited field has no error left.
+      await expect(field(page, id).locator('[aria-invalid="true"]')).toHaveCount(0);
+    });
+  }
+});
+
+test('invalid input is marked in its field, with a message, and changes nothing else', async ({ page }) => {
+  await openRoute(page, '#/demo/playground?q=0,0.70710678,0,0.70710678');
+  await expect.poll(() => values(page, 'rpy')).toEqual(['90', '0', '0']);
+  const before = await values(page, 'matrix');
+  const url = page.url();
+  const box = field(page, 'components').locator('input').nth(1);
+  await box.fill('abc');
+  await expect(box).toHaveAttribute('aria-invalid', 'true');
+  const messageId = await box.getAttribute('aria-describedby');
+  const message = page.locator(`#${messageId}`);
+  await expect(message).toBeVisible();
+  await expect(message).toContainText('y (j): "abc" is not a number');
+  expect(await values(page, 'matrix')).toEqual(before);
+  expect(await modelQuaternion(page)).toEqual([0, 0.7071, 0, 0.7071]);
+  expect(page.url()).toBe(url);
+
+  // A reflection in the matrix field: named, its boxes marked, nothing else changes.
+  await typeInto(page, 'matrix', ['1', '0', '0', '0', '1', '0', '0', '0', '-1']);
+  await expect(field(page, 'matrix')).toContainText('this matrix mirrors (a reflection)');
+  await expect(field(page, 'matrix').locator('[aria-invalid="true"]')).toHaveCount(9);
+  expect(await values(page, 'rpy')).toEqual(['90', '0', '0']);
+
+  // Fixing the box clears the mark.
+  await box.fill('1');
+  await expect(box).not.toHaveAttribute('aria-invalid', 'true');
+});
+
+test('the URL restores the state, and follows edits without adding history entries', async ({ page }) => {
+  await openRoute(page, '#/demo/playground?q=0,1,0,0&seq=ZXZ&digits=2');
+  await expect.poll(() => values(page, 'components')).toEqual(['0', '1', '0', '0']);
+  await expect(field(page, 'euler').locator('select')).toHaveValue('ZXZ');
+  await expect(page.locator('.demo-controls select')).toHaveValue('2');
+  const length = await page.evaluate(() => history.length);
+  await typeInto(page, 'rpy', ['90', '0', '0']);
+  await expect(page).toHaveURL(/#\/demo\/playground\?q=0,0\.70710678,0,0\.70710678&seq=ZXZ&digits=2$/);
+  await typeInto(page, 'rpy', ['45', '0', '0']);
+  await expect(page).toHaveURL(/q=0,0\.38268343,0,0\.92387953/);
+  expect(await page.evaluate(() => history.length)).toBe(length);
+
+  // Reload: the same rotation again.
+  await page.reload();
+  await page.locator('main#main').waitFor();
+  await expect.poll(() => values(page, 'rpy')).toEqual(['45', '0', '0']);
+});
+
+test('a bad link says what it could not read and shows a rotation anyway', async ({ page }) => {
+  await openRoute(page, '#/demo/playground?q=1,2,3');
+  await expect(page.locator('.pg-link-problems')).toContainText('is not four numbers x,y,z,w');
+  await expect(field(page, 'rpy').locator('input').first()).toHaveValue('30');
+});
+
+test('at gimbal lock the Euler field shows the family of angles and the one chosen', async ({ page }) => {
+  await openRoute(page, '#/demo/playground?q=0,0.70710678,0,0.70710678');
+  const note = field(page, 'euler').locator('.pg-gimbal');
+  await expect(note).toBeVisible();
+  await expect(note).toContainText('A whole family of angles gives this rotation');
+  await expect(note).toContainText('toEuler chose (0°, 90°, 0°)');
+  // Another member of the family: the same rotation; the typed angles stay and are named.
+  await typeInto(page, 'euler', ['30', '90', '-30']);
+  await expect(note).toContainText('You typed (30°, 90°, -30°): also a member of the family');
+  expect(await values(page, 'components')).toEqual(['0', S, '0', S]);
+});
+
+test.describe('engine panel', () => {
+  test.use({ permissions: ['clipboard-read', 'clipboard-write'] });
+
+  test('copy buttons put the shown line on the clipboard', async ({ page }) => {
+    await openRoute(page, '#/demo/playground?q=0,0.70710678,0,0.70710678');
+    const checks: [string, string, string][] = [
+      ['unity', 'Quaternion.Euler (degrees; z, then x, then y)', 'transform.rotation = Quaternion.Euler(0, -90, 0);'],
+      ['unreal', 'FRotator(Pitch, Yaw, Roll), degrees', 'Actor->SetActorRotation(FRotator(0.0, -90.0, 0.0));'],
+      ['opengl', 'glRotatef(angle°, x, y, z) (fixed-function)', 'glRotatef(90.0f, 0.0f, 1.0f, 0.0f);'],
+      ['gltf', 'node "rotation": [x, y, z, w]', '"rotation": [0, 0.7071, 0, 0.7071]'],
+      ['wfirst', 'Eigen: Quaterniond(w, x, y, z)', 'Eigen::Quaterniond q(0.7071, 0.0, 0.7071, 0.0);'],
+      ['three', 'Quaternion', 'object.quaternion.set(0, 0.7071, 0, 0.7071);'],
+    ];
+    for (const [engine, label, text] of checks) {
+      const card = page.locator(`[data-engine="${engine}"]`);
+      await card.getByRole('button', { name: `Copy: ${label}`, exact: true }).click();
+      await expect(card.getByRole('status')).toHaveText(`Copied: ${label}.`);
+      expect(await page.evaluate(() => navigator.clipboard.readText())).toBe(text);
+    }
+  });
+
+  test('a refused clipboard gets a message instead of silence', async ({ page }) => {
+    await openRoute(page, '#/demo/playground');
+    await page.evaluate(() => {
+      navigator.clipboard.writeText = () => Promise.reject(new DOMException('denied', 'NotAllowedError'));
+    });
+    const card = page.locator('[data-engine="unity"]');
+    await card.getByRole('button', { name: /^Copy:/ }).first().click();
+    await expect(card.getByRole('status')).toContainText('Could not copy');
+  });
+
+  test('paste from engine reads a line back into every field', async ({ page }) => {
+    await openRoute(page, '#/demo/playground?q=0,0,0,1');
+    const area = page.getByLabel('A line of code or printed output');
+    await area.fill('transform.rotation = Quaternion.Euler(0, -90, 0);');
+    await page.getByRole('button', { name: 'Read', exact: true }).click();
+    await expect(page.locator('.pg-paste-box')).toContainText('Read as Unity');
+    await expectLeftTurnEverywhere(page, '');
+
+    await area.fill('0, 1, 0, 0');
+    await page.getByRole('button', { name: 'Read', exact: true }).click();
+    await expect(area).toHaveAttribute('aria-invalid', 'true');
+    await expect(page.locator('.pg-paste-box')).toContainText('Bare numbers do not say where they come from');
+    expect(await values(page, 'rpy')).toEqual(['90', '0', '0']);
+
+    await page.getByLabel('Read as').selectOption('wfirst');
+    await page.getByRole('button', { name: 'Read', exact: true }).click();
+    await expect(area).not.toHaveAttribute('aria-invalid', 'true');
+    // w first: (w, x, y, z) = (0, 1, 0, 0) is i, a half turn about X.
+    await expect.poll(() => values(page, 'components')).toEqual(['1', '0', '0', '0']);
+  });
+});
+
+test('dragging the model turns the rotation, and the fields follow', async ({ page }) => {
+  await openRoute(page, '#/demo/playground?q=0,0,0,1');
+  const view = page.locator('.demo-view').first();
+  await view.focus();
+  await page.keyboard.press('ArrowRight');
+  await expect.poll(() => values(page, 'components')).not.toEqual(['0', '0', '0', '1']);
+  const q = await modelQuaternion(page);
+  const shown = (await values(page, 'components')).map(Number);
+  const sign = Math.sign(shown[3]!) || 1;
+  expect(shown.map((v) => +(v * sign).toFixed(3))).toEqual(q.map((v) => +v.toFixed(3)));
+});
