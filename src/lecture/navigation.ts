@@ -86,10 +86,11 @@ export interface KeyTargetLike {
 
 /**
  * Selector of everything that handles keys itself: form fields (typing a space or an arrow there must
- * not turn the slide), ARIA widgets that use arrows, and the embedded demos and exercises.
+ * not turn the slide), ARIA widgets that use arrows, the embedded demos and exercises, and a focused
+ * wide table (its arrow keys scroll it sideways).
  */
 export const KEY_OWNERS =
-  'input, textarea, select, [contenteditable=""], [contenteditable="true"], [role="slider"], [role="spinbutton"], [role="textbox"], [role="listbox"], [role="menu"], [role="radiogroup"], [role="tablist"], [role="grid"], rotation-demo, rotation-exercise, quaternion-calculator, dialog';
+  'input, textarea, select, [contenteditable=""], [contenteditable="true"], [role="slider"], [role="spinbutton"], [role="textbox"], [role="listbox"], [role="menu"], [role="radiogroup"], [role="tablist"], [role="grid"], rotation-demo, rotation-exercise, quaternion-calculator, dialog, .table-scroll';
 
 /** True when a key press on `target` belongs to the element (a text field, a demo's slider…), not the deck. */
 export function keyBelongsToTarget(target: KeyTargetLike | null): boolean {

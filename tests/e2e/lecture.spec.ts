@@ -4,6 +4,9 @@
  */
 import AxeBuilder from '@axe-core/playwright';
 import type { Page } from '@playwright/test';
+import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
+import { gzipSync } from 'node:zlib';
 import { readSlideIndex, readSlideSources, renderSlide } from '../../build/lecture-plugin';
 import { expect, openRoute, test } from './fixtures';
 
@@ -190,5 +193,23 @@ test.describe('the lecture deck', () => {
       const results = await new AxeBuilder({ page }).include('section.deck').exclude('rotation-demo').exclude('rotation-exercise').withTags(['wcag2a', 'wcag2aa']).analyze();
       expect(results.violations.map((v) => `${n}: ${v.id}: ${v.nodes.map((x) => x.target.join(' ')).join(', ')}`)).toEqual([]);
     }
+  });
+
+  test('a text slide loads under 80 KB of gzipped JavaScript, without three.js or KaTeX JavaScript', async ({ page }) => {
+    const dist = resolve(process.env.E2E_DIST ?? 'dist');
+    const scripts = new Set<string>();
+    page.on('request', (r) => {
+      const path = new URL(r.url()).pathname;
+      if (path.endsWith('.js')) scripts.add(path);
+    });
+    await openRoute(page, '#/slide/47');
+    await expectSlide(page, 47);
+    await page.waitForLoadState('networkidle');
+    const sizes = [...scripts].map((p) => ({ p, gz: gzipSync(readFileSync(resolve(dist, '.' + p))).length }));
+    const total = sizes.reduce((a, s) => a + s.gz, 0);
+    expect(total, sizes.map((s) => `${s.p}: ${s.gz}`).join('\n')).toBeLessThan(80 * 1024);
+    const source = sizes.map((s) => readFileSync(resolve(dist, '.' + s.p), 'utf8')).join('\n');
+    expect(source).not.toContain('WebGLRenderer');
+    expect(source).not.toContain('KaTeX parse error');
   });
 });
