@@ -155,8 +155,10 @@ function renderList(host: HTMLElement, app: AppContext, filters: ListFilters): v
   );
 
   // Group by slide, in deck order (the index is sorted that way already).
+  // Files with errors (development only: a build with one fails) come first, so their author sees them.
+  const broken = shown.filter((e) => e.error);
   const groups = new Map<string, ExerciseInfo[]>();
-  for (const e of shown) {
+  for (const e of shown.filter((x) => !x.error)) {
     const key = e.slide === undefined ? 'none' : String(e.slide);
     groups.set(key, [...(groups.get(key) ?? []), e]);
   }
@@ -168,6 +170,15 @@ function renderList(host: HTMLElement, app: AppContext, filters: ListFilters): v
         : h('h2', {}, h('a', { href: `#/slide/${n}`, class: 'slide-link' }, `Slide ${n}`), slideTitle(n) ? ` · ${slideTitle(n)}` : '');
     return h('section', { class: 'exercise-group' }, heading, h('ul', { class: 'exercise-list' }, ...list.map(renderItem)));
   });
+  if (broken.length)
+    sections.unshift(
+      h(
+        'section',
+        { class: 'exercise-group broken-group', role: 'alert' },
+        h('h2', {}, `Exercise files with errors (${broken.length})`),
+        h('ul', { class: 'exercise-list' }, ...broken.map(renderItem)),
+      ),
+    );
 
   host.replaceChildren(
     h(
