@@ -141,6 +141,9 @@ function textPart(part: AnswerPart, count: number, env: PartEnv): PartUI {
       return;
     }
     if (model.kind === 'error') {
+      // The last readable rotation would be misleading next to an unreadable answer.
+      latestRotation = null;
+      view?.setStudent(null);
       const at = Math.min(Math.max(model.position - 1, 0), model.text.length);
       const shownText = model.text.length > 80 ? null : model.text;
       replace(
@@ -233,7 +236,8 @@ function choicePart(part: ChoicePart, count: number, env: PartEnv): PartUI {
   const element = h(
     'fieldset',
     { class: 'exercise-part exercise-part--choice', 'data-part': part.id },
-    h('legend', { class: 'exercise-label' }, `${name}: ${part.multiple ? 'select every right option' : 'choose one'}`),
+    h('legend', { class: 'exercise-label' }, name),
+    h('p', { class: 'exercise-help' }, part.multiple ? 'Select every right option.' : 'Choose one.'),
     ...options,
   );
   return {

@@ -249,7 +249,10 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
         h('p', { class: 'exercise-verdict' }, h('strong', {}, allCorrect ? 'Correct.' : 'Not yet.'), allCorrect ? ' Every part is right.' : ` ${right} of ${graded.length} parts are right.`),
       );
       for (const r of graded) {
-        children.push(h('p', { class: 'exercise-part-verdict' }, `${r.ui.name}: ${r.verdict.status === 'correct' ? 'right' : 'not yet'}.`), ...feedbackNodes(r.verdict));
+        const ok = r.verdict.status === 'correct';
+        children.push(
+          h('div', { class: 'exercise-part-verdict', 'data-part': r.ui.part.id, 'data-state': ok ? 'correct' : 'incorrect' }, h('p', {}, h('strong', {}, ok ? 'Right' : 'Not yet'), ` — ${r.ui.name}`), ...feedbackNodes(r.verdict)),
+        );
       }
     }
     if (explains.some((e) => e.verdict.status === 'self-assessed')) children.push(h('p', {}, 'Compare your explanation with the model answer shown below it.'));

@@ -1,0 +1,49 @@
+import { describe, expect, test } from 'vitest';
+import { labelledQuaternion, previewModel, startRotation, targetRotation } from '../../../../src/exercises/widget/preview-model';
+import { numberPart, orientationPart, quaternionPart, vectorPart } from '../grading/helpers';
+
+describe('live preview model', () => {
+  test('empty input shows nothing', () => {
+    expect(previewModel(quaternionPart('j'), '  ')).toEqual({ kind: 'empty' });
+  });
+
+  test('a rotation: LaTeX, labelled components, length and what it does, and the rotation to draw', () => {
+    const m = previewModel(quaternionPart('j'), '(1 + j)/sqrt(2)');
+    expect(m).toMatchObject({ kind: 'value', latex: '\\frac{1 + j}{\\sqrt{2}}', valueText: 'x = 0, y = 0.707107, z = 0, w = 0.707107', note: '|q| = 1 · a rotation by 90° about +Y (a turn to the left)' });
+    expect(m.kind === 'value' && m.rotation).toMatchObject({ y: expect.closeTo(Math.SQRT1_2, 12), w: expect.closeTo(Math.SQRT1_2, 12) });
+  });
+
+  test('a non-unit rotation is drawn normalized and says so', () => {
+    const m = previewModel(quaternionPart('j'), '1 + j');
+    expect(m.kind === 'value' && m.note).toBe('|q| = 1.41421 (not 1: drawn normalized) · a rotation by 90° about +Y (a turn to the left)');
+  });
+
+  test('unreadable input: message, position and the text to mark', () => {
+    expect(previewModel(quaternionPart('j'), '1 + )')).toEqual({ kind: 'error', message: 'unexpected ")" at character 5', position: 5, text: '1 + )' });
+    expect(previewModel(quaternionPart('j'), '1/0')).toEqual({ kind: 'error', message: 'division by zero at character 2', position: 2, text: '1/0' });
+  });
+
+  test('a symbolic vector is shown at a friendly point, and a real part is pointed out', () => {
+    expect(previewModel(vectorPart('(-x, y, -z)'), 'j*(x i + y j + z k)*conj(j)')).toMatchObject({ valueText: 'at x = 1, y = 2, z = 3: (-1, 2, -3)' });
+    expect(previewModel(vectorPart('(-x, y, -z)'), 'j*(x i + y j + z k)')).toMatchObject({ note: 'it has a real part, so it is not a point' });
+  });
+
+  test('numbers with units', () => {
+    expect(previewModel(numberPart('45', { unit: 'deg' }), 'pi/4')).toMatchObject({ valueText: '0.785398' });
+    expect(previewModel(numberPart('45', { unit: 'deg' }), '45°')).toMatchObject({ note: 'read as 45°' });
+    expect(previewModel(numberPart('1'), '1 + j')).toMatchObject({ note: 'this is a quaternion, but the answer is a single number' });
+  });
+
+  test('target and start rotations, normalized; none for symbolic or non-rotation parts', () => {
+    expect(targetRotation(quaternionPart('2j'))).toEqual({ x: 0, y: 1, z: 0, w: 0 });
+    expect(targetRotation(quaternionPart('x i', { variables: ['x'] }))).toBeUndefined();
+    expect(targetRotation(vectorPart('(1, 0, 0)'))).toBeUndefined();
+    expect(targetRotation(orientationPart('cos(theta/2) + sin(theta/2) j'), { theta: Math.PI })).toMatchObject({ y: 1, w: expect.closeTo(0, 12) });
+    expect(startRotation(orientationPart('j'))).toEqual({ x: 0, y: 0, z: 0, w: 1 });
+    expect(startRotation({ ...orientationPart('j'), start: 'k' })).toEqual({ x: 0, y: 0, z: 1, w: 0 });
+  });
+
+  test('labelled quaternion: components named, real part last, no float noise', () => {
+    expect(labelledQuaternion({ x: 1e-17, y: -0.5, z: 0, w: 2 })).toBe('x = 0, y = -0.5, z = 0, w = 2');
+  });
+});

@@ -1,0 +1,247 @@
+// @vitest-environment happy-dom
+import { afterEach, beforeEach, describe, expect, test } from 'vitest';
+import { ProgressStore } from '../../../../src/exercises/progress';
+import { CONVENTION_TEXT, mountExerciseWidget, pickVariant, type WidgetHandle } from '../../../../src/exercises/widget/widget';
+import { LEFT_90, TWO_PARTS } from './fixture';
+
+class MemoryStorage implements Storage {
+  data = new Map<string, string>();
+  get length() {
+    return this.data.size;
+  }
+  clear() {
+    this.data.clear();
+  }
+  key(i: number) {
+    return [...this.data.keys()][i] ?? null;
+  }
+  getItem(k: string) {
+    return this.data.get(k) ?? null;
+  }
+  setItem(k: string, v: string) {
+    this.data.set(k, v);
+  }
+  removeItem(k: string) {
+    this.data.delete(k);
+  }
+}
+
+let host: HTMLElement;
+let storage: MemoryStorage;
+let widget: WidgetHandle | undefined;
+
+beforeEach(() => {
+  host = document.createElement('div');
+  document.body.append(host);
+  storage = new MemoryStorage();
+});
+afterEach(() => {
+  widget?.dispose();
+  widget = undefined;
+  host.remove();
+});
+
+const mount = (exercise = LEFT_90, seed?: number) =>
+  (widget = mountExerciseWidget(host, exercise, { embedded: false, allow3d: false, seed, store: new ProgressStore(() => storage) }));
+
+/** The accessible name of a field: its <label for> or its fieldset's legend. */
+function fieldByName(name: RegExp): HTMLInputElement | HTMLTextAreaElement {
+  for (const label of host.querySelectorAll('label[for]')) {
+    if (name.test(label.textContent ?? '')) return host.querySelector(`#${CSS.escape(label.getAttribute('for')!)}`)!;
+  }
+  throw new Error(`no field named ${name}`);
+}
+const button = (name: string | RegExp) => {
+  const b = [...host.querySelectorAll('button')].find((x) => (typeof name === 'string' ? x.textContent === name : name.test(x.textContent ?? '')));
+  if (!b) throw new Error(`no button ${name}`);
+  return b;
+};
+const statusText = () => host.querySelector('[role="status"].exercise-status')!.textContent ?? '';
+const attempts = () => host.querySelector('.exercise-attempts')!.textContent;
+const type = (field: HTMLInputElement | HTMLTextAreaElement, text: string) => {
+  field.value = text;
+  field.dispatchEvent(new Event('input', { bubbles: true }));
+};
+
+describe('exercise widget', () => {
+  test('shows title, prompt, the convention, one Answer textbox and a Check button', () => {
+    mount();
+    expect(host.querySelector('h1')!.textContent).toBe('A quarter turn to the left');
+    expect(host.querySelector('.exercise-prompt')!.textContent).toContain('Which quaternion encodes a turn of 90°');
+    expect(host.querySelector('.exercise-convention')!.textContent).toBe(CONVENTION_TEXT);
+    expect(fieldByName(/^Answer$/).tagName).toBe('INPUT');
+    expect(button('Check').getAttribute('type')).toBe('submit');
+    expect(attempts()).toBe('Attempts: 0 · Not solved yet');
+  });
+
+  test('the convention is not repeated when the prompt already states it', () => {
+    mount(TWO_PARTS);
+    expect(host.querySelectorAll('.exercise-convention')).toHaveLength(1);
+    expect(host.querySelector('.exercise-convention')!.textContent).toBe('Convention from the file.');
+  });
+
+  test('a right answer: status starts with Correct, the attempt is saved, the solution and the demo link appear', () => {
+    mount();
+    type(fieldByName(/^Answer$/), '-(1 + j)/sqrt(2)');
+    button('Check').click();
+    expect(statusText()).toMatch(/^Correct\. Well done\.You gave the negative of the reference answer/);
+    expect(attempts()).toBe('Attempts: 1 · Solved');
+    expect(host.querySelector('.exercise-solution')!.hasAttribute('hidden')).toBe(false);
+    expect(host.querySelector('.exercise-solution')!.textContent).toContain('The solution');
+    expect(host.querySelector<HTMLAnchorElement>('.exercise-verify a')!.getAttribute('href')).toBe('#/demo/rotate-point?q=1');
+    expect(JSON.parse(storage.getItem('rotations:exercise:left-90-fixture')!)).toMatchObject({ attempts: 1, solved: true });
+  });
+
+  test("a wrong answer: Not yet, with the exercise's feedback first", () => {
+    mount();
+    type(fieldByName(/^Answer$/), 'sqrt(2)/2 (1 + k)');
+    button('Check').click();
+    expect(statusText()).toMatch(/^Not yet\.That is about Z\./);
+    expect(host.querySelector('.exercise-feedback')!.getAttribute('data-rule')).toBe('exercise');
+    expect(host.querySelector('.exercise-solution')!.hasAttribute('hidden')).toBe(true);
+    expect(attempts()).toBe('Attempts: 1 · Not solved yet');
+  });
+
+  test('unreadable input: says what and where, marks the field, counts no attempt', () => {
+    mount();
+    const field = fieldByName(/^Answer$/);
+    type(field, '1 + )');
+    button('Check').click();
+    expect(statusText()).toBe('Could not read Answer: unexpected ")" at character 5.Nothing was counted: fix it and press Check again.');
+    expect(field.getAttribute('aria-invalid')).toBe('true');
+    expect(attempts()).toBe('Attempts: 0 · Not solved yet');
+    expect(storage.getItem('rotations:exercise:left-90-fixture')).toBeNull();
+  });
+
+  test('Enter in the textbox checks', () => {
+    mount();
+    const field = fieldByName(/^Answer$/);
+    type(field, 'j');
+    field.dispatchEvent(new KeyboardEvent('keydown', { key: 'Enter', bubbles: true }));
+    expect(statusText()).toMatch(/^Not yet\./);
+  });
+
+  test('the live preview shows the value as a labelled quaternion, after a short delay', async () => {
+    mount();
+    type(fieldByName(/^Answer$/), '(1 + j)/sqrt(2)');
+    const preview = host.querySelector('.exercise-preview')!;
+    expect(preview.textContent).toBe('');
+    await new Promise((r) => setTimeout(r, 320));
+    expect(preview.textContent).toContain('x = 0, y = 0.707107, z = 0, w = 0.707107');
+    expect(preview.textContent).toContain('a rotation by 90° about +Y (a turn to the left)');
+    type(fieldByName(/^Answer$/), '(1 + j');
+    await new Promise((r) => setTimeout(r, 320));
+    expect(preview.getAttribute('data-state')).toBe('error');
+    expect(preview.textContent).toContain('Cannot read this yet: the bracket "(" at character 1 is never closed.');
+    expect(preview.querySelector('mark')!.textContent).toBe('(');
+  });
+
+  test('hints are revealed one at a time', () => {
+    mount();
+    const hint = button(/^Show a hint/);
+    expect(hint.textContent).toBe('Show a hint (1 of 2)');
+    hint.click();
+    expect([...host.querySelectorAll('.exercise-hint')].map((h) => h.textContent)).toEqual(['Hint 1: First hint.']);
+    hint.click();
+    expect(host.querySelectorAll('.exercise-hint')).toHaveLength(2);
+    expect(hint.textContent).toBe('No more hints');
+    expect(hint.disabled).toBe(true);
+  });
+
+  test('after three wrong attempts the worked solution can be shown', () => {
+    mount();
+    const show = button('Show the worked solution');
+    expect(show.hidden).toBe(true);
+    for (let i = 0; i < 3; i++) {
+      type(fieldByName(/^Answer$/), 'k');
+      button('Check').click();
+    }
+    expect(show.hidden).toBe(false);
+    show.click();
+    expect(host.querySelector('.exercise-solution')!.hasAttribute('hidden')).toBe(false);
+  });
+
+  test('progress is read back by a new widget (a reload), and reset forgets it', () => {
+    mount();
+    type(fieldByName(/^Answer$/), '(1 + j)/sqrt(2)');
+    button('Check').click();
+    widget!.dispose();
+    mount();
+    expect(attempts()).toBe('Attempts: 1 · Solved');
+    button('Reset progress').click();
+    expect(attempts()).toBe('Attempts: 0 · Not solved yet');
+    expect(storage.getItem('rotations:exercise:left-90-fixture')).toBeNull();
+  });
+
+  test('storage that fails is reported on the page, and the widget keeps working', () => {
+    storage.setItem = () => {
+      throw new DOMException('full', 'QuotaExceededError');
+    };
+    mount();
+    type(fieldByName(/^Answer$/), '(1 + j)/sqrt(2)');
+    button('Check').click();
+    expect(statusText()).toMatch(/^Correct\./);
+    expect(statusText()).toContain('Progress could not be saved.');
+    const note = host.querySelector('.exercise-storage-note')!;
+    expect(note.hasAttribute('hidden')).toBe(false);
+    expect(note.textContent).toContain('storage is full');
+    expect(attempts()).toBe('Attempts: 1 · Solved');
+  });
+
+  test('several parts: choices with their own labels, an explanation compared with the model, a number with unit', () => {
+    mount(TWO_PARTS, 3);
+    const legend = host.querySelector('fieldset legend')!;
+    expect(legend.textContent).toBe('Answer (a)');
+    const radios = [...host.querySelectorAll<HTMLInputElement>('input[type="radio"]')];
+    expect(radios.map((r) => host.querySelector(`label[for="${r.id}"]`)!.textContent)).toEqual(['NLERP is enough', 'SLERP is needed']);
+    radios[1].checked = true;
+    type(fieldByName(/^Answer \(b\)$/), 'because of symmetry');
+    type(fieldByName(/^Answer \(c\)$/), '30°');
+    button('Check').click();
+    expect(statusText()).toMatch(/^Not yet\. 1 of 2 parts are right\./);
+    expect(statusText()).toContain('Not at the midpoint.');
+    expect(host.querySelector('.exercise-model')!.textContent).toContain('Model answer text.');
+    radios[0].checked = true;
+    radios[1].checked = false;
+    button('Check').click();
+    expect(statusText()).toMatch(/^Correct\. Every part is right\./);
+  });
+
+  test('an empty explanation does not block the graded parts; nothing chosen is unreadable', () => {
+    mount(TWO_PARTS, 3);
+    type(fieldByName(/^Answer \(c\)$/), '30');
+    button('Check').click();
+    expect(statusText()).toMatch(/^Could not read Answer \(a\): choose one of the options first\./);
+    expect(attempts()).toBe('Attempts: 0 · Not solved yet');
+  });
+
+  test('the variant comes from the seed; an unknown seed gives the first variant', () => {
+    const two = { ...LEFT_90, variants: [LEFT_90.variants[0], { ...LEFT_90.variants[0], seed: 2, promptHtml: '<p>Second</p>' }] };
+    expect(pickVariant(two, 2).seed).toBe(2);
+    expect(pickVariant(two, 99).seed).toBe(1);
+    expect(pickVariant(two, undefined).seed).toBe(1);
+    mount(two, 2);
+    expect(host.querySelector('.exercise-prompt')!.textContent).toBe('Second');
+    expect(host.querySelector('.exercise-meta')!.textContent).toContain('variant 2 of 2');
+    expect(host.querySelector<HTMLAnchorElement>('.exercise-next-variant')!.getAttribute('href')).toBe('#/exercise/left-90-fixture?seed=1');
+  });
+
+  test('a custom grader is used, and a throwing one falls back to the built-in grader', () => {
+    widget = mountExerciseWidget(host, LEFT_90, {
+      embedded: true,
+      allow3d: false,
+      store: new ProgressStore(() => storage),
+      grader: (part, answer, ctx, builtin) => (answer.kind === 'text' && answer.text === 'magic' ? { status: 'correct', feedback: [{ rule: 'custom', text: 'Custom says yes.' }] } : builtin(part, answer, ctx)),
+    });
+    expect(host.querySelector('h2 a')!.getAttribute('href')).toBe('#/exercise/left-90-fixture');
+    type(fieldByName(/^Answer$/), 'magic');
+    button('Check').click();
+    expect(statusText()).toBe('Correct. Well done.Custom says yes.');
+  });
+
+  test('dispose removes the widget', () => {
+    mount().dispose();
+    widget = undefined;
+    expect(host.children).toHaveLength(0);
+  });
+});
