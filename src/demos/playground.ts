@@ -325,19 +325,21 @@ export const mount: MountDemo = (host, options) => {
     h('h2', { id: `pg-recap-h-${nextId}`, class: 'pg-heading' }, 'The recap, measured (slides 62–63)'),
     h(
       'div',
-      { class: 'pg-table-wrap' },
+      { class: 'pg-table-wrap', role: 'region', tabindex: 0, 'aria-label': 'Recap table (scrolls sideways on small screens)' },
       h(
         'table',
-        { class: 'pg-recap-table' },
-        h(
-          'caption',
-          {},
-          'Scalars stored, and arithmetic per operation: × products, ± sums, ÷ divisions, neg sign flips, √ square roots, trig sin/cos/atan2. ',
-          'Counted by running each formula (the ones src/math uses) with a counting arithmetic; a unit test checks that each counted formula gives the same numbers as src/math.',
-        ),
+        { class: 'pg-recap-table', 'aria-describedby': `pg-recap-how-${nextId}` },
+        h('caption', { class: 'visually-hidden' }, 'Storage and operation counts per representation, for the current rotation'),
         h('thead', {}, h('tr', {}, ...['Representation', 'Stores', 'This rotation', 'Apply to a point', 'Invert', 'Compose'].map((t) => h('th', { scope: 'col' }, t)))),
         recapBody,
       ),
+    ),
+    h(
+      'p',
+      { class: 'pg-hint', id: `pg-recap-how-${nextId}` },
+      'Scalars stored, and arithmetic per operation: × products, ± sums, ÷ divisions, neg sign flips, √ square roots, trig sin/cos/atan2. ',
+      'Counted by running each formula (the ones src/math uses; for Euler angles three elementary turns, and the product of three axis quaternions) with a counting arithmetic that tallies every operation and skips known zeros; ',
+      'a unit test checks that each counted formula gives the same numbers as src/math. The counts are the same for every rotation: the formulas have no branches that change them (gimbal lock and tiny angles aside).',
     ),
   );
   root.append(recapSection);

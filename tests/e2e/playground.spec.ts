@@ -193,3 +193,18 @@ test('dragging the model turns the rotation, and the fields follow', async ({ pa
   const sign = Math.sign(shown[3]!) || 1;
   expect(shown.map((v) => +(v * sign).toFixed(3))).toEqual(q.map((v) => +v.toFixed(3)));
 });
+
+test.describe('accessibility', () => {
+  for (const colorScheme of ['light', 'dark'] as const) {
+    test(`axe finds no serious problem (${colorScheme}), also with an error shown`, async ({ page }) => {
+      await page.emulateMedia({ colorScheme });
+      await openRoute(page, '#/demo/playground?q=0,0.70710678,0,0.70710678');
+      await expect.poll(() => values(page, 'rpy')).toEqual(['90', '0', '0']);
+      await field(page, 'axisAngle').locator('input').first().fill('x');
+      const { default: AxeBuilder } = await import('@axe-core/playwright');
+      const results = await new AxeBuilder({ page }).withTags(['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa']).analyze();
+      const serious = results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical').map((v) => `${v.id}: ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(' | ')}`);
+      expect(serious).toEqual([]);
+    });
+  }
+});
