@@ -133,6 +133,17 @@ test.describe('the lecture deck', () => {
     await expect(page).toHaveURL(/#\/slide\/56$/);
   });
 
+  test('the fullscreen button puts the deck in fullscreen, and F leaves it', async ({ page }) => {
+    await openRoute(page, '#/slide/60');
+    const button = page.getByRole('button', { name: 'Fullscreen' });
+    await button.click();
+    await expect.poll(() => page.evaluate(() => document.fullscreenElement?.className ?? '')).toContain('deck');
+    await expect(button).toHaveAttribute('aria-pressed', 'true');
+    await page.keyboard.press('f');
+    await expect.poll(() => page.evaluate(() => document.fullscreenElement === null)).toBe(true);
+    await expect(button).toHaveAttribute('aria-pressed', 'false');
+  });
+
   test('large-type mode makes the slide text bigger', async ({ page }) => {
     await openRoute(page, '#/slide/60');
     const size = () => page.locator('article.slide').evaluate((el) => parseFloat(getComputedStyle(el).fontSize));
