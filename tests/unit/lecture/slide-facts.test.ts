@@ -145,3 +145,44 @@ describe('slide 59 notes: the expected answers', () => {
     expect(Quaternion.fromAxisAngle(up, Math.PI / 4).equalsRotation(mid, 1e-12)).toBe(true);
   });
 });
+
+describe('slide 64: conversions', () => {
+  test('quaternion → axis + angle by atan2, after flipping to d ≥ 0', () => {
+    fc.assert(
+      fc.property(unitQuaternion, (q0) => {
+        const q = q0.w < 0 ? q0.neg() : q0;
+        const len = Math.hypot(q.x, q.y, q.z);
+        fc.pre(len > 1e-6);
+        const angle = 2 * Math.atan2(len, q.w);
+        const { axis, angle: expected } = q0.toAxisAngle();
+        expect(angle).toBeCloseTo(expected, 10);
+        expect(close(axis, { x: q.x / len, y: q.y / len, z: q.z / len }, 1e-9)).toBe(true);
+        expect(angle).toBeLessThanOrEqual(Math.PI + 1e-12);
+      }),
+      { numRuns: 300 },
+    );
+  });
+  test('intrinsic YXZ Euler angles are q_Y(α)·q_X(β)·q_Z(γ), with q_Y(α) = sin(α/2) j + cos(α/2)', () => {
+    fc.assert(
+      fc.property(fc.double({ min: -3, max: 3, noNaN: true }), fc.double({ min: -1.5, max: 1.5, noNaN: true }), fc.double({ min: -3, max: 3, noNaN: true }), (a, b, c) => {
+        const qY = new Quaternion(0, Math.sin(a / 2), 0, Math.cos(a / 2));
+        const qX = new Quaternion(Math.sin(b / 2), 0, 0, Math.cos(b / 2));
+        const qZ = new Quaternion(0, 0, Math.sin(c / 2), Math.cos(c / 2));
+        expect(qY.mul(qX).mul(qZ).equalsRotation(Quaternion.fromEuler([a, b, c], 'YXZ'), 1e-12)).toBe(true);
+      }),
+      { numRuns: 300 },
+    );
+  });
+  test('the rotation vector is α â and q = exp(r/2)', () => {
+    fc.assert(
+      fc.property(unitQuaternion, (q) => {
+        const r = q.toRotationVector();
+        const { axis, angle } = q.toAxisAngle();
+        expect(close(r, { x: axis.x * angle, y: axis.y * angle, z: axis.z * angle }, 1e-9)).toBe(true);
+        expect(new Quaternion(r.x / 2, r.y / 2, r.z / 2, 0).exp().equalsRotation(q, 1e-9)).toBe(true);
+        expect(Quaternion.fromRotationVector(r).equalsRotation(q, 1e-9)).toBe(true);
+      }),
+      { numRuns: 300 },
+    );
+  });
+});

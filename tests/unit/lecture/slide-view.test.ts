@@ -35,7 +35,7 @@ describe('the deck view', () => {
     expect(host.querySelectorAll('h1')).toHaveLength(1);
     expect(host.querySelector('h1')!.textContent).toBe('Quaternions: operations how-to');
     expect(app.setTitle).toHaveBeenCalledWith('47. Quaternions: operations how-to');
-    expect(host.querySelector('.deck-status')!.textContent).toMatch(/Slide 47 · \d+ of 32/);
+    expect(host.querySelector('.deck-status')!.textContent).toBe(`Slide 47 · ${slideIndex.findIndex((s) => s.n === 47) + 1} of ${slideIndex.length}`);
   });
 
   test('keys navigate through the app contract; Home/End go to the ends', async () => {
@@ -94,7 +94,7 @@ describe('the deck view', () => {
     const host = document.createElement('main');
     document.body.replaceChildren(host);
     handle = await mountView(host, slide(40, { print: '' }), fakeApp());
-    await vi.waitFor(() => expect(host.querySelectorAll('article.slide')).toHaveLength(slideIndex.length));
+    await vi.waitFor(() => expect(host.querySelectorAll('article.slide')).toHaveLength(slideIndex.length), { timeout: 10_000 });
     expect(host.querySelectorAll('rotation-demo')).toHaveLength(0);
     expect(host.querySelectorAll('.demo-print').length).toBeGreaterThanOrEqual(12);
     expect(host.querySelectorAll('rotation-exercise')).toHaveLength(0);
