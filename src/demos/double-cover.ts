@@ -85,6 +85,7 @@ export const mount: MountDemo = (host, { embedded, state }) => {
   let viewDeg = 0;
 
   const layout = createLayout(host, { label: 'Double cover demo: q and −q', embedded, viewCaptions: ['Model, belt and fixed plate'] });
+  layout.root.classList.add('demo-b');
   const stage = createStage(layout.figure, { label: 'An aircraft turning about an axis, tied by a belt to a fixed plate' });
   const view = stage.addView(layout.views[0], { fov: 38 });
   const scene = view.scene;
@@ -270,8 +271,15 @@ export const mount: MountDemo = (host, { embedded, state }) => {
 
   function placeView(): void {
     const a = axis();
-    const centre = a.scale(-(WALL - 0.6) / 2).add(showCopy ? copyOffset().scale(0.5) : Vec3.zero());
-    const distance = showCopy ? 10 : 7.6;
+    // Frame a sphere holding the plate, the belt, the model and its axis arrow (and the copy), so
+    // that it fits the view's height and width whatever the layout makes of them.
+    const centre = a.scale(-0.55).add(showCopy ? copyOffset().scale(0.5) : Vec3.zero());
+    const radius = showCopy ? 3.5 : 2.45;
+    const el = layout.views[0]!;
+    const aspect = el.clientWidth > 0 && el.clientHeight > 0 ? el.clientWidth / el.clientHeight : 1.2;
+    const vertical = degToRad(view.camera.fov);
+    const horizontal = 2 * Math.atan(Math.tan(vertical / 2) * aspect);
+    const distance = radius / Math.sin(Math.min(vertical, horizontal) / 2);
     const eye = centre.add(cameraDirection().scale(distance));
     placeCamera(view.camera, [eye.x, eye.y, eye.z], [centre.x, centre.y, centre.z]);
     // Axis arrow, plate and labels follow the axis (placed from src/math: the minimal rotation Y → â).
@@ -369,8 +377,8 @@ export const mount: MountDemo = (host, { embedded, state }) => {
   function beltAdvice(turning: number): string {
     if (alphaDeg >= 719.5 && turning < 1) return 'After 720° the belt has come out completely flat: two full turns can be undone without moving the ends (the quaternion path closed up at q₀).';
     if (Math.abs(alphaDeg - 360) < 0.5) return 'After 360° a full twist always remains, however the belt is swung: its quaternion path runs from q₀ to −q₀, and no deformation with fixed ends can bring −q₀ back to q₀.';
-    if (alphaDeg > 360) return `Swung over, the belt keeps only ${formatNumber(MAX_ALPHA_DEG - alphaDeg, 0)}° of twist the other way (720° − α).`;
-    return `Below 360° the belt is already as untwisted as it can be; swung over it shows the same twist as ${formatNumber(MAX_ALPHA_DEG - alphaDeg, 0)}° the other way.`;
+    if (alphaDeg > 360) return `Swung all the way over (100%), the belt keeps only ${formatNumber(MAX_ALPHA_DEG - alphaDeg, 0)}° of twist the other way (720° − α).`;
+    return `Below 360° the belt is already as untwisted as it can be; swung all the way over it shows the same twist as ${formatNumber(MAX_ALPHA_DEG - alphaDeg, 0)}° the other way.`;
   }
 
   function stopAnimations(): void {
@@ -439,9 +447,15 @@ export const mount: MountDemo = (host, { embedded, state }) => {
   placeView();
   rebuildCurves();
   update();
+  const resizeObserver = typeof ResizeObserver === 'function' ? new ResizeObserver(() => {
+    placeView();
+    stage.requestRender();
+  }) : null;
+  resizeObserver?.observe(layout.views[0]!);
 
   return {
     dispose() {
+      resizeObserver?.disconnect();
       stopAnimations();
       stage.dispose();
       layout.remove();

@@ -70,6 +70,7 @@ export const mount: MountDemo = (host, { embedded, state }) => {
   let dragging = false;
 
   const layout = createLayout(host, { label: 'Gizmos demo: rotate, translate, scale', embedded, viewCaptions: ['3D editor view'] });
+  layout.root.classList.add('demo-b');
   const stage = createStage(layout.figure, { label: 'An aircraft with a rotation, translation or scale gizmo, as in a 3D editor' });
   const view = stage.addView(layout.views[0]!, { fov: 40 });
   const viewElement = layout.views[0]!;

@@ -107,7 +107,7 @@ export const mount: MountDemo = (host, { embedded, state }) => {
     embedded,
     viewCaptions: METHODS.map((m) => METHOD_LABELS[m]),
   });
-  layout.root.classList.add('demo-b-slerp');
+  layout.root.classList.add('demo-b', 'demo-b-slerp');
   const stage = createStage(layout.figure, {
     label: 'Three aircraft interpolating between the same two orientations by LERP, NLERP and SLERP, with the trace of each nose on a sphere',
   });

@@ -417,3 +417,39 @@ test.describe('gizmos', () => {
     });
   }
 });
+
+test.describe('render on demand and reduced motion', () => {
+  for (const name of ['double-cover', 'slerp-nlerp', 'gizmos']) {
+    test(`${name}: no frames are drawn while nothing changes, and nothing plays by itself`, async ({ page }) => {
+      await openRoute(page, `#/demo/${name}`);
+      const figure = page.locator('.demo-figure');
+      await expect(figure).toHaveAttribute('data-frames', /^[1-9]/);
+      await page.waitForTimeout(500);
+      const frames = await figure.getAttribute('data-frames');
+      const readouts = await page.locator('.demo-readouts').innerText();
+      await page.waitForTimeout(1500);
+      await expect(figure).toHaveAttribute('data-frames', frames!);
+      expect(await page.locator('.demo-readouts').innerText()).toBe(readouts);
+    });
+  }
+
+  test('with reduced motion, double-cover plays in 45° jumps when asked and stops at 720°', async ({ page }) => {
+    await page.emulateMedia({ reducedMotion: 'reduce' });
+    await openRoute(page, '#/demo/double-cover');
+    const root = page.getByRole('region', { name: /Double cover demo/ });
+    const alpha = root.getByLabel('Turn α');
+    await page.waitForTimeout(800);
+    await expect(alpha).toHaveValue('0');
+    await root.getByRole('button', { name: /^Play/ }).press('Enter');
+    const seen = new Set<number>();
+    await expect
+      .poll(async () => {
+        const v = Number(await alpha.inputValue());
+        seen.add(v);
+        return v;
+      }, { timeout: 20_000, intervals: [100] })
+      .toBe(720);
+    for (const v of seen) expect(v % 45, `α = ${v} is a 45° step`).toBe(0);
+    await expect(root.getByRole('button', { name: 'Play again from 0°' })).toBeVisible();
+  });
+});
