@@ -87,6 +87,7 @@ class QuaternionProductTable extends HTMLElement {
     );
     const caption = 'Products of the units: row (left factor) · column (right factor)';
     const table = h('table', { class: 'product-table units' }, h('caption', { class: 'visually-hidden' }, caption), h('thead', {}, head), h('tbody', {}, ...rows));
+    arrowKeysMoveBetweenCells(table);
     this.replaceChildren(h('p', { class: 'pt-caption', 'aria-hidden': 'true' }, caption), h('div', { class: 'table-scroll', role: 'region', 'aria-label': 'Product table of i, j, k, 1', tabindex: '0' }, table), detail.panel);
   }
 
@@ -133,6 +134,7 @@ class QuaternionProductTable extends HTMLElement {
       h('thead', {}, head),
       h('tbody', {}, ...rows),
     );
+    arrowKeysMoveBetweenCells(table);
     const parts: Node[] = [h('p', { class: 'pt-caption', 'aria-hidden': 'true' }, '(e i + f j + g k + h) · (a i + b j + c k + d), term by term: rows are the left factor, columns the right one'), h('div', { class: 'table-scroll', role: 'region', 'aria-label': 'The sixteen terms of the product', tabindex: '0' }, table)];
     if (groups) {
       const order: TermGroup[] = ['wd', 'vh', 'cross', 'hd', 'dot'];
@@ -153,6 +155,26 @@ class QuaternionProductTable extends HTMLElement {
     parts.push(detail.panel);
     this.replaceChildren(...parts);
   }
+}
+
+/**
+ * Arrow keys move between the cells of a product table, as in a spreadsheet (the deck leaves arrow keys
+ * inside a table to the table; Tab still leaves it).
+ */
+function arrowKeysMoveBetweenCells(table: HTMLTableElement): void {
+  table.addEventListener('keydown', (event) => {
+    const moves: Record<string, [number, number]> = { ArrowLeft: [0, -1], ArrowRight: [0, 1], ArrowUp: [-1, 0], ArrowDown: [1, 0] };
+    const move = moves[event.key];
+    const cell = (event.target as Element).closest('td');
+    if (!move || !cell) return;
+    const rows = [...table.querySelectorAll<HTMLTableRowElement>(':scope > tbody > tr')];
+    const r = rows.indexOf(cell.parentElement as HTMLTableRowElement);
+    const cells = (row: HTMLTableRowElement) => [...row.querySelectorAll<HTMLTableCellElement>(':scope > td')];
+    const c = cells(rows[r]).indexOf(cell as HTMLTableCellElement);
+    const target = rows[r + move[0]] && cells(rows[r + move[0]])[c + move[1]];
+    event.preventDefault();
+    target?.querySelector('button')?.focus();
+  });
 }
 
 /** `a·b = r` with italic units. */

@@ -32,6 +32,17 @@ describe('<quaternion-product-table>', () => {
     expect(ij.classList.contains('active')).toBe(false);
   });
 
+  test('arrow keys move the focus between cells', () => {
+    const host = mount('<quaternion-product-table mode="units"></quaternion-product-table>');
+    const cell = (label: string) => [...host.querySelectorAll<HTMLButtonElement>('button.pt-cell')].find((c) => c.getAttribute('aria-label') === label)!;
+    cell('i·j = k').focus();
+    cell('i·j = k').dispatchEvent(new KeyboardEvent('keydown', { key: 'ArrowDown', bubbles: true }));
+    expect(document.activeElement).toBe(cell('j·j = −1'));
+    cell('j·j = −1').dispatchEvent(new KeyboardEvent('keydown', { key: 'ArrowLeft', bubbles: true }));
+    expect(document.activeElement).toBe(cell('j·i = −k'));
+    expect(host.querySelector('.pt-detail-title')!.textContent).toBe('j·i = −k');
+  });
+
   test('groups mode: picking w⃗ × v⃗ highlights exactly the six cross-product terms', () => {
     const host = mount('<quaternion-product-table mode="groups"></quaternion-product-table>');
     const cross = [...host.querySelectorAll<HTMLButtonElement>('.pt-group')].find((b) => b.textContent === 'w⃗ × v⃗')!;
