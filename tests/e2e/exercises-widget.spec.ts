@@ -295,7 +295,7 @@ test('corrupted or unavailable storage never breaks the page, and says progress 
 test('the orientation exercise can be solved with the keyboard alone', async ({ page }) => {
   await open(page, 'match-orientation');
   await expect(page.locator('.exercise-figure canvas')).toBeVisible();
-  const turnLeft = page.getByRole('button', { name: 'Turn +5° about Y' });
+  const turnLeft = page.getByRole('button', { name: 'Y +5°: turn +5° about the Y axis' });
   await turnLeft.focus();
   // 120° to the left about +Y is 24 steps of 5°.
   for (let i = 0; i < 24; i++) await page.keyboard.press('Enter');
@@ -313,7 +313,7 @@ test('the orientation view turns with the arrow keys and a wrong turn gets feedb
   await page.keyboard.press('ArrowLeft');
   await expect(page.getByTestId('orientation-readout')).not.toHaveText('Model rotation: x = 0, y = 0, z = 0, w = 1');
   await page.getByRole('button', { name: 'Back to the start' }).click();
-  for (let i = 0; i < 24; i++) await page.getByRole('button', { name: 'Turn −5° about Y' }).click();
+  for (let i = 0; i < 24; i++) await page.getByRole('button', { name: 'Y −5°: turn −5° about the Y axis' }).click();
   await page.getByRole('button', { name: 'Check' }).click();
   await expect(status(page)).toHaveText(/^Not yet\./);
   await expect(status(page)).toContainText('to the right');

@@ -41,6 +41,13 @@ export interface PartEnv {
 
 const PREVIEW_DELAY_MS = 250;
 
+/** Text of rendered content for an accessible name: KaTeX's hidden HTML copy and TeX annotations left out. */
+export function plainText(el: HTMLElement): string {
+  const clone = el.cloneNode(true) as HTMLElement;
+  clone.querySelectorAll('.katex-html, annotation, [aria-hidden="true"]').forEach((n) => n.remove());
+  return (clone.textContent ?? '').replace(/\s+/g, ' ').trim();
+}
+
 function replace(el: HTMLElement, ...children: (Node | null)[]): void {
   el.replaceChildren(...children.filter((c): c is Node => c !== null));
 }
@@ -231,6 +238,9 @@ function choicePart(part: ChoicePart, count: number, env: PartEnv): PartUI {
     inputs.push(input);
     const text = h('span', { class: 'exercise-choice-label' });
     setTrustedHtml(text, choice.labelHtml);
+    // A label that is only a formula has no text name for assistive tech (KaTeX's MathML is not
+    // counted by every engine): name the option by its visible words and the formula's MathML text.
+    input.setAttribute('aria-label', plainText(text));
     return h('label', { class: 'exercise-choice', for: `${group}-${choice.id}` }, input, text);
   });
   const element = h(
@@ -320,7 +330,8 @@ function orientationPart(part: OrientationPart, count: number, env: PartEnv): Pa
     [-STEP_DEG, STEP_DEG].map((deg) => {
       const b = h(
         'button',
-        { type: 'button', class: 'exercise-button exercise-turn', 'aria-label': `Turn ${deg > 0 ? '+' : '−'}${STEP_DEG}° about ${axisName}` },
+        // The accessible name starts with the visible text (WCAG 2.5.3, label in name).
+        { type: 'button', class: 'exercise-button exercise-turn', 'aria-label': `${axisName} ${deg > 0 ? '+' : '−'}${STEP_DEG}°: turn ${deg > 0 ? '+' : '−'}${STEP_DEG}° about the ${axisName} axis` },
         `${axisName} ${deg > 0 ? '+' : '−'}${STEP_DEG}°`,
       );
       b.addEventListener('click', () => turn(Qm.fromAxisAngle(axis, (deg * Math.PI) / 180)));
