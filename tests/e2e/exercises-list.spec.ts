@@ -12,6 +12,7 @@ import { tmpdir } from 'node:os';
 import { dirname, extname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Page } from '@playwright/test';
+import { discoverExercises } from '../../src/exercises/format/discover';
 import { test, expect } from './fixtures';
 
 const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
@@ -175,4 +176,23 @@ test('a randomized exercise on the sheet names its variant, and ?seed picks it',
   const sheetAngle = /by (\d+)°/.exec((await item.locator('.sheet-prompt').textContent()) ?? '')?.[1];
   await open(page, '#/exercise/fixture-spin?seed=4');
   await expect(page.getByText(`Spin the model by ${sheetAngle}° about the up axis`)).toBeVisible();
+});
+
+test('every "verify it in the demo" link of the shipped exercises opens its demo with all its settings understood', async ({ page }) => {
+  const links = new Set(
+    discoverExercises()
+      // The first and the last variant of each exercise: enough to catch a parameter out of a demo's range.
+      .flatMap((e) => {
+        const variants = e.parsed?.exercise.variants ?? [];
+        return [variants[0]?.verifyDemo, variants[variants.length - 1]?.verifyDemo];
+      })
+      .filter((l): l is string => l !== undefined),
+  );
+  expect(links.size).toBeGreaterThanOrEqual(8);
+  for (const link of links) {
+    await open(page, link);
+    await expect(page.locator('.not-found')).toHaveCount(0);
+    await expect(page.getByRole('heading', { level: 1 })).toBeVisible();
+    await expect(page.locator('main'), link).not.toContainText(/ignored/i);
+  }
 });
