@@ -386,8 +386,15 @@ export const mount: MountDemo = (host, options) => {
     h('option', { value: 'auto' }, 'Detect from the text'),
     ...ENGINE_IDS.map((id) => h('option', { value: id }, ENGINE_NAMES[id])),
   );
-  const pasteButton = h('button', { type: 'button', class: 'demo-button' }, 'Read');
+  const pasteButton = h('button', { type: 'button', class: 'demo-button', title: 'Ctrl+Enter in the text box does the same' }, 'Read');
   const pasteMessage = h('p', { class: 'pg-message', id: pasteMessageId, 'aria-live': 'polite', hidden: true });
+  pasteArea.addEventListener('keydown', (event) => {
+    // Ctrl+Enter (⌘+Enter) reads, as in many code boxes; plain Enter makes a new line.
+    if (event.key === 'Enter' && (event.ctrlKey || event.metaKey)) {
+      event.preventDefault();
+      pasteButton.click();
+    }
+  });
   pasteButton.addEventListener('click', () => {
     const r = readEngineText(pasteAs.value as EngineId | 'auto', pasteArea.value);
     if (!r.ok) {
@@ -441,6 +448,7 @@ export const mount: MountDemo = (host, options) => {
           { class: 'pg-engine', 'data-engine': id },
           h('h3', {}, v.name),
           h('p', { class: 'pg-hint' }, v.convention),
+          h('p', { class: 'pg-mapping' }, h('strong', {}, 'From this page: '), v.mapping),
           h('h4', {}, 'Stores / prints'),
           ...v.stores.map((s) => snippetRow(s.label, s.text, copyStatus)),
           h('h4', {}, 'Code'),

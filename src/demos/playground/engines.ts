@@ -49,6 +49,16 @@ export const ENGINE_NAMES: Readonly<Record<EngineId, string>> = {
   wfirst: 'w-first libraries (Eigen, SciPy, glm)',
 };
 
+/** How a rotation of this page becomes the engine's (the axis change, as a formula on the quaternion). */
+export const ENGINE_MAPPINGS: Readonly<Record<EngineId, string>> = {
+  three: 'Same axes: the quaternion is copied as it is, (x, y, z, w) → (x, y, z, w).',
+  unity: 'Points (x, y, z) → (x, y, −z), so quaternions (x, y, z, w) → (−x, −y, z, w), and back the same way. Our forward −Z becomes Unity\'s +Z.',
+  unreal: 'Points (x, y, z) → (X, Y, Z) = (−z, x, y): forward, right, up. Quaternions (x, y, z, w) → (z, −x, −y, w); back: (−Y, −Z, X, W).',
+  opengl: 'Same axes: glRotatef gets the axis and angle in degrees; the matrix is written column by column.',
+  gltf: 'Same axes: "rotation" is (x, y, z, w) as it is.',
+  wfirst: 'Same axes, other order: (x, y, z, w) → (w, x, y, z).',
+};
+
 /** The axes of each engine, in words. */
 export const ENGINE_CONVENTIONS: Readonly<Record<EngineId, string>> = {
   three: 'Right-handed, +Y up (same as this page). Quaternion fields x, y, z, w; Euler angles in radians, intrinsic order.',
@@ -168,6 +178,8 @@ export interface EngineView {
   readonly id: EngineId;
   readonly name: string;
   readonly convention: string;
+  /** The conversion from this page's axes, as a formula. */
+  readonly mapping: string;
   readonly stores: readonly Snippet[];
   readonly code: readonly Snippet[];
   /** A remark for this rotation (e.g. gimbal lock, or a sequence the engine lacks). */
@@ -216,7 +228,7 @@ function fixed(v: number, decimals: number): string {
 export function engineView(id: EngineId, q: Quaternion, options: EngineViewOptions): EngineView {
   const d = options.digits;
   const n = (v: number): string => formatNumber(v, d);
-  const base = { id, name: ENGINE_NAMES[id], convention: ENGINE_CONVENTIONS[id] };
+  const base = { id, name: ENGINE_NAMES[id], convention: ENGINE_CONVENTIONS[id], mapping: ENGINE_MAPPINGS[id] };
   switch (id) {
     case 'three': {
       const t = threeEulerOrder(options.seq) ?? { order: 'XYZ', reversed: false };
