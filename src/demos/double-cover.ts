@@ -215,6 +215,8 @@ export const mount: MountDemo = (host, { embedded, state }) => {
     },
   });
   const swingButton = button('Try to untangle', () => swing());
+  // What the belt shows, in words next to its controls (the full description may be for screen readers only).
+  const beltNote = h('p', { class: 'demo-note', 'aria-live': 'polite' });
   const viewSlider = slider({
     label: 'View from',
     min: -180,
@@ -237,6 +239,7 @@ export const mount: MountDemo = (host, { embedded, state }) => {
     copyToggle.element,
     untangleSlider.element,
     h('div', { class: 'demo-buttons' }, swingButton),
+    beltNote,
     viewSlider.element,
   );
 
@@ -353,6 +356,7 @@ export const mount: MountDemo = (host, { embedded, state }) => {
     plot.setMarker(alphaDeg, [q.x, q.y, q.z, q.w]);
     playButton.textContent = stopPlay ? 'Pause' : alphaDeg >= MAX_ALPHA_DEG ? 'Play again from 0°' : 'Play to 720°';
     playButton.setAttribute('aria-pressed', String(stopPlay !== null));
+    beltNote.textContent = untangle === 0 ? beltIntro(turning) : beltAdvice(turning);
     layout.describe(describe(r.status, q, turning));
     stage.requestRender();
   }
@@ -372,6 +376,10 @@ export const mount: MountDemo = (host, { embedded, state }) => {
       ...notes,
     ];
     return parts.filter(Boolean).join(' ');
+  }
+
+  function beltIntro(turning: number): string {
+    return `The belt's cross-sections turn from 1 at the plate to q at the model: ${formatNumber(turning, 0)}° of twist. Swing it, ends held, to see whether the twist can be undone.`;
   }
 
   function beltAdvice(turning: number): string {

@@ -307,7 +307,7 @@ export const mount: MountDemo = (host, { embedded, state }) => {
   function update(): void {
     const r = transformReadout(transform, sequence);
     qReadout.setQuaternion(r.quaternion);
-    normReadout.set(`${formatNumber(r.norm, 4)} (unit: a rotation; −q is the same one)`);
+    normReadout.set(`${formatNumber(r.norm, 4)} (unit, so a rotation)`);
     const seqLetters = sequence.split('');
     const labels = eulerReadout.element.querySelectorAll('.demo-readout-label');
     labels.forEach((el, i) => {
@@ -365,13 +365,32 @@ export const mount: MountDemo = (host, { embedded, state }) => {
     stage.requestRender();
   });
 
+  // Keep the whole scene in frame when the view changes shape (the figure stretches to the panel
+  // beside it, so it can be tall and narrow): move the camera along its line to the orbit target.
+  const FIT_RADIUS = 2.3;
+  function fitCamera(): void {
+    const aspect = viewElement.clientWidth > 0 && viewElement.clientHeight > 0 ? viewElement.clientWidth / viewElement.clientHeight : 1.3;
+    const vertical = degToRad(view.camera.fov);
+    const horizontal = 2 * Math.atan(Math.tan(vertical / 2) * aspect);
+    const distance = Math.min(orbit.maxDistance, FIT_RADIUS / Math.sin(Math.min(vertical, horizontal) / 2));
+    const offset = view.camera.position.clone().sub(orbit.target);
+    view.camera.position.copy(orbit.target).add(offset.setLength(distance));
+    orbit.update();
+    placeLetters();
+    stage.requestRender();
+  }
+  const resizeObserver = typeof ResizeObserver === 'function' ? new ResizeObserver(fitCamera) : null;
+  resizeObserver?.observe(viewElement);
+
   applyGizmoSettings();
   buildNudgeButtons();
   writeTransform();
+  fitCamera();
   update();
 
   return {
     dispose() {
+      resizeObserver?.disconnect();
       gizmo.detach();
       stage.dispose();
       layout.remove();
