@@ -11,6 +11,7 @@ import { createServer, type Server } from 'node:http';
 import { tmpdir } from 'node:os';
 import { dirname, extname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import AxeBuilder from '@axe-core/playwright';
 import type { Page } from '@playwright/test';
 import { discoverExercises } from '../../src/exercises/format/discover';
 import { test, expect } from './fixtures';
@@ -196,3 +197,20 @@ test('every "verify it in the demo" link of the shipped exercises opens its demo
     await expect(page.locator('main'), link).not.toContainText(/ignored/i);
   }
 });
+
+for (const colorScheme of ['light', 'dark'] as const) {
+  test(`the filtered list and the sheet with solutions pass axe (${colorScheme} theme)`, async ({ page }) => {
+    test.setTimeout(120_000);
+    await page.emulateMedia({ colorScheme });
+    // The sheet with solutions holds everything the prompts-only sheet does, and more.
+    for (const hash of ['#/exercises?tag=quaternions', '#/exercises?print=solutions&slide=59']) {
+      await open(page, hash);
+      await expect(page.locator('.exercise-item, .sheet-item').first()).toBeVisible();
+      const results = await new AxeBuilder({ page }).withTags(['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa']).analyze();
+      const serious = results.violations
+        .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+        .map((v) => `${v.id}: ${v.help} — ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(' | ')}`);
+      expect(serious, hash).toEqual([]);
+    }
+  });
+}
