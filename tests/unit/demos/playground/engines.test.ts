@@ -206,6 +206,9 @@ describe('glTF (x, y, z, w; right-handed Y up)', () => {
   // Same axes as ours: the node "rotation" is our quaternion.
   test('both directions', () => {
     expect(engineView('gltf', LEFT, opts()).stores[0]!.text).toBe('"rotation": [0, 0.7071, 0, 0.7071]');
+    expect(engineView('gltf', TURNABOUT, opts()).stores[0]!.text).toBe('"rotation": [0, 1, 0, 0]');
+    expect(engineView('gltf', PITCH_UP, opts()).code[0]!.text).toBe('{ "name": "model", "rotation": [0.7071, 0, 0, 0.7071] }');
+    expect(read('gltf', '"rotation": [0, 0.7071068, 0, 0.7071068]')).toEqualRotation(LEFT, 1e-7);
     expect(read('gltf', '"rotation": [0, 1, 0, 0]')).toEqualRotation(TURNABOUT);
     expect(read('gltf', '{ "name": "model", "rotation": [0.7071068, 0, 0, 0.7071068] }')).toEqualRotation(PITCH_UP, 1e-7);
     expect(read('gltf', '{ "matrix": [0,0,-1,0, 0,1,0,0, 1,0,0,0, 0,0,0,1] }')).toEqualRotation(LEFT, 1e-15);
