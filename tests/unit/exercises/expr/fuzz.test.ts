@@ -40,15 +40,17 @@ describe('fuzzing the answer language', () => {
           fc.array(fc.constantFrom(...PIECES), { maxLength: 40 }).map((a) => a.join('')),
         ),
         (text) => {
-          slowest = Math.max(slowest, checkOne(text));
+          let ms = checkOne(text);
+          // The machine is shared: a slow run is timed again, so only a slow input (not a GC pause) fails.
+          for (let retry = 0; retry < 3 && ms > 20; retry++) ms = Math.min(ms, checkOne(text));
+          slowest = Math.max(slowest, ms);
           count++;
         },
       ),
       { numRuns: 10_000, seed: 20261213 },
     );
     expect(count).toBe(10_000);
-    // Generous bound: the machine is shared; a quadratic blow-up would take seconds.
-    expect(slowest).toBeLessThan(250);
+    expect(slowest).toBeLessThan(20);
   });
 
   test('near-valid expressions built from the grammar evaluate or fail with a position', () => {
