@@ -1,7 +1,7 @@
 /**
  * `npm run check-exercises`: validates every exercise file and runs its own test answers through
  * the graders, for every seed of randomized exercises. One line per exercise; exit code 1 if any
- * fails. `--verbose` also prints how many answers each exercise graded.
+ * fails.
  *
  *   npm run check-exercises                 # all of exercises/
  *   npm run check-exercises -- left-90      # only the exercises whose id contains "left-90"
@@ -10,7 +10,6 @@ import { discoverExercises } from '../src/exercises/format/discover';
 import { selfTest } from '../src/exercises/format/self-test';
 
 const args = process.argv.slice(2);
-const verbose = args.includes('--verbose');
 const filters = args.filter((a) => !a.startsWith('--'));
 
 const all = discoverExercises();
@@ -27,7 +26,7 @@ for (const entry of chosen) {
   const variants = result.variants > 1 ? `, ${result.variants} variants` : '';
   if (result.ok) {
     passed++;
-    console.log(`ok    ${result.id}  (${result.file}${variants}${verbose ? `, ${result.graded} answers graded` : ''})`);
+    console.log(`ok    ${result.id}  (${result.file}${variants}, ${result.graded} answers graded)`);
   } else {
     failed++;
     console.log(`FAIL  ${result.id}  (${result.file})`);
