@@ -152,10 +152,9 @@ describe('the slide content files', () => {
     expect(byNumber.get(48)!.body).toContain('«Coniugate»');
   });
 
-  test('the seed\'s bullet lines survive in the content files (ignoring layout and math spacing)', () => {
-    if (!seed) return;
+  test.skipIf(!seed)('the seed\'s bullet lines survive in the content files (ignoring layout and math spacing)', () => {
     const norm = (t: string) => t.replace(/\*\*|\*|<\/?b>|<\/?i>|\\$/gm, '').replace(/\s+/g, '');
-    for (const s of seed) {
+    for (const s of seed!) {
       const mine = norm(byNumber.get(s.n)!.body);
       const bullets = s.text.split('\n').filter((l) => /^\s*- /.test(l)).map((l) => l.replace(/^\s*- /, ''));
       for (const b of bullets) expect(mine, `slide ${s.n}: "${b}"`).toContain(norm(b));
