@@ -239,6 +239,24 @@ describe('exercise widget', () => {
     expect(statusText()).toBe('Correct. Well done.Custom says yes.');
   });
 
+  test('an explanation-only exercise is self-assessed: the model answer, then the student marks it', () => {
+    const explainOnly = {
+      ...LEFT_90,
+      id: 'explain-fixture',
+      variants: [{ ...LEFT_90.variants[0], parts: [{ id: 'answer', kind: 'explain' as const, modelHtml: '<p>Because of symmetry.</p>', misconceptions: [] }] }],
+    };
+    mount(explainOnly);
+    button('Check').click();
+    expect(statusText()).toMatch(/^Could not read Answer \(your explanation\): write your explanation first/);
+    type(fieldByName(/^Answer \(your explanation\)$/), 'symmetry');
+    button('Check').click();
+    expect(statusText()).toMatch(/^Compare: /);
+    expect(attempts()).toBe('Attempts: 0 · Not solved yet');
+    button('Yes, I had the main point').click();
+    expect(attempts()).toBe('Attempts: 0 · Solved');
+    expect(host.querySelector('.exercise-solution')!.hasAttribute('hidden')).toBe(false);
+  });
+
   test('dispose removes the widget', () => {
     mount().dispose();
     widget = undefined;
