@@ -9,7 +9,7 @@ import { MathRenderError, renderMarkdown, renderMarkdownInline } from '../../../
 import { validatePart } from '../grading';
 import type { AnswerPart, Choice, Exercise, ExerciseVariant, Misconception, Params, Tolerance } from '../types';
 import { drawParams, interpolate, InterpolationError, paramValues, type ParamSpec } from './params';
-import { DEFAULT_VARIANTS, validateFrontMatter, type FrontMatter, type RawPart } from './schema';
+import { DEFAULT_VARIANTS, ID_PATTERN, validateFrontMatter, type FrontMatter, type RawPart } from './schema';
 import { SourceLayoutError, splitSource } from './source';
 
 /** One malformed exercise file; `messages` are the problems, each without the file name. */
@@ -120,6 +120,8 @@ export function parseExerciseSource(text: string, file: string, expectedId: stri
 
   const problems: string[] = [];
   const id = fm.id ?? expectedId;
+  if (!ID_PATTERN.test(expectedId))
+    problems.push(`the file name "${expectedId}.md" is not a valid id: rename the file with lower-case letters, digits and dashes (like left-90.md); the id is used in the address #/exercise/<id>`);
   if (fm.id !== undefined && fm.id !== expectedId)
     problems.push(`id is "${fm.id}" but the file is named "${expectedId}.md": they must be the same (the id is the file name)`);
   if (!layout.prompt) problems.push('the body needs a prompt: the question, in Markdown, after the front matter');

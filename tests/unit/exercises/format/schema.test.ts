@@ -42,6 +42,9 @@ const EXPECTED: Record<string, string[]> = {
   'label-with-math': [
     `${F}/label-with-math.md: parts[0].label is plain text (it also names the answer field for screen readers): write formulas with Unicode (α/2, q₀, √2) or put them in the prompt`,
   ],
+  Left_Turn: [
+    `${F}/Left_Turn.md: the file name "Left_Turn.md" is not a valid id: rename the file with lower-case letters, digits and dashes (like left-90.md); the id is used in the address #/exercise/<id>`,
+  ],
   'variants-without-params': [`${F}/variants-without-params.md: variants is 5 but the exercise has no params: without parameters every variant would be the same`],
 };
 
