@@ -1,0 +1,48 @@
+/** `npm run check-exercises` as an instructor runs it: one line per exercise, a summary, the exit code. */
+import { spawnSync } from 'node:child_process';
+import { join } from 'node:path';
+import { describe, expect, test } from 'vitest';
+import { REPO_ROOT } from '../../../../src/exercises/format/discover';
+
+function run(args: string[], extraDir?: string) {
+  const result = spawnSync(process.execPath, [join(REPO_ROOT, 'node_modules/tsx/dist/cli.mjs'), 'scripts/check-exercises.ts', ...args], {
+    cwd: REPO_ROOT,
+    env: { ...process.env, EXERCISES_EXTRA_DIR: extraDir ?? '' },
+    encoding: 'utf8',
+    timeout: 60_000,
+  });
+  return { code: result.status, out: result.stdout, err: result.stderr };
+}
+
+describe('check-exercises', () => {
+  test('passes on the shipped exercises, one line each, and ends with the count', () => {
+    const { code, out } = run(['left-90', 'turnabout']);
+    expect(out.split('\n').filter(Boolean)).toEqual([
+      expect.stringMatching(/^ok {4}left-90 {2}\(exercises\/slide-59\/left-90\.md, \d+ answers graded\)$/),
+      expect.stringMatching(/^ok {4}turnabout-apply /),
+      expect.stringMatching(/^ok {4}turnabout /),
+      'check-exercises: 3 passed, 0 failed',
+    ]);
+    expect(code).toBe(0);
+  });
+
+  test('fails with a non-zero exit code and says why, for mislabelled test answers', () => {
+    const { code, out } = run(['mislabelled'], join(REPO_ROOT, 'tests/fixtures/exercises/self-test'));
+    expect(out).toContain('FAIL  mislabelled  (tests/fixtures/exercises/self-test/mislabelled.md)');
+    expect(out).toContain('        wrong[0] "(1 + j)/sqrt(2)" should be graded wrong but grades correct');
+    expect(out.trim().split('\n').pop()).toBe('check-exercises: 0 passed, 1 failed');
+    expect(code).toBe(1);
+  });
+
+  test('reports a malformed file with its messages', () => {
+    const { code, out } = run(['bad-equivalence'], join(REPO_ROOT, 'tests/fixtures/exercises/broken'));
+    expect(out).toContain('        answer.equivalence must be "exact" or "rotation", got "rot"');
+    expect(code).toBe(1);
+  });
+
+  test('says so when no id matches', () => {
+    const { code, err } = run(['no-such-exercise-id']);
+    expect(err.trim()).toBe('check-exercises: no exercise id contains "no-such-exercise-id"');
+    expect(code).toBe(1);
+  });
+});
