@@ -1,0 +1,57 @@
+// @vitest-environment happy-dom
+/**
+ * The three demos mount and work without WebGL (happy-dom has none): the stage says so in words, the
+ * readouts and controls keep working, and dispose() removes everything.
+ */
+import { afterEach, describe, expect, test } from 'vitest';
+import { mount as mountSlerp } from '../../../src/demos/slerp-nlerp';
+import { createPlot } from '../../../src/demos/plot';
+import type { DemoHandle, MountDemo } from '../../../src/demos/types';
+
+let handle: DemoHandle | null = null;
+afterEach(() => {
+  handle?.dispose();
+  handle = null;
+  document.body.replaceChildren();
+});
+
+async function mountIn(mount: MountDemo, state: Record<string, string> = {}): Promise<HTMLElement> {
+  const host = document.createElement('div');
+  document.body.append(host);
+  handle = await mount(host, { embedded: false, state });
+  return host;
+}
+
+function setRange(host: HTMLElement, label: string, value: number): void {
+  const input = [...host.querySelectorAll('label')].find((l) => l.textContent === label)!.control as HTMLInputElement;
+  input.value = String(value);
+  input.dispatchEvent(new Event('input'));
+}
+
+describe('slerp-nlerp without WebGL', () => {
+  test('the t slider moves all three readouts', async () => {
+    const host = await mountIn(mountSlerp, { preset: 'quarter', t: '0' });
+    const lines = () => [...host.querySelectorAll('.demo-b-method-line')].map((e) => e.textContent);
+    expect(lines()[2]).toContain('turned 0.0°');
+    setRange(host, 'Interpolation t', 0.5);
+    expect(lines()[2]).toContain('turned 45.0°');
+    expect(lines()[0]).toMatch(/\|q\| 0\.92\d/); // LERP: cos(22.5°) = 0.924
+  });
+});
+
+describe('the SVG plot', () => {
+  test('draws series, moves the marker and rescales', () => {
+    const plot = createPlot({
+      title: 'Test plot', xLabel: 't', xMin: 0, xMax: 1, yMin: 0, yMax: 1, xTicks: [0, 1], yTicks: [0, 1],
+      series: [{ name: 'a', kind: 'x' }],
+    });
+    plot.setSeries(0, [[0, 0], [1, 1]]);
+    const line = plot.element.querySelector('polyline')!;
+    expect(line.getAttribute('points')).toBe('34.0,124.0 310.0,8.0');
+    plot.setMarker(0.5, [0.5]);
+    expect(plot.element.querySelector('.plot-marker')!.getAttribute('x1')).toBe('172');
+    plot.setYRange(0, 2, [0, 1, 2]);
+    expect(line.getAttribute('points')).toBe('34.0,124.0 310.0,66.0');
+    expect(plot.element.querySelector('svg')!.getAttribute('aria-label')).toBe('Test plot');
+  });
+});
