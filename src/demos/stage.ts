@@ -226,13 +226,14 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
   }
 
   function draw(now: number): void {
-    frameRequest = 0;
     if (disposed) return;
     const dt = lastTime ? Math.min(now - lastTime, 100) : 16;
     lastTime = now;
+    // Steps call requestRender(); frameRequest is still set here, so those calls schedule nothing and
+    // this frame draws once. The next frame is asked for only while an animation runs.
     for (const step of [...animations]) if (!step(dt)) animations.delete(step);
-    if (animations.size > 0) frameRequest = requestAnimationFrame(draw);
-    else lastTime = 0;
+    frameRequest = animations.size > 0 ? requestAnimationFrame(draw) : 0;
+    if (animations.size === 0) lastTime = 0;
     if (!renderer || contextLost) return;
     // The demo may have been built before its element was in the page (the <rotation-demo> element
     // mounts off-screen, then swaps it in): size the drawing buffer here rather than trusting that the
@@ -330,11 +331,15 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
       animations.clear();
       resizeObserver?.disconnect();
       for (const remove of listeners.splice(0)) remove();
+      // three.js 0.187 keeps one shared lookup texture of its own for physically based materials
+      // (the DFG LUT); it is not ours to free, so leaks are counted against the textures we uploaded.
+      const ownUploaded = renderer ? uploadedTextures(renderer, views) : 0;
+      const internalTextures = renderer ? Math.max(0, renderer.info.memory.textures - ownUploaded) : 0;
       for (const view of views) disposeObject(view.scene);
       for (const resource of resources.splice(0)) resource.dispose();
       if (renderer) {
         const memory = renderer.info.memory;
-        stats.lastDisposedMemory = { geometries: memory.geometries, textures: memory.textures };
+        stats.lastDisposedMemory = { geometries: memory.geometries, textures: memory.textures - internalTextures };
         renderer.dispose();
         renderer.forceContextLoss();
         stats.liveContexts--;
@@ -347,6 +352,22 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
     },
   };
   return stage;
+}
+
+/** How many textures of the views' scenes are on the GPU now. */
+function uploadedTextures(renderer: WebGLRenderer, views: readonly StageView[]): number {
+  const seen = new Set<Texture>();
+  for (const view of views) {
+    view.scene.traverse((object) => {
+      const material = (object as Partial<Mesh>).material as Material | Material[] | undefined;
+      for (const m of Array.isArray(material) ? material : material ? [material] : []) {
+        for (const value of Object.values(m)) if (value && (value as Texture).isTexture) seen.add(value as Texture);
+      }
+    });
+  }
+  let uploaded = 0;
+  for (const texture of seen) if ((renderer.properties.get(texture) as { __webglTexture?: unknown }).__webglTexture) uploaded++;
+  return uploaded;
 }
 
 /**

@@ -52,7 +52,8 @@ export function slider(options: SliderOptions): Slider {
     step: options.step,
     value: options.value,
   });
-  const output = h('output', { for: id, class: 'demo-slider-value' });
+  // A plain span, not <output>: <output> is a live region, and aria-valuetext already speaks the value.
+  const output = h('span', { class: 'demo-slider-value', 'aria-hidden': 'true' });
   const show = (value: number): void => {
     const text = formatNumber(value, digits);
     output.textContent = `${text}${unit}`;

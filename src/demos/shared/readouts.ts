@@ -23,12 +23,15 @@ export function readout(title: string, labels: readonly string[], options: { dig
     'div',
     { class: 'demo-readout' },
     h('span', { class: 'demo-readout-title' }, title),
+    ' ',
     h(
       'span',
       { class: 'demo-readout-items' },
-      ...labels.map((label, i) =>
+      // Spaces between the items too, so the text (for screen readers, copy and paste) reads "x 0.1 y 0.2".
+      ...labels.flatMap((label, i) => [
+        i > 0 ? ' ' : '',
         h('span', { class: `demo-readout-item ${options.classes?.[i] ?? ''}`.trim() }, h('span', { class: 'demo-readout-label' }, label), ' ', values[i]!),
-      ),
+      ]),
     ),
   );
   const digits = options.digits ?? 4;

@@ -47,12 +47,12 @@ describe('controls and readouts', () => {
     document.body.append(s.element);
     expect(s.element.querySelector('label')!.textContent).toBe('Angle α');
     expect(s.element.querySelector('label')!.getAttribute('for')).toBe(s.input.id);
-    expect(s.element.querySelector('output')!.textContent).toBe('30°');
+    expect(s.element.querySelector('.demo-slider-value')!.textContent).toBe('30°');
     expect(s.input.getAttribute('aria-valuetext')).toBe('30 degrees');
     s.input.value = '-45';
     s.input.dispatchEvent(new Event('input'));
     expect(onInput).toHaveBeenCalledWith(-45);
-    expect(s.element.querySelector('output')!.textContent).toBe('−45°');
+    expect(s.element.querySelector('.demo-slider-value')!.textContent).toBe('−45°');
     s.set(10);
     expect(onInput).toHaveBeenCalledTimes(1);
     expect(s.value).toBe(10);

@@ -53,6 +53,22 @@ describe('createStage without WebGL (happy-dom has none)', () => {
     stage.dispose();
   });
 
+  test('an animation step that asks for a render still draws once per frame (no doubling)', () => {
+    const stage = createStage(document.createElement('div'), { label: 'x' });
+    let calls = 0;
+    stage.animate(() => {
+      stage.requestRender();
+      stage.requestRender();
+      return ++calls < 5;
+    });
+    for (let t = 16; frames.length > 0; t += 16) {
+      expect(frames).toHaveLength(1);
+      frames.shift()!(t);
+    }
+    expect(calls).toBe(5);
+    stage.dispose();
+  });
+
   test('the stop function of animate ends the animation', () => {
     const stage = createStage(document.createElement('div'), { label: 'x' });
     let calls = 0;

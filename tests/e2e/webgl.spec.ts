@@ -1,0 +1,144 @@
+/**
+ * The WebGL rules of the demo stage (issue 5, DESIGN.md "Three.js stage rules"): a canvas really
+ * draws; walking every slide with a demo forward and back twice never exceeds Chromium's context
+ * budget; without WebGL the demo says so in words and its numbers keep working; a lost context shows
+ * a message and the demo recovers when it is restored.
+ */
+import { readdirSync, readFileSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium, type Page } from '@playwright/test';
+import { test, expect, openRoute } from './fixtures';
+import { demoStats, pixelStats, waitForVisibleDemos } from './demo-pixels';
+// @ts-expect-error plain ES module without types, shared with playwright.config.ts
+import { findChromium, CHROMIUM_ARGS } from '../../scripts/browser.mjs';
+
+const SLIDES_DIR = join(dirname(fileURLToPath(import.meta.url)), '../../src/lecture/slides');
+const SLIDES = readdirSync(SLIDES_DIR)
+  .filter((f) => /^\d+\.md$/.test(f))
+  .map((f) => Number(f.slice(0, -3)))
+  .sort((a, b) => a - b);
+const SLIDES_WITH_DEMOS = SLIDES.filter((n) => readFileSync(join(SLIDES_DIR, `${n}.md`), 'utf8').includes('<rotation-demo'));
+
+const NO_WEBGL = /needs WebGL, which this browser has turned off or does not support/;
+const LOST = /The 3D view was interrupted/;
+
+test('smoke: a WebGL canvas draws pixels that are not all one colour', async ({ page }) => {
+  await openRoute(page, '#/demo/gimbal-lock');
+  const figure = page.locator('.demo-figure');
+  await expect(figure).toHaveAttribute('data-context', 'ok');
+  await expect(figure).toHaveAttribute('data-frames', /^[1-9]/);
+  const stats = await pixelStats(page, figure.locator('canvas'));
+  expect(stats.distinct).toBeGreaterThan(100);
+  expect(stats.dominant).toBeLessThan(0.95);
+  expect(stats.black).toBeLessThan(0.05);
+});
+
+test('context budget: walking every slide forward and back twice never exceeds the WebGL context limit', async ({ page, consoleWatch }) => {
+  test.setTimeout(300_000);
+  expect(SLIDES_WITH_DEMOS.length, 'slides that embed demos').toBeGreaterThan(0);
+  await openRoute(page, `#/slide/${SLIDES[0]}`);
+  let most = 0;
+  const walk = [...SLIDES, ...[...SLIDES].reverse()];
+  for (let round = 0; round < 2; round++) {
+    for (const n of walk) {
+      await page.evaluate((hash) => (location.hash = hash), `#/slide/${n}`);
+      await expect(page.locator('main#main .loading')).toHaveCount(0);
+      await expect(page.locator(`article[data-slide="${n}"]`)).toBeVisible();
+      if (SLIDES_WITH_DEMOS.includes(n)) await waitForVisibleDemos(page);
+      const stats = await demoStats(page);
+      most = Math.max(most, stats.liveContexts);
+      expect(stats.liveContexts, `live WebGL contexts on slide ${n}`).toBeLessThanOrEqual(4);
+    }
+  }
+  const stats = await demoStats(page);
+  expect(consoleWatch.messages.filter((m) => /Too many active WebGL contexts/.test(m))).toEqual([]);
+  expect(stats.disposed, 'every stage but the ones on the last slide was disposed').toBeGreaterThanOrEqual(stats.created - stats.liveContexts);
+  if (stats.lastDisposedMemory) expect(stats.lastDisposedMemory).toEqual({ geometries: 0, textures: 0 });
+  test.info().annotations.push({ type: 'measured', description: `${stats.created} stages created, at most ${most} live at once, over ${walk.length * 2} slide visits` });
+});
+
+test('a lost context shows a message, the numbers keep working, and the picture comes back on restore', async ({ page, consoleWatch }) => {
+  // Chromium itself may warn about calls on a lost context; the page's own behaviour is what is tested.
+  consoleWatch.allow(/CONTEXT_LOST_WEBGL|WebGL: INVALID_OPERATION/);
+  await openRoute(page, '#/demo/rotate-point');
+  const figure = page.locator('.demo-figure');
+  await expect(figure).toHaveAttribute('data-frames', /^[1-9]/);
+  await page.evaluate(() => {
+    const canvas = document.querySelector('.demo-figure canvas') as HTMLCanvasElement;
+    const gl = canvas.getContext('webgl2')!;
+    (window as unknown as { __lose: WEBGL_lose_context }).__lose = gl.getExtension('WEBGL_lose_context')!;
+    (window as unknown as { __lose: WEBGL_lose_context }).__lose.loseContext();
+  });
+  await expect(figure.getByRole('status')).toHaveText(LOST);
+  await expect(figure).toHaveAttribute('data-context', 'lost');
+  const rotated = page.locator('.demo-readout').filter({ hasText: /^q·p·q̄/ });
+  const before = await rotated.innerText();
+  const angle = page.getByRole('slider', { name: 'Angle of q' });
+  await angle.focus();
+  await page.keyboard.press('Home');
+  await expect(rotated).not.toHaveText(before);
+  const framesLost = Number(await figure.getAttribute('data-frames'));
+  await page.evaluate(() => (window as unknown as { __lose: WEBGL_lose_context }).__lose.restoreContext());
+  await expect(figure).toHaveAttribute('data-context', 'ok');
+  await expect(figure.getByRole('status')).toBeHidden();
+  await expect.poll(async () => Number(await figure.getAttribute('data-frames'))).toBeGreaterThan(framesLost);
+  const stats = await pixelStats(page, figure.locator('canvas'));
+  expect(stats.distinct).toBeGreaterThan(40);
+  expect(stats.black).toBeLessThan(0.05);
+});
+
+test.describe('with WebGL disabled (a separate browser started with --disable-webgl --disable-3d-apis)', () => {
+  async function withoutWebGL(baseURL: string, run: (page: Page, problems: string[]) => Promise<void>): Promise<void> {
+    const browser = await chromium.launch({
+      executablePath: (findChromium() as { path: string } | undefined)?.path,
+      args: [...CHROMIUM_ARGS, '--disable-webgl', '--disable-3d-apis'],
+    });
+    try {
+      const page = await browser.newPage({ baseURL });
+      const problems: string[] = [];
+      page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+      page.on('console', (m) => {
+        if (m.type() === 'error') problems.push(`console error: ${m.text()}`);
+      });
+      await run(page, problems);
+      await page.close();
+    } finally {
+      await browser.close();
+    }
+  }
+
+  for (const name of ['rotate-point', 'gimbal-lock'] as const) {
+    test(`${name} says so in words, its readouts keep working, and nothing throws`, async ({ baseURL }) => {
+      await withoutWebGL(baseURL!, async (page, problems) => {
+        await openRoute(page, `#/demo/${name}`);
+        const figure = page.locator('.demo-figure');
+        await expect(figure.getByRole('status')).toHaveText(NO_WEBGL);
+        await expect(figure).toHaveAttribute('data-context', 'none');
+        await expect(figure.locator('canvas')).toHaveCount(0);
+        const readouts = page.locator('.demo-readouts');
+        const before = await readouts.innerText();
+        const slider = page.getByRole('slider').first();
+        await slider.focus();
+        await page.keyboard.press('Home');
+        await expect(readouts).not.toHaveText(before);
+        expect(problems).toEqual([]);
+      });
+    });
+  }
+
+  test('slide 62 shows the message inside the slide and the slide still works', async ({ baseURL }) => {
+    await withoutWebGL(baseURL!, async (page, problems) => {
+      await openRoute(page, '#/slide/62');
+      const element = page.locator('rotation-demo[name="gimbal-lock"]');
+      await element.scrollIntoViewIfNeeded();
+      await expect(element.getByRole('status').filter({ hasText: NO_WEBGL })).toBeVisible();
+      const b = element.getByRole('slider', { name: /^b:/ });
+      await b.focus();
+      await page.keyboard.press('End');
+      await expect(element.locator('.demo-status')).toHaveText(/^Gimbal lock/);
+      await expect(page.locator('article[data-slide="62"]')).toBeVisible();
+      expect(problems).toEqual([]);
+    });
+  });
+});
