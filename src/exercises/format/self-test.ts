@@ -133,7 +133,7 @@ export async function selfTest(entry: DiscoveredExercise): Promise<SelfTestResul
       // The file's own expected answer must grade correct (this catches a typo in expected:).
       const reference: TestValue | undefined =
         part.kind === 'choice' ? part.choices.filter((c) => c.correct).map((c) => c.id) : 'expected' in part ? part.expected : undefined;
-      if (reference !== undefined && !grader) {
+      if (reference !== undefined) {
         const verdict = grade(part, reference);
         if (verdict.status !== 'correct') fail(`${part.id}: the expected answer "${answerText(part, reference)}" grades ${describe(verdict)}`);
       }
