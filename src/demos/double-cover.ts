@@ -383,6 +383,7 @@ export const mount: MountDemo = (host, { embedded, state }) => {
   }
 
   function beltAdvice(turning: number): string {
+    if (alphaDeg >= 719.5 && turning >= 1) return `Keep swinging: after 720° this belt can come out completely flat (it still turns through ${formatNumber(turning, 0)}°), because its quaternion path ends at q₀ again.`;
     if (alphaDeg >= 719.5 && turning < 1) return 'After 720° the belt has come out completely flat: two full turns can be undone without moving the ends (the quaternion path closed up at q₀).';
     if (Math.abs(alphaDeg - 360) < 0.5) return 'After 360° a full twist always remains, however the belt is swung: its quaternion path runs from q₀ to −q₀, and no deformation with fixed ends can bring −q₀ back to q₀.';
     if (alphaDeg > 360) return `Swung all the way over (100%), the belt keeps only ${formatNumber(MAX_ALPHA_DEG - alphaDeg, 0)}° of twist the other way (720° − α).`;

@@ -367,7 +367,7 @@ export const mount: MountDemo = (host, { embedded, state }) => {
 
   // Keep the whole scene in frame when the view changes shape (the figure stretches to the panel
   // beside it, so it can be tall and narrow): move the camera along its line to the orbit target.
-  const FIT_RADIUS = 2.3;
+  const FIT_RADIUS = 1.8;
   function fitCamera(): void {
     const aspect = viewElement.clientWidth > 0 && viewElement.clientHeight > 0 ? viewElement.clientWidth / viewElement.clientHeight : 1.3;
     const vertical = degToRad(view.camera.fov);
