@@ -7,9 +7,10 @@ import { quat, read } from '../../src/exercises/expr';
 import type { CustomGrader, Verdict } from '../../src/exercises/types';
 
 const TOLERANCE = 1e-6;
+/** Three decimals at most, no trailing zeros, a real minus sign: (0, 0, −1), (0.707, 0, 0.707). */
 const show = (v: number) => {
-  const r = Math.abs(v) < 5e-4 ? 0 : v;
-  return (Number.isInteger(r) ? String(r) : r.toFixed(3)).replace('-', '−');
+  const r = Math.round(v * 1000) / 1000;
+  return String(Object.is(r, -0) ? 0 : r).replace('-', '−');
 };
 const wrong = (text: string): Verdict => ({ status: 'incorrect', feedback: [{ rule: 'x-to-z', text }] });
 
