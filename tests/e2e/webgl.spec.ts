@@ -55,7 +55,9 @@ test('context budget: walking every slide forward and back twice never exceeds t
   expect(consoleWatch.messages.filter((m) => /Too many active WebGL contexts/.test(m))).toEqual([]);
   expect(stats.disposed, 'every stage but the ones on the last slide was disposed').toBeGreaterThanOrEqual(stats.created - stats.liveContexts);
   if (stats.lastDisposedMemory) expect(stats.lastDisposedMemory).toEqual({ geometries: 0, textures: 0 });
-  test.info().annotations.push({ type: 'measured', description: `${stats.created} stages created, at most ${most} live at once, over ${walk.length * 2} slide visits` });
+  const measured = `${stats.created} stages created, at most ${most} live at once, over ${walk.length * 2} slide visits`;
+  test.info().annotations.push({ type: 'measured', description: measured });
+  console.log(`context budget: ${measured}`);
 });
 
 test('a lost context shows a message, the numbers keep working, and the picture comes back on restore', async ({ page, consoleWatch }) => {
@@ -116,7 +118,7 @@ test.describe('with WebGL disabled (a separate browser started with --disable-we
         await expect(figure.getByRole('status')).toHaveText(NO_WEBGL);
         await expect(figure).toHaveAttribute('data-context', 'none');
         await expect(figure.locator('canvas')).toHaveCount(0);
-        const readouts = page.locator('.demo-readouts');
+        const readouts = page.locator('.demo-readouts').first();
         const before = await readouts.innerText();
         const slider = page.getByRole('slider').first();
         await slider.focus();
