@@ -13,9 +13,9 @@ import { fmt } from './format';
 /** A complex number re + im·i (slide 41: real part, imaginary part). */
 export class Complex {
   /** Real part (the x coordinate of the point, slide 43). */
-  readonly re: number;
+  declare readonly re: number;
   /** Imaginary part (the y coordinate of the point, slide 43). */
-  readonly im: number;
+  declare readonly im: number;
 
   /** re + im·i; both default to 0. */
   constructor(re = 0, im = 0) {

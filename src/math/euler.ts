@@ -1,4 +1,10 @@
-import { rangeFactor } from './vec3';
+import { rangeFactor as rangeFactorImport } from './vec3';
+
+// Module-local aliases of the imports used in hot paths. Vitest's module runner (Vite SSR) and
+// CommonJS interop reach an imported binding through a getter on an exports object on every use,
+// which costs more than the arithmetic here; a local const is read once. Native ES modules and
+// bundles (the site build) are unaffected either way.
+const rangeFactor = rangeFactorImport;
 
 /**
  * Euler angles: three angles about three axes in a named sequence (slides 62,
@@ -88,29 +94,59 @@ interface SequenceInfo {
   readonly m: number;
 }
 
-const AXIS_INDEX: Readonly<Record<string, number>> = { x: 0, y: 1, z: 2, X: 0, Y: 1, Z: 2 };
-
 /** Parity of the permutation (a, b, third axis) of (0, 1, 2): +1 for (0,1,2), (1,2,0), (2,0,1), else −1. */
 function parity(a: number, b: number): number {
   return (b - a + 3) % 3 === 1 ? 1 : -1;
 }
 
-const INFO: Readonly<Record<string, SequenceInfo>> = (() => {
-  const table: Record<string, SequenceInfo> = {};
+/**
+ * The 24 parsed sequences in a flat array indexed by `27·extrinsic + 9·a + 3·b + c` (a, b, c the
+ * axis indices of the three letters); `undefined` for the 30 impossible combinations. Decoding
+ * three char codes and one array load is much cheaper than a keyed lookup in a 24-key object
+ * (which V8 keeps as a hash table).
+ */
+const TABLE: ReadonlyArray<SequenceInfo | undefined> = (() => {
+  const table: Array<SequenceInfo | undefined> = new Array(54).fill(undefined);
   for (const seq of EULER_SEQUENCES) {
     const intrinsic = seq === seq.toUpperCase();
-    const a = AXIS_INDEX[seq[0]], b = AXIS_INDEX[seq[1]], c = AXIS_INDEX[seq[2]];
+    const [a, b, c] = [0, 1, 2].map((n) => (seq.charCodeAt(n) | 32) - 120);
     // Extrinsic 'abc' with [α, β, γ] is Rc(γ)·Rb(β)·Ra(α): intrinsic 'CBA' with the angles reversed.
     const [p, q, r] = intrinsic ? [a, b, c] : [c, b, a];
     const proper = p === r;
     const m = 3 - p - q;
-    table[seq] = Object.freeze({ p, q, r, proper, intrinsic, parity: parity(p, q), m });
+    table[(intrinsic ? 0 : 27) + 9 * a + 3 * b + c] = Object.freeze({ p, q, r, proper, intrinsic, parity: parity(p, q), m });
   }
-  return Object.freeze(table);
+  return table;
 })();
 
+// A program usually converts with one sequence over and over: remember the last one parsed.
+let lastSeq: unknown = undefined;
+let lastInfo: SequenceInfo | undefined = undefined;
+
+/** The parsed sequence, or undefined when `seq` is not one of the 24. */
+function lookup(seq: unknown): SequenceInfo | undefined {
+  if (seq === lastSeq) return lastInfo;
+  const s = decode(seq);
+  if (s !== undefined) {
+    lastSeq = seq;
+    lastInfo = s;
+  }
+  return s;
+}
+
+function decode(seq: unknown): SequenceInfo | undefined {
+  if (typeof seq !== 'string' || seq.length !== 3) return undefined;
+  const c0 = seq.charCodeAt(0), c1 = seq.charCodeAt(1), c2 = seq.charCodeAt(2);
+  const lower = c0 >= 120;
+  // All upper case (X Y Z = 88..90) or all lower case (x y z = 120..122).
+  const base = lower ? 120 : 88;
+  const a = c0 - base, b = c1 - base, c = c2 - base;
+  if (!(a >= 0 && a <= 2 && b >= 0 && b <= 2 && c >= 0 && c <= 2)) return undefined;
+  return TABLE[(lower ? 27 : 0) + 9 * a + 3 * b + c];
+}
+
 function info(seq: string): SequenceInfo {
-  const s = typeof seq === 'string' ? INFO[seq] : undefined;
+  const s = lookup(seq);
   if (s === undefined) {
     throw new RangeError(
       `Unknown Euler sequence ${JSON.stringify(seq)}: expected three axis letters such as 'XYZ' (intrinsic, upper case) ` +
@@ -122,7 +158,7 @@ function info(seq: string): SequenceInfo {
 
 /** True when `seq` is one of the 24 sequences in `EULER_SEQUENCES`. */
 export function isEulerSequence(seq: unknown): seq is EulerSequence {
-  return typeof seq === 'string' && Object.prototype.hasOwnProperty.call(INFO, seq);
+  return lookup(seq) !== undefined;
 }
 
 /** True for a proper Euler sequence (first axis repeated as third, e.g. 'ZXZ'); false for Tait–Bryan ('XYZ'). */
@@ -152,51 +188,80 @@ export interface QuatOut {
 }
 
 /**
- * out = the quaternion of the Euler angles (a0, a1, a2) in `seq`, computed in
- * closed form (the product of three axis–angle quaternions, slides 54–55, expanded).
- * Returns `out`. Internal core of `Quaternion.fromEuler`.
+ * out = the quaternion of the Euler angles `angles` (radians, in the order of
+ * the letters) in `seq`, in closed form: the product of three axis–angle
+ * quaternions (slides 54–55), expanded. Returns `out`. Internal core of
+ * `Quaternion.fromEuler`; `RangeError` for an unknown sequence or a
+ * non-finite angle, `TypeError` unless three angles.
  */
-export function eulerToQuatInto<T extends QuatOut>(out: T, a0: number, a1: number, a2: number, seq: EulerSequence): T {
-  const s = info(seq);
-  if (a0 - a0 !== 0 || a1 - a1 !== 0 || a2 - a2 !== 0) {
-    throw new RangeError(`Quaternion.fromEuler: angles must be finite numbers, got [${a0}, ${a1}, ${a2}]`);
-  }
-  // Intrinsic form: q = e_p(alpha) e_q(beta) e_r(gamma).
-  const alpha = s.intrinsic ? a0 : a2;
-  const beta = a1;
-  const gamma = s.intrinsic ? a2 : a0;
-  const e = s.parity;
-  let w: number, vp: number, vq: number, vr: number;
-  if (s.proper) {
-    // (ca + sa e_p)(cb + sb e_q)(cc + sc e_p) = cb·cos(Σ) + cb·sin(Σ) e_p + sb·cos(Δ) e_q + ε sb·sin(Δ) e_m,
-    // with Σ = (α + γ)/2, Δ = (α − γ)/2.
-    const hb = 0.5 * beta, sum = 0.5 * (alpha + gamma), dif = 0.5 * (alpha - gamma);
-    const cb = Math.cos(hb), sb = Math.sin(hb);
-    w = cb * Math.cos(sum);
-    vp = cb * Math.sin(sum);
-    vq = sb * Math.cos(dif);
-    vr = e * sb * Math.sin(dif); // component on the third axis m
-    out.w = w;
-    out.x = s.p === 0 ? vp : s.q === 0 ? vq : vr;
-    out.y = s.p === 1 ? vp : s.q === 1 ? vq : vr;
-    out.z = s.p === 2 ? vp : s.q === 2 ? vq : vr;
-    return out;
-  }
-  const ha = 0.5 * alpha, hb = 0.5 * beta, hc = 0.5 * gamma;
+export function eulerToQuatInto<T extends QuatOut>(out: T, angles: ArrayLike<number>, seq: EulerSequence): T {
+  const s = lookup(seq);
+  if (s === undefined || angles == null || angles.length !== 3) return badEulerInput(angles, seq);
+  // The angles are read by the helpers rather than passed as numbers (a call that is not inlined
+  // would box each number); each helper is small enough for the engine to inline.
+  return s.proper ? properEulerInto(out, angles, s) : taitBryanInto(out, angles, s);
+}
+
+/** Tait–Bryan: (ca + sa e_p)(cb + sb e_q)(cc + sc e_r) with e_p e_q = ε e_r, expanded. */
+function taitBryanInto<T extends QuatOut>(out: T, angles: ArrayLike<number>, s: SequenceInfo): T {
+  const a0 = angles[0], a1 = angles[1], a2 = angles[2];
+  // Intrinsic form q = e_p(α) e_q(β) e_r(γ); an extrinsic sequence lists the same angles reversed.
+  const ha = 0.5 * (s.intrinsic ? a0 : a2), hb = 0.5 * a1, hc = 0.5 * (s.intrinsic ? a2 : a0);
   const ca = Math.cos(ha), sa = Math.sin(ha);
   const cb = Math.cos(hb), sb = Math.sin(hb);
   const cc = Math.cos(hc), sc = Math.sin(hc);
+  const e = s.parity;
   const cacb = ca * cb, sasb = sa * sb, casb = ca * sb, sacb = sa * cb;
-  // (ca + sa e_p)(cb + sb e_q)(cc + sc e_r) with e_p e_q = ε e_r.
-  w = cacb * cc - e * sasb * sc;
-  vp = sacb * cc + e * casb * sc;
-  vq = casb * cc - e * sacb * sc;
-  vr = cacb * sc + e * sasb * cc;
+  const vp = sacb * cc + e * casb * sc;
+  const vq = casb * cc - e * sacb * sc;
+  const vr = cacb * sc + e * sasb * cc;
+  const w = cacb * cc - e * sasb * sc;
+  // w involves all six sines and cosines: it is NaN exactly when an angle is not finite (or not a number).
+  if (w - w !== 0) return badEulerInput(angles, 'XYZ');
+  const p = s.p, q = s.q;
   out.w = w;
-  out.x = s.p === 0 ? vp : s.q === 0 ? vq : vr;
-  out.y = s.p === 1 ? vp : s.q === 1 ? vq : vr;
-  out.z = s.p === 2 ? vp : s.q === 2 ? vq : vr;
+  out.x = p === 0 ? vp : q === 0 ? vq : vr;
+  out.y = p === 1 ? vp : q === 1 ? vq : vr;
+  out.z = p === 2 ? vp : q === 2 ? vq : vr;
   return out;
+}
+
+/**
+ * Proper Euler: (ca + sa e_p)(cb + sb e_q)(cc + sc e_p) = cb·cos Σ + cb·sin Σ e_p + sb·cos Δ e_q + ε sb·sin Δ e_m,
+ * with Σ = (α + γ)/2, Δ = (α − γ)/2 and e_m the third axis: 4 trigonometric calls instead of 6.
+ */
+function properEulerInto<T extends QuatOut>(out: T, angles: ArrayLike<number>, s: SequenceInfo): T {
+  const a0 = angles[0], a1 = angles[1], a2 = angles[2];
+  const alpha = s.intrinsic ? a0 : a2, gamma = s.intrinsic ? a2 : a0;
+  const hb = 0.5 * a1, sum = 0.5 * (alpha + gamma), dif = 0.5 * (alpha - gamma);
+  const cb = Math.cos(hb), sb = Math.sin(hb);
+  const vp = cb * Math.sin(sum);
+  const vq = sb * Math.cos(dif);
+  const vm = s.parity * sb * Math.sin(dif);
+  const w = cb * Math.cos(sum);
+  // w is NaN exactly when an angle is not finite (cos of ±∞ or of NaN is NaN; so is ∞ − ∞).
+  if (w - w !== 0 || vq - vq !== 0) return badEulerInput(angles, 'XYZ');
+  const p = s.p, q = s.q;
+  out.w = w;
+  out.x = p === 0 ? vp : q === 0 ? vq : vm;
+  out.y = p === 1 ? vp : q === 1 ? vq : vm;
+  out.z = p === 2 ? vp : q === 2 ? vq : vm;
+  return out;
+}
+
+/** Throws the error that says what is wrong with the input of `fromEuler` (kept apart so the hot path stays small). */
+function badEulerInput(angles: ArrayLike<number>, seq: string): never {
+  info(seq); // throws for an unknown sequence
+  if (angles == null || angles.length !== 3) {
+    throw new TypeError(`Quaternion.fromEuler: expected three angles [a, b, c] in radians, got ${describeAngles(angles)}`);
+  }
+  throw new RangeError(`Quaternion.fromEuler: angles must be finite numbers (radians), got [${angles[0]}, ${angles[1]}, ${angles[2]}]`);
+}
+
+function describeAngles(v: unknown): string {
+  if (v == null) return String(v);
+  if (Array.isArray(v)) return `an array of length ${v.length}`;
+  return typeof v;
 }
 
 function wrapPi(a: number): number {

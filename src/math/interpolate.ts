@@ -1,6 +1,14 @@
 import { describe } from './format';
-import { Quaternion, type QuaternionLike } from './quaternion';
-import { rangeFactor } from './vec3';
+import { Quaternion as QuaternionImport, type QuaternionLike } from './quaternion';
+import { rangeFactor as rangeFactorImport } from './vec3';
+
+// Module-local aliases of the imports used in hot paths. Vitest's module runner (Vite SSR) and
+// CommonJS interop reach an imported binding through a getter on an exports object on every use,
+// which costs more than the arithmetic here; a local const is read once. Native ES modules and
+// bundles (the site build) are unaffected either way.
+type Quaternion = QuaternionImport;
+const Quaternion = QuaternionImport;
+const rangeFactor = rangeFactorImport;
 
 /**
  * Interpolating rotations (slide 58): treat unit quaternions as 4D unit
@@ -72,53 +80,93 @@ export function slerp(a: QuaternionLike, b: QuaternionLike, t: number, options?:
   return slerpInto(new Quaternion(), a, b, t, options === undefined || options.shortestPath !== false);
 }
 
-/** out = slerp(a, b, t) (see `slerp`); `shortestPath` defaults to true. `out` may alias a or b. */
+/** out = slerp(a, b, t) (see `slerp`); `shortestPath` is true unless `false` is passed. `out` may alias a or b. */
 export function slerpInto<T extends Quaternion>(
   out: T,
   a: QuaternionLike,
   b: QuaternionLike,
   t: number,
-  shortestPath = true,
+  shortestPath?: boolean,
 ): T {
-  if (t - t !== 0) checkT(t, 'slerp');
+  // The common case (0 ≤ t ≤ 1, a ≠ b, the shorter arc) is kept under the engine's inlining
+  // limit; `slerpGeneralInto` handles the rest with the same formulas.
   const ax = a.x, ay = a.y, az = a.z, aw = a.w;
-  let bx = b.x, by = b.y, bz = b.z, bw = b.w;
-  if (shortestPath && ax * bx + ay * by + az * bz + aw * bw < 0) {
-    // −b is the same rotation and closer to a (slide 58).
-    bx = -bx; by = -by; bz = -bz; bw = -bw;
-  }
+  // −b is the same rotation; use it when it is closer to a (slide 58).
+  const sg = shortestPath !== false && ax * b.x + ay * b.y + az * b.z + aw * b.w < 0 ? -1 : 1;
+  const bx = sg * b.x, by = sg * b.y, bz = sg * b.z, bw = sg * b.w;
   const dx = bx - ax, dy = by - ay, dz = bz - az, dw = bw - aw;
-  const sx = ax + bx, sy = ay + by, sz = az + bz, sw = aw + bw;
-  const d2 = dx * dx + dy * dy + dz * dz + dw * dw; // |b − a|²
-  const s2 = sx * sx + sy * sy + sz * sz + sw * sw; // |b + a|²
-  if (d2 === 0) {
+  const d2 = dx * dx + dy * dy + dz * dz + dw * dw; // |b − a|², at most 2 on the shorter arc
+  if (!(d2 > 0 && d2 <= 2 && t >= 0 && t <= 1)) return slerpGeneralInto(out, a, b, t, sg);
+  return slerpShortInto(out, ax, ay, az, aw, bx, by, bz, bw, d2, t);
+}
+
+/**
+ * The shorter arc (|b − a|² ≤ 2) from unit a to unit b. For unit quaternions
+ * |b + a|² = 4 − |b − a|², without cancellation here; the arc is
+ * phi = 2·atan2(|b − a|, |b + a|), exact also for nearly equal inputs (no
+ * acos), and sin(phi) = |b − a||b + a| / 2.
+ */
+function slerpShortInto<T extends Quaternion>(
+  out: T,
+  ax: number, ay: number, az: number, aw: number,
+  bx: number, by: number, bz: number, bw: number,
+  d2: number, t: number,
+): T {
+  const dn = Math.sqrt(d2), sn = Math.sqrt(4 - d2);
+  const phi = 2 * Math.atan2(dn, sn);
+  const k = 2 / (dn * sn); // 1 / sin(phi)
+  const ka = Math.sin((1 - t) * phi) * k;
+  const kb = Math.sin(t * phi) * k;
+  out.x = ka * ax + kb * bx;
+  out.y = ka * ay + kb * by;
+  out.z = ka * az + kb * bz;
+  out.w = ka * aw + kb * bw;
+  return out;
+}
+
+/** What `slerpInto` leaves out of its common path: a = b exactly, extrapolation, the long way, bad t. */
+function slerpGeneralInto<T extends Quaternion>(out: T, a: QuaternionLike, b: QuaternionLike, t: number, sg: number): T {
+  checkT(t, 'slerp');
+  const ax = a.x, ay = a.y, az = a.z, aw = a.w;
+  const bx = sg * b.x, by = sg * b.y, bz = sg * b.z, bw = sg * b.w;
+  if (ax === bx && ay === by && az === bz && aw === bw) {
     // a = b exactly: every t gives a.
     out.x = ax; out.y = ay; out.z = az; out.w = aw;
     return out;
   }
-  const dn = Math.sqrt(d2), sn = Math.sqrt(s2);
-  // The arc between a and b: phi = 2·atan2(|b − a|, |b + a|), accurate at both ends (no acos).
-  const phi = 2 * Math.atan2(dn, sn);
-  if (dn <= sn) {
-    // phi ≤ π/2 (always so on the shortest path): the classic form, with
-    // sin(phi) = 2|b−a||b+a| / (|b−a|² + |b+a|²), free of cancellation for small phi.
-    const sinPhi = (2 * dn * sn) / (d2 + s2);
-    let ka = Math.sin((1 - t) * phi) / sinPhi;
-    let kb = Math.sin(t * phi) / sinPhi;
-    if (t < 0 || t > 1) {
-      // Extrapolating: the weights grow (e.g. 3 and −2 at t = −2), and so does rounding; renormalize.
-      const x = ka * ax + kb * bx, y = ka * ay + kb * by, z = ka * az + kb * bz, w = ka * aw + kb * bw;
-      const n = Math.sqrt(x * x + y * y + z * z + w * w);
-      ka /= n; kb /= n;
-    }
-    out.x = ka * ax + kb * bx;
-    out.y = ka * ay + kb * by;
-    out.z = ka * az + kb * bz;
-    out.w = ka * aw + kb * bw;
-    return out;
+  const dx = bx - ax, dy = by - ay, dz = bz - az, dw = bw - aw;
+  const d2 = dx * dx + dy * dy + dz * dz + dw * dw;
+  if (!(d2 <= 2)) return slerpLongWayInto(out, a, b, t, sg);
+  if (!(d2 > 1e-300)) {
+    // a and b differ by less than 1e-150 (|b − a|² may even underflow to 0): the arc is straight
+    // to far below rounding, so the lerp is exact.
+    const s = 1 - t;
+    out.x = s * ax + t * bx; out.y = s * ay + t * by; out.z = s * az + t * bz; out.w = s * aw + t * bw;
+    return renormalize(out);
   }
-  // phi > π/2 (the long way): sin(phi) may be tiny, so instead walk the circle
-  // cos(t·phi)·a + sin(t·phi)·p with p the unit direction of b's part perpendicular to a.
+  // Extrapolating, the weights grow (3 and −2 at t = −2) and so does rounding: renormalize.
+  return renormalize(slerpShortInto(out, ax, ay, az, aw, bx, by, bz, bw, d2, t));
+}
+
+function renormalize<T extends Quaternion>(q: T): T {
+  const n = Math.sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+  q.x /= n; q.y /= n; q.z /= n; q.w /= n;
+  return q;
+}
+
+/**
+ * The long way (phi > π/2, only without the shortest path): sin(phi) may be tiny, so instead walk
+ * the circle cos(t·phi)·a + sin(t·phi)·p with p the unit direction of b's part perpendicular to a.
+ * Kept apart from `slerpInto` so that its common path stays small enough to inline.
+ */
+function slerpLongWayInto<T extends Quaternion>(out: T, a: QuaternionLike, b: QuaternionLike, t: number, sg: number): T {
+  const ax = a.x, ay = a.y, az = a.z, aw = a.w;
+  const bx = sg * b.x, by = sg * b.y, bz = sg * b.z, bw = sg * b.w;
+  const dx = bx - ax, dy = by - ay, dz = bz - az, dw = bw - aw;
+  const sx = ax + bx, sy = ay + by, sz = az + bz, sw = aw + bw;
+  const d2 = dx * dx + dy * dy + dz * dz + dw * dw; // |b − a|²
+  const s2 = sx * sx + sy * sy + sz * sz + sw * sw; // |b + a|², computed directly: it may be tiny
+  const phi = 2 * Math.atan2(Math.sqrt(d2), Math.sqrt(s2));
   const c = (s2 - d2) / (s2 + d2); // cos(phi) = a·b for unit a, b
   let px = bx - c * ax, py = by - c * ay, pz = bz - c * az, pw = bw - c * aw;
   // Second Gram–Schmidt pass: for nearly opposite a and b, p is tiny and the first pass leaves a

@@ -1,5 +1,14 @@
 import { describe, fmt } from './format';
-import { length3, rangeFactor, Vec3, type Vec3Like } from './vec3';
+import { length3 as length3Import, rangeFactor as rangeFactorImport, Vec3 as Vec3Import, type Vec3Like } from './vec3';
+
+// Module-local aliases of the imports used in hot paths. Vitest's module runner (Vite SSR) and
+// CommonJS interop reach an imported binding through a getter on an exports object on every use,
+// which costs more than the arithmetic here; a local const is read once. Native ES modules and
+// bundles (the site build) are unaffected either way.
+type Vec3 = Vec3Import;
+const Vec3 = Vec3Import;
+const length3 = length3Import;
+const rangeFactor = rangeFactorImport;
 
 /**
  * 3×3 matrices, stored as their three columns: the X, Y and Z axes of the
@@ -22,23 +31,23 @@ export const ORTHONORMAL_TOLERANCE = 1e-6;
 /** A 3×3 matrix given by its columns (the local X, Y, Z axes, slide 66). */
 export class Mat3 {
   /** X axis (column 0): x component, i.e. element (row 0, col 0). */
-  xx: number;
+  declare xx: number;
   /** X axis (column 0): y component, element (1, 0). */
-  xy: number;
+  declare xy: number;
   /** X axis (column 0): z component, element (2, 0). */
-  xz: number;
+  declare xz: number;
   /** Y axis (column 1): x component, element (0, 1). */
-  yx: number;
+  declare yx: number;
   /** Y axis (column 1): y component, element (1, 1). */
-  yy: number;
+  declare yy: number;
   /** Y axis (column 1): z component, element (2, 1). */
-  yz: number;
+  declare yz: number;
   /** Z axis (column 2): x component, element (0, 2). */
-  zx: number;
+  declare zx: number;
   /** Z axis (column 2): y component, element (1, 2). */
-  zy: number;
+  declare zy: number;
   /** Z axis (column 2): z component, element (2, 2). */
-  zz: number;
+  declare zz: number;
 
   /** The matrix with columns (xx, xy, xz), (yx, yy, yz), (zx, zy, zz); defaults to the identity. */
   constructor(

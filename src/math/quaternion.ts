@@ -1,12 +1,26 @@
 import {
-  eulerToQuatInto,
-  quatToEuler,
+  eulerToQuatInto as eulerToQuatIntoImport,
+  quatToEuler as quatToEulerImport,
   type EulerResult,
   type EulerSequence,
 } from './euler';
 import { describe, fmt } from './format';
-import { Mat3, ORTHONORMAL_TOLERANCE } from './mat3';
-import { length3, rangeFactor, Vec3, type Vec3Like } from './vec3';
+import { Mat3 as Mat3Import, ORTHONORMAL_TOLERANCE as ORTHONORMAL_TOLERANCE_IMPORT } from './mat3';
+import { length3 as length3Import, rangeFactor as rangeFactorImport, Vec3 as Vec3Import, type Vec3Like } from './vec3';
+
+// Module-local aliases of the imports used in hot paths. Vitest's module runner (Vite SSR) and
+// CommonJS interop reach an imported binding through a getter on an exports object on every use,
+// which costs more than the arithmetic here; a local const is read once. Native ES modules and
+// bundles (the site build) are unaffected either way.
+type Vec3 = Vec3Import;
+const Vec3 = Vec3Import;
+type Mat3 = Mat3Import;
+const Mat3 = Mat3Import;
+const length3 = length3Import;
+const rangeFactor = rangeFactorImport;
+const eulerToQuatInto = eulerToQuatIntoImport;
+const quatToEuler = quatToEulerImport;
+const ORTHONORMAL_TOLERANCE = ORTHONORMAL_TOLERANCE_IMPORT;
 
 /**
  * Quaternions q = x i + y j + z k + w (slide 47 writes a i + b j + c k + d):
@@ -58,13 +72,13 @@ function assertFiniteNumber(v: number, what: string, where: string): void {
 /** A quaternion x i + y j + z k + w; unit quaternions are rotations (slide 53). */
 export class Quaternion implements QuaternionLike {
   /** Coefficient of i. */
-  x: number;
+  declare x: number;
   /** Coefficient of j. */
-  y: number;
+  declare y: number;
   /** Coefficient of k. */
-  z: number;
+  declare z: number;
   /** Real part. */
-  w: number;
+  declare w: number;
 
   /** x i + y j + z k + w; defaults to the identity rotation 1 (slide 59). */
   constructor(x = 0, y = 0, z = 0, w = 1) {
@@ -232,8 +246,12 @@ export class Quaternion implements QuaternionLike {
     const theta = Math.atan2(sinTheta, cosTheta);
     // Make the axis exactly perpendicular to `from` (rounding leaves a component ~1e-16 along it,
     // which would matter once divided by a tiny |a×b|).
-    const along = cx * ax + cy * ay + cz * az;
-    cx -= along * ax; cy -= along * ay; cz -= along * az;
+    // Twice: for nearly parallel or opposite vectors a×b is rounding noise and may lie mostly along
+    // `from`; one pass then leaves a relatively large error ("twice is enough", Kahan–Parlett).
+    for (let pass = 0; pass < 2; pass++) {
+      const along = cx * ax + cy * ay + cz * az;
+      cx -= along * ax; cy -= along * ay; cz -= along * az;
+    }
     let lc = length3(cx, cy, cz);
     if (!(lc > 1e-300)) {
       // Parallel or opposite: any axis perpendicular to `from` gives a minimal rotation.
@@ -705,10 +723,7 @@ export class Quaternion implements QuaternionLike {
 
   /** out = the rotation of the Euler angles in `seq`; see `fromEuler`. */
   static fromEulerInto<T extends Quaternion>(out: T, angles: ArrayLike<number>, seq: EulerSequence): T {
-    if (angles == null || angles.length !== 3) {
-      throw new TypeError(`Quaternion.fromEuler: expected three angles [a, b, c] in radians, got ${describe(angles)}`);
-    }
-    return eulerToQuatInto(out, angles[0], angles[1], angles[2], seq);
+    return eulerToQuatInto(out, angles, seq);
   }
 
   /** out = the rotation matrix of q (columns = rotated axes, slide 66); `RangeError` for q = 0. */

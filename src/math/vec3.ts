@@ -53,11 +53,11 @@ export function length3(x: number, y: number, z: number): number {
 /** A 3D vector (x, y, z); units are whatever the caller's coordinates are. */
 export class Vec3 implements Vec3Like {
   /** x component (right). */
-  x: number;
+  declare x: number;
   /** y component (up, DESIGN.md). */
-  y: number;
+  declare y: number;
   /** z component (towards the viewer in the default three.js camera). */
-  z: number;
+  declare z: number;
 
   /** A vector from its components; all default to 0. */
   constructor(x = 0, y = 0, z = 0) {

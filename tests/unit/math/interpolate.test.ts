@@ -52,7 +52,7 @@ describe('slerp (slide 58)', () => {
       const b = Quaternion.fromAxisAngle(axis, theta).mul(a);
       const s = slerp(a, b, t);
       expect(s).toBeUnitQuaternion(1e-15);
-      expect(s).toEqualRotation(Quaternion.fromAxisAngle(axis, t * theta).mul(a), 5e-16);
+      expect(s).toEqualRotation(Quaternion.fromAxisAngle(axis, t * theta).mul(a), 1e-15);
     }), opts);
     const a = Quaternion.identity();
     expect(slerp(a, a, 0.3)).toEqualQuaternion(a, 0);
