@@ -325,6 +325,61 @@ test.describe('gimbal-lock', () => {
   });
 });
 
+/** Drags with one finger from (x, y) by (dx, dy) through Chromium's touch input (CDP), like a phone. */
+async function touchDrag(page: Page, x: number, y: number, dx: number, dy: number): Promise<void> {
+  const cdp = await page.context().newCDPSession(page);
+  const point = (px: number, py: number) => [{ x: px, y: py, id: 1, radiusX: 4, radiusY: 4, force: 1 }];
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: point(x, y) });
+  for (let i = 1; i <= 6; i++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: point(x + (dx * i) / 6, y + (dy * i) / 6) });
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  await cdp.detach();
+}
+
+test.describe('touch', () => {
+  test.use({ hasTouch: true, viewport: { width: 375, height: 740 } });
+
+  test('a finger drags z on the complex plane', async ({ page }) => {
+    const root = await openDemo(page, 'complex-plane', 'alone');
+    const handle = root.locator('.cp-handle.cp-z');
+    await handle.scrollIntoViewIfNeeded();
+    const box = (await handle.boundingBox())!;
+    await touchDrag(page, box.x + box.width / 2, box.y + box.height / 2, -50, -40);
+    await expect(root.locator('.cp-row-z')).not.toContainText('1.000 + 0.500i');
+  });
+
+  test('a finger turns the quaternion copy of the gimbal demo', async ({ page }) => {
+    const root = await openDemo(page, 'gimbal-lock', 'alone');
+    const view = root.getByRole('group', { name: /Quaternion-controlled aircraft/ });
+    await view.scrollIntoViewIfNeeded();
+    const q = root.locator('.demo-readout').filter({ hasText: /^q/ }).first();
+    const before = await q.innerText();
+    const box = (await view.boundingBox())!;
+    await touchDrag(page, box.x + box.width / 2, box.y + box.height / 2, 60, 20);
+    await expect(q).not.toHaveText(before);
+  });
+
+  test('a finger moves a slider', async ({ page }) => {
+    const root = await openDemo(page, 'rotate-point', 'alone');
+    const slider = root.getByRole('slider', { name: 'Angle of q' });
+    await slider.scrollIntoViewIfNeeded();
+    const box = (await slider.boundingBox())!;
+    await page.touchscreen.tap(box.x + 8, box.y + box.height / 2);
+    await expect(slider).not.toHaveValue('90');
+  });
+});
+
+test('with reduced motion, "Go to gimbal lock" jumps there at once', async ({ page }) => {
+  await page.emulateMedia({ reducedMotion: 'reduce' });
+  const root = await openDemo(page, 'gimbal-lock', 'alone');
+  await settled(page, root);
+  const before = await demoStats(page);
+  await root.getByRole('button', { name: 'Go to gimbal lock' }).click();
+  await expect(root.locator('.demo-status')).toHaveText(/^Gimbal lock/);
+  await page.waitForTimeout(500);
+  // One frame for the jump, maybe one more when the longer status text resizes the figure; the animation would take ~40.
+  expect((await demoStats(page)).frames - before.frames, 'frames for the jump').toBeLessThanOrEqual(3);
+});
+
 test('embedded demos mount when scrolled near and the page never holds more than a few contexts', async ({ page }) => {
   await openRoute(page, '#/slide/62');
   await waitForVisibleDemos(page);
