@@ -142,12 +142,16 @@ export const mount: MountDemo = (host, { embedded, state }) => {
   const axisAngleReadout = lineReadout('Axis–angle');
   const positionReadout = vectorReadout('Position');
   const scaleReadout = vectorReadout('Scale');
-  const matrixCells = Array.from({ length: 16 }, (_, i) => h('span', { class: ['col-x', 'col-y', 'col-z', ''][i % 4] }, '0'));
+  const matrixCells = Array.from({ length: 16 }, (_, i) => h('td', { class: ['col-x', 'col-y', 'col-z', ''][i % 4] }, '0'));
   const matrix = h(
     'div',
     { class: 'demo-readout demo-readout--matrix' },
     h('span', { class: 'demo-readout-title' }, 'Matrix'),
-    h('div', { class: 'demo-b-matrix', role: 'table', 'aria-label': 'Model matrix T·R·S, 4 by 4; columns: rotated X, Y, Z axes times scale, then the position' }, ...matrixCells),
+    h(
+      'table',
+      { class: 'demo-b-matrix', 'aria-label': 'Model matrix T·R·S, 4 by 4: the columns are the rotated X, Y, Z axes times the scale, then the position' },
+      h('tbody', {}, ...[0, 1, 2, 3].map((row) => h('tr', {}, ...matrixCells.slice(4 * row, 4 * row + 4)))),
+    ),
   );
 
   // Typed Euler angles: set the rotation like an editor's inspector (slide 72).

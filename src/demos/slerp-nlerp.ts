@@ -67,7 +67,7 @@ const REDUCED_STEP = 0.1;
 const REDUCED_STEP_MS = 450;
 /** The key sliders use yaw, pitch, roll (intrinsic Y, X, Z: the aircraft's heading, climb and bank). */
 const KEY_SEQUENCE: EulerSequence = 'YXZ';
-const METHOD_COLORS: Readonly<Record<Method, number>> = { lerp: 0x0f766e, nlerp: 0xd97706, slerp: 0x7c3aed };
+const METHOD_COLORS: Readonly<Record<Method, number>> = { lerp: 0x0f766e, nlerp: 0xb45309, slerp: 0x7c3aed };
 
 interface MethodView {
   readonly method: Method;
