@@ -88,7 +88,7 @@ function buildRings(seq: IntrinsicEulerSequence): Ring[] {
     const radius = RING_RADII[i]!;
     group.add(new Mesh(orientTorus(new TorusGeometry(radius, 0.05, 12, 120), normals[i]!), material));
     // The axle reaches out to the ring that holds this one (the outer ring's axle to the fixed stand).
-    const reach = i === 0 ? radius + 0.45 : RING_RADII[i - 1]!;
+    const reach = i === 0 ? radius + 0.3 : RING_RADII[i - 1]!;
     const axleMaterial = new MeshStandardMaterial({ color, roughness: 0.5 });
     group.add(new Mesh(orientCylinder(new CylinderGeometry(0.028, 0.028, 2 * reach, 10), letter), axleMaterial));
     const direction = sequenceAxes(seq)[i]!;
@@ -98,7 +98,7 @@ function buildRings(seq: IntrinsicEulerSequence): Ring[] {
       group.add(knob);
     }
     const label = createLabel(`${SLIDER_NAMES[i]}`, LETTER_COLOR[letter], 0.42);
-    const at = reach + 0.25;
+    const at = reach + 0.2;
     label.position.set(direction.x * at, direction.y * at, direction.z * at);
     group.add(label);
     return { group, material, baseColor: color };
@@ -115,13 +115,13 @@ export const mount: MountDemo = (host, options) => {
     embedded: options.embedded,
     viewCaptions: ['Euler angles (gimbal)', 'Quaternion (drag me)'],
   });
-  layout.root.classList.add('demo-gimbal');
+  layout.root.classList.add('demo-gimbal', 'demo--wide');
   const stage = createStage(layout.figure, { label: 'Three nested gimbal rings holding an aircraft, and a quaternion-controlled copy' });
   const badge = h('span', { class: 'demo-badge', 'aria-hidden': 'true', hidden: true }, 'Gimbal lock');
   layout.views[0]!.append(badge);
 
   // --- Euler view: stand, rings, aircraft.
-  const eulerView = stage.addView(layout.views[0]!, { fitRadius: RING_RADII[0] + 0.2 });
+  const eulerView = stage.addView(layout.views[0]!, { fitRadius: RING_RADII[0] + 0.35 });
   placeCamera(eulerView.camera, CAMERA_POSITION);
   eulerView.scene.add(...createLights());
   const gimbal = new Group();
@@ -140,7 +140,7 @@ export const mount: MountDemo = (host, options) => {
   };
 
   // --- Quaternion view: the same aircraft, driven by a quaternion, with world axes.
-  const quatView = stage.addView(layout.views[1]!, { fitRadius: 1.75 });
+  const quatView = stage.addView(layout.views[1]!, { fitRadius: 2.0 });
   placeCamera(quatView.camera, [3.6, 2.6, 4.4]);
   quatView.scene.add(...createLights(), createAxes(1.5));
   const quatPlane = createAircraft();
