@@ -345,3 +345,20 @@ test('a seed in the route picks the variant, and stays after reload', async ({ p
   await expect(question).toHaveText(text);
   await expect(page.locator('.exercise')).toHaveAttribute('data-seed', '7');
 });
+
+test('on slide 59 a 3D preview holds a WebGL context only while it is on screen', async ({ page }) => {
+  await page.setViewportSize({ width: 1280, height: 700 });
+  await openRoute(page, '#/slide/59');
+  const first = page.locator('rotation-exercise[name="turnabout"]');
+  await first.scrollIntoViewIfNeeded();
+  await first.getByRole('textbox', { name: /Answer/ }).fill('j');
+  await expect(first.locator('.exercise-figure canvas')).toBeVisible();
+  const live = () => page.evaluate(() => window.__demoStats?.liveContexts ?? 0);
+  await expect.poll(live).toBe(1);
+  await page.locator('rotation-exercise[name="left-45-verify"]').scrollIntoViewIfNeeded();
+  await page.evaluate(() => window.scrollTo(0, document.body.scrollHeight));
+  await expect.poll(live).toBe(0);
+  await first.scrollIntoViewIfNeeded();
+  await expect(first.locator('.exercise-figure canvas')).toBeVisible();
+  await expect.poll(live).toBe(1);
+});

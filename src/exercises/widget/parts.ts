@@ -41,6 +41,60 @@ export interface PartEnv {
 
 const PREVIEW_DELAY_MS = 250;
 
+/**
+ * Keeps a WebGL view alive only while its slot is near the screen (DESIGN.md: create a context when
+ * it becomes visible, dispose it when it leaves), so a slide with many exercises stays far below
+ * Chromium's 16 live contexts. A hidden slot wants no view.
+ */
+function whileVisible<V extends { readonly element: HTMLElement; dispose(): void }>(
+  slot: HTMLElement,
+  create: () => Promise<V>,
+  onShow: (view: V) => void,
+): { refresh(): void; current(): V | null; dispose(): void } {
+  let view: V | null = null;
+  let loading = false;
+  let disposed = false;
+  let visible = typeof IntersectionObserver === 'undefined';
+  const refresh = (): void => {
+    if (disposed) return;
+    if (visible && !slot.hidden && !view && !loading) {
+      loading = true;
+      void create().then((v) => {
+        loading = false;
+        if (disposed || !visible || slot.hidden) return v.dispose();
+        view = v;
+        slot.append(v.element);
+        onShow(v);
+      });
+    } else if ((!visible || slot.hidden) && view) {
+      view.dispose();
+      view.element.remove();
+      view = null;
+    }
+  };
+  const observer =
+    typeof IntersectionObserver === 'undefined'
+      ? null
+      : new IntersectionObserver(
+          (entries) => {
+            visible = entries[entries.length - 1].isIntersecting;
+            refresh();
+          },
+          { rootMargin: '150px' },
+        );
+  observer?.observe(slot);
+  return {
+    refresh,
+    current: () => view,
+    dispose() {
+      disposed = true;
+      observer?.disconnect();
+      view?.dispose();
+      view = null;
+    },
+  };
+}
+
 /** Text of rendered content for an accessible name: KaTeX's hidden HTML copy and TeX annotations left out. */
 export function plainText(el: HTMLElement): string {
   const clone = el.cloneNode(true) as HTMLElement;
@@ -117,40 +171,42 @@ function textPart(part: AnswerPart, count: number, env: PartEnv): PartUI {
     preview,
   );
   const target = env.allow3d ? targetRotation(part, env.params) : undefined;
-  let view: import('./rotation-view').CompareView | null = null;
-  let viewLoading = false;
   let disposed = false;
   let timer: ReturnType<typeof setTimeout> | undefined;
   let shown = '';
   let renderId = 0;
-
-  const ensureView = (q: Q) => {
-    if (!target || disposed) return;
-    if (view) return view.setStudent(q);
-    if (viewLoading) return;
-    viewLoading = true;
-    void env.views().then((m) => {
-      if (disposed) return;
-      view = m.createCompareView(target);
-      element.append(view.element);
-      view.setStudent(latestRotation);
-    });
-  };
   let latestRotation: Q | null = null;
+  // The 3D comparison appears with the first readable rotation and then stays (no layout jumps).
+  const slot = h('div', { class: 'exercise-view-slot', hidden: true });
+  if (target) element.append(slot);
+  const views = target
+    ? whileVisible(
+        slot,
+        () => env.views().then((m) => m.createCompareView(target)),
+        (v) => v.setStudent(latestRotation),
+      )
+    : null;
+  const showRotation = (q: Q | null) => {
+    latestRotation = q;
+    if (!views || disposed) return;
+    if (q && slot.hidden) {
+      slot.hidden = false;
+      views.refresh();
+    }
+    views.current()?.setStudent(q);
+  };
 
   const render = (model: PreviewModel) => {
     const mine = ++renderId;
     preview.dataset.state = model.kind;
     if (model.kind === 'empty') {
       preview.replaceChildren();
-      latestRotation = null;
-      view?.setStudent(null);
+      showRotation(null);
       return;
     }
     if (model.kind === 'error') {
       // The last readable rotation would be misleading next to an unreadable answer.
-      latestRotation = null;
-      view?.setStudent(null);
+      showRotation(null);
       const at = Math.min(Math.max(model.position - 1, 0), model.text.length);
       const shownText = model.text.length > 80 ? null : model.text;
       replace(
@@ -181,9 +237,7 @@ function textPart(part: AnswerPart, count: number, env: PartEnv): PartUI {
         math.textContent = model.latex;
       }
     });
-    latestRotation = model.rotation ?? null;
-    if (model.rotation) ensureView(model.rotation);
-    else view?.setStudent(null);
+    showRotation(model.rotation ?? null);
   };
 
   const update = () => {
@@ -223,8 +277,7 @@ function textPart(part: AnswerPart, count: number, env: PartEnv): PartUI {
     dispose() {
       disposed = true;
       if (timer) clearTimeout(timer);
-      view?.dispose();
-      view = null;
+      views?.dispose();
     },
   };
 }
@@ -316,16 +369,21 @@ function orientationPart(part: OrientationPart, count: number, env: PartEnv): Pa
   const start = startRotation(part, env.params);
   const target = targetRotation(part, env.params) ?? Qm.ONE;
   let q: Q = start;
-  let view: import('./rotation-view').OrientationView | null = null;
-  let disposed = false;
   const readout = h('p', { class: 'exercise-orientation-readout', 'aria-live': 'polite', 'data-testid': 'orientation-readout' });
-  const figureSlot = h('div', { class: 'exercise-orientation-figure' });
+  const figureSlot = h('div', { class: 'exercise-view-slot exercise-view-slot--orientation', hidden: !env.allow3d });
   const set = (next: Q) => {
     q = Qm.normalize(next) ?? Qm.ONE;
     readout.textContent = `Model rotation: ${labelledQuaternion(q)}`;
-    view?.set(q);
+    views?.current()?.set(q);
   };
   const turn = (delta: Q) => set(Qm.mul(delta, q));
+  const views = env.allow3d
+    ? whileVisible(
+        figureSlot,
+        () => env.views().then((m) => m.createOrientationView(target, turn)),
+        (v) => v.set(q),
+      )
+    : null;
   const buttons = AXES.flatMap(([axisName, axis]) =>
     [-STEP_DEG, STEP_DEG].map((deg) => {
       const b = h(
@@ -355,14 +413,6 @@ function orientationPart(part: OrientationPart, count: number, env: PartEnv): Pa
     readout,
   );
   set(start);
-  if (env.allow3d) {
-    void env.views().then((m) => {
-      if (disposed) return;
-      view = m.createOrientationView(target, turn);
-      figureSlot.append(view.element);
-      view.set(q);
-    });
-  }
   return {
     part,
     element,
@@ -372,9 +422,7 @@ function orientationPart(part: OrientationPart, count: number, env: PartEnv): Pa
       if (invalid) buttons[0]?.focus();
     },
     dispose() {
-      disposed = true;
-      view?.dispose();
-      view = null;
+      views?.dispose();
     },
   };
 }
