@@ -12,6 +12,7 @@ import './lecture.css';
 import '../demos/element';
 import '../exercises/element';
 import slideIndex from 'virtual:slides-index';
+import exerciseIndex from 'virtual:exercises-index';
 import loaders, { type RenderedSlide } from 'virtual:slides-content';
 import { DEMO_TITLES, isDemoName } from '../demos/names';
 import { h, setTrustedHtml } from '../ui/dom';
@@ -76,12 +77,31 @@ function slideArticle(slide: RenderedSlide, print: boolean): HTMLElement {
   const title = h('h1', { id: headingId, class: 'slide-title' });
   setTrustedHtml(title, slide.titleHtml);
   const meta = h('p', { class: 'slide-meta' }, h('span', { class: 'slide-number' }, `Slide ${slide.n}`), slide.added ? h('span', { class: 'added-badge', title: 'This slide was added to the original deck for the web lecture' }, 'added') : null);
+  const body = h('div', { class: 'slide-body' }, slideContent(slide, print));
   return h(
     'article',
     { class: 'slide', id: `slide-${slide.n}`, 'aria-labelledby': headingId, tabindex: '-1', 'data-slide': slide.n },
     h('header', { class: 'slide-header' }, meta, title),
-    h('div', { class: 'slide-body' }, slideContent(slide, print)),
+    body,
+    slideExercises(slide.n, body, print),
   );
+}
+
+/**
+ * The exercises whose file names this slide (`slide: <n>`) and that the slide's text does not already
+ * place: adding an exercise file is enough to put it on its slide.
+ */
+function slideExercises(n: number, body: HTMLElement, print: boolean): HTMLElement | null {
+  const placed = new Set([...body.querySelectorAll('rotation-exercise, .exercise-print code')].map((el) => el.getAttribute('name') ?? el.textContent ?? ''));
+  const extra = exerciseIndex.filter((e) => e.slide === n && !e.error && !placed.has(e.id));
+  if (extra.length === 0) return null;
+  const headingId = `slide-exercises-${n}`;
+  const items = extra.map((e) =>
+    print
+      ? h('li', {}, e.title, ': answer it online at ', h('code', {}, `#/exercise/${e.id}`))
+      : h('li', {}, h('rotation-exercise' as 'div', { name: e.id })),
+  );
+  return h('section', { class: 'slide-exercises', 'aria-labelledby': headingId }, h('h2', { id: headingId }, 'Exercises on this slide'), h('ul', { class: 'slide-exercise-list' }, ...items));
 }
 
 /** Mounts the deck. Keeps the `mountView` contract of src/ui/view.ts: slide changes update in place. */
