@@ -75,7 +75,11 @@ export class Complex {
       const a = this.re / m;
       const b = this.im / m;
       const n2 = a * a + b * b;
-      return new Complex(a / n2 / m, -b / n2 / m);
+      const r = new Complex(a / n2 / m, -b / n2 / m);
+      if (!(Math.abs(r.re) + Math.abs(r.im) < Infinity)) {
+        throw new RangeError(`Complex.inverse: the inverse of a number this small (${this.re}, ${this.im}) is too large for a number`);
+      }
+      return r;
     }
     return new Complex(this.re / n, -this.im / n);
   }

@@ -371,7 +371,7 @@ export class Quaternion implements QuaternionLike {
     return new Quaternion(-this.x, -this.y, -this.z, this.w);
   }
 
-  /** Inverse q⁻¹ = q̄ / |q|² (slide 48); the conjugate for a unit quaternion. `RangeError` for 0. */
+  /** Inverse q⁻¹ = q̄ / |q|² (slide 48); the conjugate for a unit quaternion. `RangeError` for 0 (or |q| < ~1e-308, whose inverse overflows). */
   inverse(): Quaternion {
     const n2 = this.x * this.x + this.y * this.y + this.z * this.z + this.w * this.w;
     if (n2 > TINY_SQ && n2 < HUGE_SQ) {
@@ -380,8 +380,12 @@ export class Quaternion implements QuaternionLike {
     const n = length4(this.x, this.y, this.z, this.w);
     if (n === 0) throw new RangeError('Quaternion.inverse: the zero quaternion has no inverse');
     if (!(n < Infinity)) throw new RangeError(`Quaternion.inverse: not finite: ${this.toString()}`);
-    // Divide by n twice so that tiny or huge quaternions do not under- or overflow.
-    return new Quaternion(-this.x / n / n, -this.y / n / n, -this.z / n / n, this.w / n / n);
+    // Divide by n twice so that tiny or huge quaternions do not under- or overflow needlessly.
+    const r = new Quaternion(-this.x / n / n, -this.y / n / n, -this.z / n / n, this.w / n / n);
+    if (!(Math.abs(r.x) + Math.abs(r.y) + Math.abs(r.z) + Math.abs(r.w) < Infinity)) {
+      throw new RangeError(`Quaternion.inverse: the inverse of a quaternion this small (|q| = ${n}) is too large for a number`);
+    }
+    return r;
   }
 
   /** Magnitude |q| = √(x² + y² + z² + w²) (slide 47). */
@@ -569,12 +573,13 @@ export class Quaternion implements QuaternionLike {
     return Quaternion.toMatrix3Into(new Mat3(), this);
   }
 
-  /** The rotated X axis, the matrix's first column (slide 66; Unreal `GetAxisX`, slide 73). */
+  /** The rotated X axis, the matrix's first column (slide 66; Unreal `GetAxisX`, slide 73). `RangeError` for q = 0. */
   axisX(): Vec3 {
     let x = this.x, y = this.y, z = this.z, w = this.w;
     const f = rangeFactor(x, y, z, w);
     if (f !== 1) { x *= f; y *= f; z *= f; w *= f; }
     const s = 2 / (x * x + y * y + z * z + w * w);
+    if (!(s > 0 && s < Infinity)) notARotation(this, 'axisX');
     return new Vec3(1 - s * (y * y + z * z), s * (x * y + z * w), s * (x * z - y * w));
   }
 
@@ -584,6 +589,7 @@ export class Quaternion implements QuaternionLike {
     const f = rangeFactor(x, y, z, w);
     if (f !== 1) { x *= f; y *= f; z *= f; w *= f; }
     const s = 2 / (x * x + y * y + z * z + w * w);
+    if (!(s > 0 && s < Infinity)) notARotation(this, 'axisY');
     return new Vec3(s * (x * y - z * w), 1 - s * (x * x + z * z), s * (y * z + x * w));
   }
 
@@ -593,6 +599,7 @@ export class Quaternion implements QuaternionLike {
     const f = rangeFactor(x, y, z, w);
     if (f !== 1) { x *= f; y *= f; z *= f; w *= f; }
     const s = 2 / (x * x + y * y + z * z + w * w);
+    if (!(s > 0 && s < Infinity)) notARotation(this, 'axisZ');
     return new Vec3(s * (x * z + y * w), s * (y * z - x * w), 1 - s * (x * x + y * y));
   }
 
@@ -700,20 +707,11 @@ export class Quaternion implements QuaternionLike {
 
   /** out = the rotation by `angleRad` about `axis` (slide 55); see `fromAxisAngle`. */
   static fromAxisAngleInto<T extends Quaternion>(out: T, axis: Vec3Like, angleRad: number): T {
-    let ax = axis.x, ay = axis.y, az = axis.z;
-    let len2 = ax * ax + ay * ay + az * az;
-    if (!(len2 > TINY_SQ && len2 < HUGE_SQ)) {
-      const f = rangeFactor(ax, ay, az);
-      ax *= f; ay *= f; az *= f;
-      len2 = ax * ax + ay * ay + az * az;
-      if (!(len2 > 0 && len2 < Infinity)) {
-        throw new RangeError(`Quaternion.fromAxisAngle: the axis must be a finite non-zero vector, got (${axis.x}, ${axis.y}, ${axis.z})`);
-      }
-    }
-    const len = Math.sqrt(len2);
-    if (angleRad - angleRad !== 0) assertFiniteNumber(angleRad, 'the angle', 'Quaternion.fromAxisAngle');
+    const ax = axis.x, ay = axis.y, az = axis.z;
+    const len2 = ax * ax + ay * ay + az * az;
+    if (!(len2 > TINY_SQ && len2 < HUGE_SQ) || angleRad - angleRad !== 0) return fromAxisAngleSlow(out, axis, angleRad);
     const h = 0.5 * angleRad;
-    const s = Math.sin(h) / len;
+    const s = Math.sin(h) / Math.sqrt(len2); // the axis need not be unit
     out.x = ax * s;
     out.y = ay * s;
     out.z = az * s;
@@ -754,6 +752,28 @@ export class Quaternion implements QuaternionLike {
     out.zz = 1 - (xx + yy);
     return out;
   }
+}
+
+/** `fromAxisAngleInto` for a tiny, huge, zero or non-finite axis or a non-finite angle (kept apart so the common path inlines). */
+function fromAxisAngleSlow<T extends Quaternion>(out: T, axis: Vec3Like, angleRad: number): T {
+  assertFiniteNumber(angleRad, 'the angle', 'Quaternion.fromAxisAngle');
+  const f = rangeFactor(axis.x, axis.y, axis.z);
+  const ax = axis.x * f, ay = axis.y * f, az = axis.z * f;
+  const len2 = ax * ax + ay * ay + az * az;
+  if (!(len2 > 0 && len2 < Infinity)) {
+    throw new RangeError(`Quaternion.fromAxisAngle: the axis must be a finite non-zero vector, got (${axis.x}, ${axis.y}, ${axis.z})`);
+  }
+  const h = 0.5 * angleRad;
+  const s = Math.sin(h) / Math.sqrt(len2);
+  out.x = ax * s;
+  out.y = ay * s;
+  out.z = az * s;
+  out.w = Math.cos(h);
+  return out;
+}
+
+function notARotation(q: QuaternionLike, where: string): never {
+  throw new RangeError(`Quaternion.${where}: not a rotation (zero or non-finite quaternion ${notation(q, 4, ' ')})`);
 }
 
 function notation(q: QuaternionLike, digits: number, space: string): string {

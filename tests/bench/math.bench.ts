@@ -37,7 +37,8 @@ const QA = range(N).map(() => Quaternion.random(rand));
 const QB = range(N).map(() => Quaternion.random(rand));
 const QS = range(N).map((k) => QA[k].scale(0.5 + 2 * rand())); // not unit, for normalize
 const V = range(N).map(() => new Vec3(rand() * 20 - 10, rand() * 20 - 10, rand() * 20 - 10));
-const AXES = range(N).map(() => new Vec3(rand() * 2 - 1, rand() * 2 - 1, rand() * 2 - 1).normalize());
+// Unit axes built the same way for every library (three.js and gl-matrix require unit axes).
+const AXES = range(N).map(() => Vec3.from(new Vec3(rand() * 2 - 1, rand() * 2 - 1, rand() * 2 - 1).normalize()));
 const ANG = range(N).map(() => (rand() * 2 - 1) * Math.PI);
 const EUL: EulerAngles[] = range(N).map(() => [(rand() * 2 - 1) * Math.PI, (rand() - 0.5) * Math.PI, (rand() * 2 - 1) * Math.PI]);
 const T = range(N).map(() => rand());
