@@ -108,7 +108,9 @@ function replace(el: HTMLElement, ...children: (Node | null)[]): void {
 
 function fieldName(part: AnswerPart, count: number, suffix = ''): string {
   const label = part.label ?? (count > 1 ? part.id : '');
-  return `Answer${label ? ` ${label}` : ''}${suffix}`;
+  // "Answer (a) …" for lettered parts, "Answer: Orientation of the model" for a plain label.
+  const joined = !label ? '' : /^[([]/.test(label) ? ` ${label}` : `: ${label}`;
+  return `Answer${joined}${suffix}`;
 }
 
 function formatHelp(part: AnswerPart): string {
