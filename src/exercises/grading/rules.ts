@@ -4,9 +4,10 @@
  * so, what to tell the student. They run after the exercise's own misconceptions, for every
  * exercise where they fit (issue: "the engine also knows the general ones").
  *
- * Rule names (FeedbackItem.rule): identity, not-unit, full-angle, half-angle, sign, w-first,
- * degrees-for-radians, radians-for-degrees, product-not-sandwich, sandwich-reversed, unrotated,
- * not-a-point, rounded, negated (accepted −q), negated-exact, describe.
+ * Rule names (FeedbackItem.rule), as listed in exercises/README.md: identity, not-unit, full-angle,
+ * half-angle, sign, w-first, degrees-for-radians, radians-for-degrees, product-not-sandwich,
+ * sandwich-reversed, unrotated, not-a-point, length, rounded, negated (on an accepted −q),
+ * negated-exact, orientation-off, describe; the graders add choice, choice-count and exercise.
  */
 import { productFactors, quat as Qm, ungroup, walk, type Env, type Node, type Q } from '../expr';
 import type { FeedbackItem, Tolerance } from '../types';
