@@ -252,13 +252,14 @@ export const mount: MountDemo = (host, { embedded, state }) => {
     const axesText = mode === 'scale' || space === 'local' ? 'the model’s own axes' : 'the world axes';
     nudgeTitle.textContent = `${what} ${axesText} (keys: ← → X, ↓ ↑ Y, Page Down/Up Z${mode === 'scale' ? ', − + all' : ''}):`;
     const rows: HTMLElement[] = [];
+    const symbols = (sign: 1 | -1): string => (mode === 'scale' ? (sign > 0 ? '×' + NUDGE.scaleFactor : '÷' + NUDGE.scaleFactor) : sign > 0 ? '+' : '−');
     const label = (axis: AxisName | 'uniform', sign: 1 | -1): string => {
       const name = axis === 'uniform' ? 'uniformly' : axis.toUpperCase();
       if (mode === 'rotate' && axis !== 'uniform') return `Turn ${sign > 0 ? '+' : '−'}${NUDGE.rotateDeg}° about ${name}`;
       if (mode === 'translate' && axis !== 'uniform') return `Move ${sign > 0 ? '+' : '−'}${NUDGE.translate} along ${name}`;
-      return `${sign > 0 ? 'Grow' : 'Shrink'} ${axis === 'uniform' ? 'uniformly' : `along ${name}`}`;
+      // The visible text (×1.25 / ÷1.25) starts the accessible name, as WCAG's "label in name" asks.
+      return `${symbols(sign)} ${axis === 'uniform' ? 'uniformly' : `along ${name}`} (${sign > 0 ? 'grow' : 'shrink'})`;
     };
-    const symbols = (sign: 1 | -1): string => (mode === 'scale' ? (sign > 0 ? '×' + NUDGE.scaleFactor : '÷' + NUDGE.scaleFactor) : sign > 0 ? '+' : '−');
     for (const axis of [...AXES, ...(mode === 'scale' ? (['uniform'] as const) : [])]) {
       const name = axis === 'uniform' ? 'All' : axis.toUpperCase();
       rows.push(

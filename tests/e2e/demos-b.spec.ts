@@ -360,9 +360,9 @@ test.describe('gizmos', () => {
     await expect(readoutTitled(root, 'Position')).toContainText('x 0.2500');
 
     await root.getByRole('button', { name: 'Scale (R)' }).press('Enter');
-    await root.getByRole('button', { name: 'Grow uniformly' }).press('Enter');
+    await root.getByRole('button', { name: '×1.25 uniformly (grow)' }).press('Enter');
     await expect(readoutTitled(root, 'Scale')).toContainText('y 1.2500');
-    await root.getByRole('button', { name: 'Shrink along Z' }).press('Enter');
+    await root.getByRole('button', { name: '÷1.25 along Z (shrink)' }).press('Enter');
     await expect(readoutTitled(root, 'Scale')).toContainText('z 1.0000');
 
     const local = root.getByRole('checkbox', { name: /local/ });
