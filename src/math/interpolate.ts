@@ -101,10 +101,10 @@ export function slerpInto<T extends Quaternion>(
 }
 
 /**
- * The shorter arc (|b − a|² ≤ 2) from unit a to unit b. For unit quaternions
- * |b + a|² = 4 − |b − a|², without cancellation here; the arc is
- * phi = 2·atan2(|b − a|, |b + a|), exact also for nearly equal inputs (no
- * acos), and sin(phi) = |b − a||b + a| / 2.
+ * The shorter arc (|b − a|² ≤ 2) from unit a to unit b. Everything comes from
+ * d² = |b − a|², computed from differences (no cancellation, unlike 1 − (a·b)²):
+ * cos(phi) = 1 − d²/2 and sin(phi) = √(d²·(1 − d²/4)), so phi = atan2(sin, cos)
+ * is exact also for nearly equal inputs (no acos, no switch to lerp).
  */
 function slerpShortInto<T extends Quaternion>(
   out: T,
@@ -112,9 +112,9 @@ function slerpShortInto<T extends Quaternion>(
   bx: number, by: number, bz: number, bw: number,
   d2: number, t: number,
 ): T {
-  const dn = Math.sqrt(d2), sn = Math.sqrt(4 - d2);
-  const phi = 2 * Math.atan2(dn, sn);
-  const k = 2 / (dn * sn); // 1 / sin(phi)
+  const sinPhi = Math.sqrt(d2 * (1 - 0.25 * d2));
+  const phi = Math.atan2(sinPhi, 1 - 0.5 * d2);
+  const k = 1 / sinPhi;
   const ka = Math.sin((1 - t) * phi) * k;
   const kb = Math.sin(t * phi) * k;
   out.x = ka * ax + kb * bx;

@@ -16,7 +16,7 @@ export const VARIANT_LABEL: Record<Variant, string> = {
 
 interface TinybenchTask {
   name: string;
-  result?: { hz: number; min: number; rme: number; error?: unknown };
+  result?: { hz: number; min: number; p75: number; rme: number; error?: unknown };
 }
 
 const tasks = new Map<string, Map<Variant, TinybenchTask>>();
@@ -34,10 +34,10 @@ export function track(op: string, variant: Variant, time = 500): { time: number;
   };
 }
 
-/** ops/ms from the best sample (least disturbed by other processes) and from the mean (tinybench's hz). */
-function rates(t: TinybenchTask | undefined): { best: number; mean: number } {
-  if (!t?.result || t.result.error) return { best: NaN, mean: NaN };
-  return { best: N / t.result.min, mean: (t.result.hz * N) / 1000 };
+/** ops/ms from the best sample (least disturbed by other processes) and from the 75th percentile sample. */
+function rates(t: TinybenchTask | undefined): { best: number; p75: number } {
+  if (!t?.result || t.result.error) return { best: NaN, p75: NaN };
+  return { best: N / t.result.min, p75: N / t.result.p75 };
 }
 
 const pad = (s: string, n: number): string => (s.length >= n ? s : s + ' '.repeat(n - s.length));
@@ -50,21 +50,21 @@ export interface SummaryRow {
   value: number; into: number; three: number; gl: number;
   peer: string;
   valueRatio: number; intoRatio: number;
-  valueRatioMean: number;
+  valueRatioP75: number;
 }
 
-/** One row per operation, from the best samples; `valueRatioMean` uses the means instead. */
+/** One row per operation, from the best samples; `valueRatioP75` uses the 75th percentiles instead. */
 export function summaryRows(): SummaryRow[] {
   const rows: SummaryRow[] = [];
   for (const [op, m] of tasks) {
     const [value, into, three, gl] = (['value', 'into', 'three', 'gl'] as const).map((v) => rates(m.get(v)));
     const peerIsThree = three.best >= gl.best;
     const best = peerIsThree ? three.best : gl.best;
-    const bestMean = Math.max(three.mean, gl.mean);
+    const bestP75 = Math.max(three.p75, gl.p75);
     rows.push({
       op, value: value.best, into: into.best, three: three.best, gl: gl.best,
       peer: peerIsThree ? 'three.js' : 'gl-matrix',
-      valueRatio: value.best / best, intoRatio: into.best / best, valueRatioMean: value.mean / bestMean,
+      valueRatio: value.best / best, intoRatio: into.best / best, valueRatioP75: value.p75 / bestP75,
     });
   }
   return rows;
@@ -73,19 +73,19 @@ export function summaryRows(): SummaryRow[] {
 /** Prints the ratio table to stdout. */
 export function printSummary(): void {
   const rows = summaryRows();
-  const head = ['operation', 'value', '*Into', 'three.js', 'gl-matrix', 'faster peer', 'value/peer', '*Into/peer', 'value/peer (means)'];
-  const w = [14, 8, 8, 9, 9, 11, 10, 10, 18];
+  const head = ['operation', 'value', '*Into', 'three.js', 'gl-matrix', 'faster peer', 'value/peer', '*Into/peer', 'value/peer (p75)'];
+  const w = [14, 8, 8, 9, 9, 11, 10, 10, 16];
   const line = (cells: string[]): string => cells.map((c, n) => (n === 0 || n === 5 ? pad(c, w[n]) : lpad(c, w[n]))).join('  ');
   const out = [
     '',
     `Rotation math, ops per millisecond (higher is better). Each sample runs the operation on ${N} different inputs;`,
-    'ops/ms come from the best sample of each benchmark (least disturbed by other processes); the last column uses tinybench means.',
+    'ops/ms come from the best sample of each benchmark (least disturbed by other processes); the last column compares 75th-percentile samples.',
     'value = this module\'s value-style API (a new object per call); *Into = its allocation-free twins; peers write into a preallocated output.',
     'Ratio = this module / the faster of three.js and gl-matrix; ≥ 1.00× meets the goal of issue 3.',
     '',
     line(head),
     line(w.map((n) => '-'.repeat(n))),
-    ...rows.map((r) => line([r.op, num(r.value), num(r.into), num(r.three), num(r.gl), r.peer, ratio(r.valueRatio), ratio(r.intoRatio), ratio(r.valueRatioMean)])),
+    ...rows.map((r) => line([r.op, num(r.value), num(r.into), num(r.three), num(r.gl), r.peer, ratio(r.valueRatio), ratio(r.intoRatio), ratio(r.valueRatioP75)])),
     '',
     `Value style ≥ 1.0× the faster peer on ${rows.filter((r) => r.valueRatio >= 1).length} of ${rows.length} operations (best samples).`,
     '',
