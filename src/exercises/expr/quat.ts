@@ -1,8 +1,10 @@
 /**
- * The small quaternion arithmetic the answer language needs (q = x i + y j + z k + w, Hamilton
- * product, DESIGN.md). Kept here rather than imported from src/math so that the expression engine is
- * self-contained and its overflow handling is local; values are plain immutable records.
+ * The quaternion values of the answer language (q = x i + y j + z k + w, Hamilton product, DESIGN.md),
+ * as plain immutable records. Every operation is computed by src/math, the one place where the
+ * lecture's rotation math lives; this module only adapts it to the evaluator, which reports an
+ * impossible operation (inverse of 0, …) as `undefined` rather than an exception.
  */
+import { Quaternion } from '../../math';
 
 /** A quaternion value x i + y j + z k + w. Real numbers have x = y = z = 0. */
 export interface Q {
@@ -17,86 +19,68 @@ export const real = (w: number): Q => ({ x: 0, y: 0, z: 0, w });
 export const ZERO = real(0);
 export const ONE = real(1);
 
+const from = (a: Q): Quaternion => (a instanceof Quaternion ? a : new Quaternion(a.x, a.y, a.z, a.w));
+
+/** Runs a src/math operation that throws a RangeError for impossible input; `undefined` then. */
+function attempt(op: () => Q): Q | undefined {
+  try {
+    return op();
+  } catch (error) {
+    if (error instanceof RangeError) return undefined;
+    throw error;
+  }
+}
+
 export const isReal = (a: Q): boolean => a.x === 0 && a.y === 0 && a.z === 0;
-export const add = (a: Q, b: Q): Q => q(a.x + b.x, a.y + b.y, a.z + b.z, a.w + b.w);
-export const sub = (a: Q, b: Q): Q => q(a.x - b.x, a.y - b.y, a.z - b.z, a.w - b.w);
-export const neg = (a: Q): Q => q(-a.x, -a.y, -a.z, -a.w);
-export const scale = (a: Q, s: number): Q => q(a.x * s, a.y * s, a.z * s, a.w * s);
-export const conj = (a: Q): Q => q(-a.x, -a.y, -a.z, a.w);
-export const dot = (a: Q, b: Q): number => a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w;
-export const norm = (a: Q): number => Math.hypot(a.x, a.y, a.z, a.w);
+export const add = (a: Q, b: Q): Q => from(a).add(b);
+export const sub = (a: Q, b: Q): Q => from(a).sub(b);
+export const neg = (a: Q): Q => from(a).neg();
+export const scale = (a: Q, s: number): Q => from(a).scale(s);
+export const conj = (a: Q): Q => from(a).conjugate();
+export const dot = (a: Q, b: Q): number => from(a).dot(b);
+export const norm = (a: Q): number => from(a).norm();
 
 /** Hamilton product a·b (i j = k, j i = −k): rotates by b first, then by a (slide 54). */
-export function mul(a: Q, b: Q): Q {
-  return q(
-    a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-    a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
-    a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w,
-    a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
-  );
-}
+export const mul = (a: Q, b: Q): Q => from(a).mul(b);
 
 /** q⁻¹ = q̄ / |q|² (slide 48); undefined for 0. */
-export function inv(a: Q): Q | undefined {
-  const n2 = dot(a, a);
-  if (n2 === 0) return undefined;
-  return scale(conj(a), 1 / n2);
-}
+export const inv = (a: Q): Q | undefined => attempt(() => from(a).inverse());
 
 /** q / |q|; undefined for 0. */
-export function normalize(a: Q): Q | undefined {
-  const n = norm(a);
-  if (n === 0) return undefined;
-  return scale(a, 1 / n);
-}
+export const normalize = (a: Q): Q | undefined => attempt(() => from(a).normalize());
 
-/** exp(q) = e^w (cos|v| + v̂ sin|v|). */
-export function exp(a: Q): Q {
-  const v = Math.hypot(a.x, a.y, a.z);
-  const ew = Math.exp(a.w);
-  const s = v === 0 ? 1 : Math.sin(v) / v;
-  return q(ew * s * a.x, ew * s * a.y, ew * s * a.z, ew * Math.cos(v));
-}
+/** exp(q) = e^w (cos|v| + v̂ sin|v|); a non-finite result is left for the evaluator to report. */
+export const exp = (a: Q): Q => attempt(() => from(a).exp()) ?? q(NaN, NaN, NaN, Infinity);
 
-/** log(q) = ln|q| + v̂ acos(w/|q|); undefined for 0 and for negative reals (no unique axis). */
+/**
+ * log(q) = ln|q| + v̂ atan2(|v|, w); undefined for 0 and for negative reals, whose axis is not
+ * unique (src/math picks i there, but a student's expression should not get a silent choice).
+ */
 export function log(a: Q): Q | undefined {
-  const n = norm(a);
-  if (n === 0) return undefined;
-  const v = Math.hypot(a.x, a.y, a.z);
-  if (v === 0) return a.w > 0 ? real(Math.log(n)) : undefined;
-  const angle = Math.acos(Math.max(-1, Math.min(1, a.w / n)));
-  const s = angle / v;
-  return q(a.x * s, a.y * s, a.z * s, Math.log(n));
+  if (isReal(a) && a.w < 0) return undefined;
+  return attempt(() => from(a).log());
 }
 
 /** The rotation by `angleRad` about a unit axis: (sin(α/2) â, cos(α/2)) (slide 55). */
-export function fromAxisAngle(axis: { x: number; y: number; z: number }, angleRad: number): Q {
-  const s = Math.sin(angleRad / 2);
-  return q(axis.x * s, axis.y * s, axis.z * s, Math.cos(angleRad / 2));
-}
+export const fromAxisAngle = (axis: { x: number; y: number; z: number }, angleRad: number): Q =>
+  Quaternion.fromAxisAngle(axis, angleRad);
 
-/** Angle (radians, in [0, π]) and unit axis of the rotation of a non-zero quaternion. */
+/** Angle (radians, in [0, π]) and unit axis of the rotation of a non-zero quaternion (identity: +Y, 0). */
 export function toAxisAngle(a: Q): { axis: { x: number; y: number; z: number }; angle: number } {
-  const u = normalize(a) ?? ONE;
-  const v = Math.hypot(u.x, u.y, u.z);
-  // 2·atan2(|v|, w) is accurate near 0 and π alike; take w ≥ 0 so the angle is in [0, π].
-  const sign = u.w < 0 ? -1 : 1;
-  const angle = 2 * Math.atan2(v, Math.abs(u.w));
-  if (v < 1e-15) return { axis: { x: 0, y: 1, z: 0 }, angle: 0 };
-  return { axis: { x: (sign * u.x) / v, y: (sign * u.y) / v, z: (sign * u.z) / v }, angle };
+  let result: { axis: { x: number; y: number; z: number }; angle: number } | undefined;
+  try {
+    result = from(a).toAxisAngle();
+  } catch {
+    result = undefined; // zero or non-finite: treated as no rotation
+  }
+  if (!result || result.angle === 0) return { axis: { x: 0, y: 1, z: 0 }, angle: 0 };
+  return result;
 }
 
 /** The angle between the rotations of two non-zero quaternions, in radians (q and −q are the same). */
 export function rotationAngleBetween(a: Q, b: Q): number {
-  const ua = normalize(a);
-  const ub = normalize(b);
-  if (!ua || !ub) return Math.PI;
-  const d = Math.min(1, Math.abs(dot(ua, ub)));
-  // 2·atan2(|a − b|, |a + b|) (with b flipped to the near side) is accurate for tiny angles, unlike acos.
-  const s = dot(ua, ub) < 0 ? -1 : 1;
-  const diff = norm(sub(ua, scale(ub, s)));
-  const sum = norm(add(ua, scale(ub, s)));
-  return d >= 1 && diff === 0 ? 0 : 4 * Math.atan2(diff, sum);
+  if (norm(a) === 0 || norm(b) === 0) return Math.PI;
+  return from(a).angleTo(b);
 }
 
 /** True if all components are finite numbers. */
