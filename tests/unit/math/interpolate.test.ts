@@ -34,6 +34,8 @@ describe('slerp (slide 58)', () => {
 
   test('takes the shortest path by default (flip b when a·b < 0) and the long way without it', () => {
     fc.assert(fc.property(unitQuat, unitQuat, tArb, (a, b, t) => {
+      // At a·b = 0 both ways are equally short (a 180° turn) and either is right: no single answer to check.
+      fc.pre(Math.abs(a.dot(b)) > 1e-12);
       const near = a.dot(b) >= 0 ? b : b.neg();
       const far = near.neg();
       expect(slerp(a, far, t)).toEqualQuaternion(slerp(a, near, t), 1e-15);
