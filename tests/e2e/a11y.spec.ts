@@ -7,8 +7,9 @@ import type { Page } from '@playwright/test';
 import { DEMO_NAMES } from '../../src/demos/names';
 import { test, expect, openRoute } from './fixtures';
 
-async function audit(page: Page, label: string): Promise<void> {
-  const results = await new AxeBuilder({ page }).withTags(['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa']).analyze();
+async function audit(page: Page, label: string, onlyRules?: string[]): Promise<void> {
+  const builder = new AxeBuilder({ page }).withTags(['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa']);
+  const results = await (onlyRules ? builder.withRules(onlyRules) : builder).analyze();
   const serious = results.violations
     .filter((v) => v.impact === 'serious' || v.impact === 'critical')
     .map((v) => `${label}: ${v.id} (${v.impact}): ${v.help} — ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(' | ')}`);
@@ -29,7 +30,8 @@ for (const colorScheme of ['light', 'dark'] as const) {
         if (seen.has(url)) break;
         seen.add(url);
         await expect(page.getByRole('heading', { level: 1 }).first()).toBeVisible();
-        await audit(page, url.replace(/^.*#/, '#'));
+        // The theme changes colours only: the dark pass re-checks contrast, the light pass checks everything.
+        await audit(page, url.replace(/^.*#/, '#'), colorScheme === 'dark' ? ['color-contrast'] : undefined);
         await page.keyboard.press('ArrowRight');
         await page.waitForTimeout(150);
       }

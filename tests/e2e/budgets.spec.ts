@@ -18,12 +18,13 @@ interface Loaded {
   foreign: string[];
 }
 
-async function measure(page: Page, hash: string, settle: () => Promise<void>): Promise<Loaded> {
+async function measure(page: Page, baseURL: string, hash: string, settle: () => Promise<void>): Promise<Loaded> {
   const loaded: Loaded = { js: 0, css: 0, fonts: 0, threeJs: false, foreign: [] };
   const pending: Promise<void>[] = [];
+  const site = new URL(baseURL).origin;
   page.on('response', (response) => {
     const url = new URL(response.url());
-    if (url.origin !== new URL(page.url() || 'http://127.0.0.1').origin && !url.protocol.startsWith('data')) loaded.foreign.push(url.href);
+    if (url.origin !== site && url.protocol.startsWith('http')) loaded.foreign.push(url.href);
     pending.push(
       response
         .body()
@@ -47,9 +48,12 @@ async function measure(page: Page, hash: string, settle: () => Promise<void>): P
 
 const kb = (n: number) => `${(n / KB).toFixed(1)} KB`;
 
-test('a text slide loads at most 80 KB of JavaScript gzipped, without three.js', async ({ page }) => {
+test('a text slide loads at most 80 KB of JavaScript gzipped, without three.js', async ({ browser, baseURL }) => {
   for (const slide of [40, 47, 60]) {
-    const loaded = await measure(page, `#/slide/${slide}`, async () => {
+    // A fresh context per slide: a cold cache, so everything the slide needs is counted.
+    const context = await browser.newContext();
+    const page = await context.newPage();
+    const loaded = await measure(page, baseURL!, `#/slide/${slide}`, async () => {
       await expect(page.getByRole('heading', { level: 1 }).first()).toBeVisible();
     });
     console.log(`budget: slide ${slide}: JS ${kb(loaded.js)} gzipped, CSS ${kb(loaded.css)}, fonts ${kb(loaded.fonts)}`);
@@ -57,12 +61,13 @@ test('a text slide loads at most 80 KB of JavaScript gzipped, without three.js',
     expect(loaded.threeJs, 'three.js is not loaded by a text slide').toBe(false);
     expect(loaded.js).toBeLessThanOrEqual(BUDGET.textSlideJs);
     expect(loaded.css).toBeLessThanOrEqual(BUDGET.css);
+    await context.close();
   }
 });
 
 for (const name of DEMO_NAMES) {
-  test(`the demo page ${name} loads at most 250 KB gzipped in all`, async ({ page }) => {
-    const loaded = await measure(page, `#/demo/${name}`, async () => {
+  test(`the demo page ${name} loads at most 250 KB gzipped in all`, async ({ page, baseURL }) => {
+    const loaded = await measure(page, baseURL!, `#/demo/${name}`, async () => {
       await expect(page.locator('canvas, svg').first()).toBeVisible();
     });
     console.log(`budget: demo ${name}: JS ${kb(loaded.js)} + CSS ${kb(loaded.css)} gzipped = ${kb(loaded.js + loaded.css)}`);
