@@ -15,8 +15,15 @@ const RUNS = Number(process.env.BENCH_RUNS ?? 5);
 // Injected before any page script: times rAF callbacks and the first WebGL draw, and when the
 // slide heading and math appear.
 const INSTRUMENT = () => {
-  const stats = { rafCount: 0, rafDurations: [], firstDraw: null, h1At: null, mathAt: null, svgAt: null };
+  const stats = { rafCount: 0, rafDurations: [], handlerDurations: [], firstDraw: null, h1At: null, mathAt: null, svgAt: null };
   window.__bench = stats;
+  // Time spent in the page's own handlers of a control move: from the capture phase at window to the
+  // bubble phase at window (the demo's listeners run in between).
+  for (const type of ['input', 'keydown', 'pointermove']) {
+    let start = 0;
+    window.addEventListener(type, () => (start = performance.now()), { capture: true });
+    window.addEventListener(type, () => stats.handlerDurations.push(performance.now() - start));
+  }
   const raf = window.requestAnimationFrame.bind(window);
   window.requestAnimationFrame = (cb) =>
     raf((t) => {
@@ -106,19 +113,36 @@ async function main() {
       await page.waitForSelector('main canvas, main svg', { timeout: 15000 }).catch(() => undefined);
       await page.waitForTimeout(1000);
       const first = await page.evaluate(() => window.__bench.firstDraw ?? window.__bench.svgAt);
-      // Move a control: the first slider on the page, by keyboard.
+      // Move a control: the first slider on the page by keyboard, else drag across the 3D view.
+      await page.evaluate(() => {
+        window.__bench.rafDurations = [];
+        window.__bench.handlerDurations = [];
+      });
       const slider = page.locator('main input[type=range]').first();
-      let perFrame = NaN;
+      const canvas = page.locator('main canvas').first();
       if (await slider.count()) {
         await slider.focus();
-        await page.evaluate(() => (window.__bench.rafDurations = []));
         for (let i = 0; i < 40; i++) {
           await page.keyboard.press(i % 20 < 10 ? 'ArrowRight' : 'ArrowLeft');
           await page.waitForTimeout(16);
         }
-        await page.waitForTimeout(200);
-        perFrame = median(await page.evaluate(() => window.__bench.rafDurations));
+      } else if (await canvas.count()) {
+        const box = await canvas.boundingBox();
+        if (box) {
+          const cx = box.x + box.width / 2, cy = box.y + box.height / 2;
+          await page.mouse.move(cx, cy);
+          await page.mouse.down();
+          for (let i = 0; i < 40; i++) {
+            await page.mouse.move(cx + 60 * Math.sin(i / 6), cy + 40 * Math.cos(i / 6));
+            await page.waitForTimeout(16);
+          }
+          await page.mouse.up();
+        }
       }
+      await page.waitForTimeout(200);
+      const moved = await page.evaluate(() => ({ raf: window.__bench.rafDurations, handlers: window.__bench.handlerDurations }));
+      // Script per frame: the handlers of one move plus the frame it asks for (0 when nothing is drawn).
+      const perFrame = moved.handlers.length ? median(moved.handlers) + (moved.raf.length ? median(moved.raf) : 0) : NaN;
       await page.mouse.move(0, 0);
       await page.waitForTimeout(500);
       const before = await page.evaluate(() => window.__bench.rafCount);

@@ -84,7 +84,7 @@ export const mount: MountDemo = (host, options) => {
   );
   let view: PlaygroundView | null = null;
   view = createPlaygroundView(layout.figure, layout.views[0]!, (delta) => {
-    setRotation(delta.mul(state.q).normalize(), null, 'Turned by dragging the model.');
+    setRotation(delta.mul(state.q).normalize(), null, 'Turned by dragging the model.', { dragging: true });
   });
 
   const linkProblems = h('p', { class: 'pg-link-problems', role: 'alert', hidden: initial.problems.length === 0 }, initial.problems.join(' '));
@@ -463,14 +463,30 @@ export const mount: MountDemo = (host, options) => {
   // ------------------------------------------------------------ state changes
 
   /** Makes q the rotation; every field but `source` (the one being typed in) shows it. */
-  function setRotation(q: Quaternion, source: FieldUi | null, announce: string): void {
+  function setRotation(q: Quaternion, source: FieldUi | null, announce: string, options: { dragging?: boolean } = {}): void {
     state = { ...state, q };
     changed = true;
-    renderAll(source);
+    renderAll(source, options.dragging ?? false);
     status.textContent = announce;
   }
 
-  function renderAll(source: FieldUi | null): void {
+  // While the model is dragged, the fields and the model follow every move, but the recap table, the
+  // engine cards and the address (hundreds of nodes, and a history call) wait until the drag pauses:
+  // rebuilding them per pointer move cost ~15 ms a frame, and Chromium throttles frequent replaceState.
+  let heavyTimer: ReturnType<typeof setTimeout> | undefined;
+  function renderHeavy(): void {
+    heavyTimer = undefined;
+    renderRecap();
+    renderEngines();
+    const hash = stateHash(state);
+    shareLink.setAttribute('href', hash);
+    // On its own page the address follows the state once it changes, without a history entry per keystroke.
+    if (!embedded && changed && location.hash.startsWith('#/demo/playground') && location.hash !== hash) {
+      history.replaceState(history.state, '', hash);
+    }
+  }
+
+  function renderAll(source: FieldUi | null, dragging = false): void {
     for (const field of fields) {
       if (field === source) continue;
       field.render(state.q);
@@ -482,14 +498,9 @@ export const mount: MountDemo = (host, options) => {
     if (rotvecNote) rotvecNote.textContent = `Length |v| = θ = ${formatNumber(rv.length(), state.digits)} rad = ${formatNumber(rv.length() / DEG, 2)}°; direction = the axis.`;
     if (eulerDescription) eulerDescription.textContent = describeSequence(state.seq);
     view?.show(state.q);
-    renderRecap();
-    renderEngines();
-    const hash = stateHash(state);
-    shareLink.setAttribute('href', hash);
-    // On its own page the address follows the state once it changes, without a history entry per keystroke.
-    if (!embedded && changed && location.hash.startsWith('#/demo/playground') && location.hash !== hash) {
-      history.replaceState(history.state, '', hash);
-    }
+    if (heavyTimer !== undefined) clearTimeout(heavyTimer);
+    if (dragging) heavyTimer = setTimeout(renderHeavy, 150);
+    else renderHeavy();
   }
 
   function renderGimbal(source: FieldUi | null): void {
@@ -528,6 +539,7 @@ export const mount: MountDemo = (host, options) => {
 
   return {
     dispose() {
+      if (heavyTimer !== undefined) clearTimeout(heavyTimer);
       view?.dispose();
       view = null;
       root.remove();
