@@ -26,3 +26,4 @@ export { lerp, nlerp, slerp, slerpAngle, slerpInto, type InterpolationOptions } 
 export { Mat3, ORTHONORMAL_TOLERANCE } from './mat3';
 export { Quaternion, type AxisAngle, type QuaternionLike } from './quaternion';
 export { length3, Vec3, type Vec3Like } from './vec3';
+export { hashString, mulberry32 } from './random';

@@ -7,7 +7,7 @@
 import { mat3, quat, vec3 } from 'gl-matrix';
 import * as THREE from 'three';
 import { bench, describe } from 'vitest';
-import { Mat3, Quaternion as QuaternionImport, slerp as slerpImport, slerpInto as slerpIntoImport, Vec3, type EulerAngles } from '../../src/math';
+import { Mat3, mulberry32, Quaternion as QuaternionImport, slerp as slerpImport, slerpInto as slerpIntoImport, Vec3, type EulerAngles } from '../../src/math';
 import { N, printSummary, track } from './math-ratios';
 
 // Every library function called in a loop is read once into a local const: Vitest's module runner
@@ -20,16 +20,6 @@ const glQuatMultiply = quat.multiply, glTransformQuat = vec3.transformQuat, glSl
 const glNormalize = quat.normalize, glSetAxisAngle = quat.setAxisAngle, glFromQuat = mat3.fromQuat, glFromEuler = quat.fromEuler;
 
 // ---- the same inputs for everyone (deterministic) ----
-function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 const rand = mulberry32(20260101);
 const range = (n: number) => Array.from({ length: n }, (_, k) => k);
 

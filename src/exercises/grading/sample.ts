@@ -7,30 +7,15 @@
 import { evaluate, parse, type Env, type EvaluateOptions, type Node, type Q } from '../expr';
 import type { ExprError } from '../expr';
 import type { GradeContext, Tolerance } from '../types';
+import { hashString, mulberry32 } from '../../math';
+
+export { mulberry32 };
 
 /** How many random points a symbolic answer is checked at. */
 export const SAMPLE_POINTS = 5;
 
 /** Default tolerance: tight enough for quaternion components (issue: not PrairieLearn's 1 %). */
 export const DEFAULT_TOLERANCE: Required<Pick<Tolerance, 'abs'>> = { abs: 1e-6 };
-
-/** mulberry32: a tiny, well-mixed 32-bit PRNG; the same seed gives the same sequence everywhere. */
-export function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
-
-function hashString(text: string): number {
-  let h = 2166136261;
-  for (let i = 0; i < text.length; i++) h = Math.imul(h ^ text.charCodeAt(i), 16777619);
-  return h >>> 0;
-}
 
 /**
  * The environments an answer is evaluated in: the variant's parameters plus, for each sample point,
