@@ -10,6 +10,7 @@ import { fileURLToPath } from 'node:url';
 import { chromium, type Page } from '@playwright/test';
 import { test, expect, openRoute } from './fixtures';
 import { demoStats, pixelStats, waitForVisibleDemos } from './demo-pixels';
+import { DEMO_NAMES } from '../../src/demos/names';
 // @ts-expect-error plain ES module without types, shared with playwright.config.ts
 import { findChromium, CHROMIUM_ARGS } from '../../scripts/browser.mjs';
 
@@ -90,6 +91,28 @@ test('a lost context shows a message, the numbers keep working, and the picture 
   expect(stats.black).toBeLessThan(0.05);
 });
 
+// Every other WebGL demo (rotate-point has the full test above; complex-plane draws SVG).
+for (const name of DEMO_NAMES.filter((n) => n !== 'complex-plane' && n !== 'rotate-point')) {
+  test(`${name}: a lost context shows the message and the picture comes back on restore`, async ({ page, consoleWatch }) => {
+    consoleWatch.allow(/CONTEXT_LOST_WEBGL|WebGL: INVALID_OPERATION/);
+    await openRoute(page, `#/demo/${name}`);
+    const figure = page.locator('.demo-figure').first();
+    await expect(figure).toHaveAttribute('data-frames', /^[1-9]/);
+    await page.evaluate(() => {
+      const canvas = document.querySelector('.demo-figure canvas') as HTMLCanvasElement;
+      const gl = canvas.getContext('webgl2')!;
+      (window as unknown as { __lose: WEBGL_lose_context }).__lose = gl.getExtension('WEBGL_lose_context')!;
+      (window as unknown as { __lose: WEBGL_lose_context }).__lose.loseContext();
+    });
+    await expect(figure.getByRole('status')).toHaveText(LOST);
+    const framesLost = Number(await figure.getAttribute('data-frames'));
+    await page.evaluate(() => (window as unknown as { __lose: WEBGL_lose_context }).__lose.restoreContext());
+    await expect(figure).toHaveAttribute('data-context', 'ok');
+    await expect(figure.getByRole('status')).toBeHidden();
+    await expect.poll(async () => Number(await figure.getAttribute('data-frames'))).toBeGreaterThan(framesLost);
+  });
+}
+
 test.describe('with WebGL disabled (a separate browser started with --disable-webgl --disable-3d-apis)', () => {
   async function withoutWebGL(baseURL: string, run: (page: Page, problems: string[]) => Promise<void>): Promise<void> {
     const browser = await chromium.launch({
@@ -109,6 +132,28 @@ test.describe('with WebGL disabled (a separate browser started with --disable-we
       await browser.close();
     }
   }
+
+  // complex-plane draws SVG: it must simply work without WebGL. Every other demo must say so in words.
+  test('every demo page without WebGL: the 3D demos say so, the page and its controls work, nothing throws', async ({ baseURL }) => {
+    test.setTimeout(120_000);
+    await withoutWebGL(baseURL!, async (page, problems) => {
+      for (const name of DEMO_NAMES) {
+        await openRoute(page, `#/demo/${name}`);
+        await expect(page.getByRole('heading', { level: 1 })).toBeVisible();
+        if (name === 'complex-plane') await expect(page.locator('main svg').first()).toBeVisible();
+        else await expect(page.locator('.demo-figure').first().getByRole('status')).toHaveText(NO_WEBGL);
+        // Operate the first control by keyboard: the demo's state logic still runs.
+        const slider = page.locator('main input[type=range]').first();
+        if (await slider.count()) {
+          const status = await page.locator('main').innerText();
+          await slider.focus();
+          await page.keyboard.press('End');
+          await expect.poll(() => page.locator('main').innerText()).not.toBe(status);
+        }
+      }
+      expect(problems).toEqual([]);
+    });
+  });
 
   for (const name of ['rotate-point', 'gimbal-lock'] as const) {
     test(`${name} says so in words, its readouts keep working, and nothing throws`, async ({ baseURL }) => {
