@@ -5,33 +5,7 @@
  */
 import type { Locator, Page } from '@playwright/test';
 import { test, expect, openRoute } from './fixtures';
-
-/** Pixel statistics of a screenshot of `locator`, decoded in the page (no PNG library needed in Node). */
-async function pixelStats(page: Page, locator: Locator): Promise<{ colours: number; spread: number }> {
-  const png = await locator.screenshot();
-  return page.evaluate(async (b64) => {
-    const img = new Image();
-    img.src = `data:image/png;base64,${b64}`;
-    await img.decode();
-    const canvas = document.createElement('canvas');
-    canvas.width = img.width;
-    canvas.height = img.height;
-    const ctx = canvas.getContext('2d')!;
-    ctx.drawImage(img, 0, 0);
-    const { data } = ctx.getImageData(0, 0, img.width, img.height);
-    const seen = new Set<number>();
-    let sum = 0, sum2 = 0, n = 0;
-    for (let i = 0; i < data.length; i += 16) {
-      const lum = 0.3 * data[i]! + 0.59 * data[i + 1]! + 0.11 * data[i + 2]!;
-      sum += lum;
-      sum2 += lum * lum;
-      n++;
-      seen.add(((data[i]! >> 3) << 10) | ((data[i + 1]! >> 3) << 5) | (data[i + 2]! >> 3));
-    }
-    const mean = sum / n;
-    return { colours: seen.size, spread: Math.sqrt(Math.max(0, sum2 / n - mean * mean)) };
-  }, png.toString('base64'));
-}
+import { pixelStats } from './demo-pixels';
 
 /** The demo region (the shared layout's section) with the given accessible name. */
 function demo(page: Page, name: RegExp): Locator {
@@ -47,9 +21,9 @@ async function rendered(root: Locator): Promise<void> {
 }
 
 async function expectNotBlank(root: Locator): Promise<void> {
-  const stats = await pixelStats(root.page(), root.locator('.demo-figure'));
-  expect(stats.colours, 'the 3D view shows many colours, not a flat background').toBeGreaterThan(40);
-  expect(stats.spread, 'pixel brightness varies across the view').toBeGreaterThan(8);
+  const stats = await pixelStats(root.page(), root.locator('.demo-figure'), 1);
+  expect(stats.distinct, 'the 3D view shows many colours, not a flat background').toBeGreaterThan(40);
+  expect(stats.black, 'the canvas drew (an undrawn WebGL canvas is black)').toBeLessThan(0.05);
 }
 
 /** The readout whose title is exactly `title` (titles and values are adjacent spans, so match the title). */
