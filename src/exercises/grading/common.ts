@@ -3,8 +3,8 @@
  * exercise's own misconceptions (`equals` an answer, or `pattern` on the input without spaces).
  */
 import { parse, type Env, type Node, type Q } from '../expr';
-import type { FeedbackItem, GradeContext, Misconception, Verdict } from '../types';
-import { instructorNames, instructorValues, valuesAt } from './sample';
+import type { FeedbackItem, GradeContext, Misconception, QuaternionPart, Tolerance, VectorPart, Verdict } from '../types';
+import { DEFAULT_TOLERANCE, instructorNames, instructorValues, samplePoints, valuesAt } from './sample';
 
 /** The student's answer read at every point, or the `unreadable` verdict that says why not. */
 export type StudentRead = { ok: true; node: Node; values: Q[]; text: string } | { ok: false; verdict: Verdict };
@@ -93,4 +93,22 @@ export function fmtQ(a: Q): string {
   push(a.z, 'k');
   push(a.w, '');
   return terms.length ? terms.join(' ') : '0';
+}
+
+/** What the quaternion and vector graders compare: both sides at the same sample points. */
+export type SampledAnswer =
+  | { ok: true; tolerance: Tolerance; points: Env[]; expected: Q[]; student: Extract<StudentRead, { ok: true }> }
+  | { ok: false; verdict: Verdict };
+
+/**
+ * Evaluates the expected answer and the student's text at the part's sample points (seeded by the
+ * variant), with the part's tolerance or the default one; an unreadable answer gives its verdict.
+ */
+export function sampleAnswer(part: QuaternionPart | VectorPart, text: string, ctx: GradeContext): SampledAnswer {
+  const tolerance = part.tolerance && (part.tolerance.abs !== undefined || part.tolerance.rel !== undefined) ? part.tolerance : DEFAULT_TOLERANCE;
+  const points = samplePoints(part.variables, ctx, part.id);
+  const expected = expectedValues(part.expected, part.variables, ctx, points, `${part.id}: the expected answer`);
+  const student = readStudent(text, part.variables, points);
+  if (!student.ok) return { ok: false, verdict: student.verdict };
+  return { ok: true, tolerance, points, expected, student };
 }

@@ -4,20 +4,18 @@
  */
 import { quat as Qm } from '../expr';
 import type { FeedbackItem, GradeContext, QuaternionPart, Verdict } from '../types';
-import { expectedValues, exerciseMisconceptions, readStudent } from './common';
+import { exerciseMisconceptions, sampleAnswer } from './common';
 import { describeAnswer, isBareTuple4, pointRules, roundedRule, rotationRules, type RuleInput } from './rules';
-import { allClose, DEFAULT_TOLERANCE, samplePoints } from './sample';
+import { allClose } from './sample';
 
 const DOUBLE_COVER_NOTE =
   'You gave the negative of the reference answer. q and −q are the same rotation (every rotation has two quaternions, the double cover, slides 56–57), so this is right.';
 
 /** Grades a quaternion typed as text. */
 export function gradeQuaternion(part: QuaternionPart, text: string, ctx: GradeContext): Verdict {
-  const tolerance = part.tolerance && (part.tolerance.abs !== undefined || part.tolerance.rel !== undefined) ? part.tolerance : DEFAULT_TOLERANCE;
-  const points = samplePoints(part.variables, ctx, part.id);
-  const expected = expectedValues(part.expected, part.variables, ctx, points, `${part.id}: the expected answer`);
-  const student = readStudent(text, part.variables, points);
-  if (!student.ok) return student.verdict;
+  const sampled = sampleAnswer(part, text, ctx);
+  if (!sampled.ok) return sampled.verdict;
+  const { tolerance, points, expected, student } = sampled;
   const s = student.values;
   const negated = s.map(Qm.neg);
 

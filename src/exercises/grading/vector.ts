@@ -5,17 +5,15 @@
  */
 import { quat as Qm } from '../expr';
 import type { FeedbackItem, GradeContext, VectorPart, Verdict } from '../types';
-import { expectedValues, exerciseMisconceptions, fmt, fmtQ, readStudent } from './common';
+import { exerciseMisconceptions, fmt, fmtQ, sampleAnswer } from './common';
 import { pointRules, roundedRule, type RuleInput } from './rules';
-import { allClose, DEFAULT_TOLERANCE, samplePoints } from './sample';
+import { allClose } from './sample';
 
 /** Grades a vector typed as text. */
 export function gradeVector(part: VectorPart, text: string, ctx: GradeContext): Verdict {
-  const tolerance = part.tolerance && (part.tolerance.abs !== undefined || part.tolerance.rel !== undefined) ? part.tolerance : DEFAULT_TOLERANCE;
-  const points = samplePoints(part.variables, ctx, part.id);
-  const expected = expectedValues(part.expected, part.variables, ctx, points, `${part.id}: the expected answer`);
-  const student = readStudent(text, part.variables, points);
-  if (!student.ok) return student.verdict;
+  const sampled = sampleAnswer(part, text, ctx);
+  if (!sampled.ok) return sampled.verdict;
+  const { tolerance, points, expected, student } = sampled;
   const s = student.values;
   // A vector has no real part: compare all four components, so a leftover real part is wrong.
   if (allClose(s, expected, tolerance)) return { status: 'correct', feedback: [] };
