@@ -5,6 +5,7 @@
 //    frames rendered during 2 s of idling (render on demand: should be 0)
 import { spawn } from 'node:child_process';
 import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
 import { chromium } from '@playwright/test';
 import { findChromium, CHROMIUM_ARGS } from './browser.mjs';
 
@@ -70,7 +71,9 @@ async function waitForServer() {
 }
 
 async function main() {
-  const server = spawn('npx', ['vite', 'preview', '--port', String(PORT), '--strictPort', '--host', '127.0.0.1', '--bypass-lock'], { stdio: 'ignore' });
+  // Vite's own CLI run by this Node (not through npx, whose child would outlive server.kill()).
+  const viteCli = fileURLToPath(new URL('../node_modules/vite/bin/vite.js', import.meta.url));
+  const server = spawn(process.execPath, [viteCli, 'preview', '--port', String(PORT), '--strictPort', '--host', '127.0.0.1', '--bypass-lock'], { stdio: 'ignore' });
   try {
     await waitForServer();
     const found = findChromium();
