@@ -21,6 +21,18 @@ const SLIDES = readdirSync(SLIDES_DIR)
   .sort((a, b) => a - b);
 const SLIDES_WITH_DEMOS = SLIDES.filter((n) => readFileSync(join(SLIDES_DIR, `${n}.md`), 'utf8').includes('<rotation-demo'));
 
+/** Loses (or restores) the first demo canvas's WebGL context through WEBGL_lose_context, as a GPU reset would. */
+async function setContextLost(page: Page, lost: boolean): Promise<void> {
+  await page.evaluate((lose) => {
+    const w = window as unknown as { __lose?: WEBGL_lose_context };
+    if (lose) {
+      const canvas = document.querySelector('.demo-figure canvas') as HTMLCanvasElement;
+      w.__lose = canvas.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
+      w.__lose.loseContext();
+    } else w.__lose!.restoreContext();
+  }, lost);
+}
+
 const NO_WEBGL = /needs WebGL, which this browser has turned off or does not support/;
 const LOST = /The 3D view was interrupted/;
 
@@ -67,12 +79,7 @@ test('a lost context shows a message, the numbers keep working, and the picture 
   await openRoute(page, '#/demo/rotate-point');
   const figure = page.locator('.demo-figure');
   await expect(figure).toHaveAttribute('data-frames', /^[1-9]/);
-  await page.evaluate(() => {
-    const canvas = document.querySelector('.demo-figure canvas') as HTMLCanvasElement;
-    const gl = canvas.getContext('webgl2')!;
-    (window as unknown as { __lose: WEBGL_lose_context }).__lose = gl.getExtension('WEBGL_lose_context')!;
-    (window as unknown as { __lose: WEBGL_lose_context }).__lose.loseContext();
-  });
+  await setContextLost(page, true);
   await expect(figure.getByRole('status')).toHaveText(LOST);
   await expect(figure).toHaveAttribute('data-context', 'lost');
   const rotated = page.locator('.demo-readout').filter({ hasText: /^q·p·q̄/ });
@@ -82,7 +89,7 @@ test('a lost context shows a message, the numbers keep working, and the picture 
   await page.keyboard.press('Home');
   await expect(rotated).not.toHaveText(before);
   const framesLost = Number(await figure.getAttribute('data-frames'));
-  await page.evaluate(() => (window as unknown as { __lose: WEBGL_lose_context }).__lose.restoreContext());
+  await setContextLost(page, false);
   await expect(figure).toHaveAttribute('data-context', 'ok');
   await expect(figure.getByRole('status')).toBeHidden();
   await expect.poll(async () => Number(await figure.getAttribute('data-frames'))).toBeGreaterThan(framesLost);
@@ -98,15 +105,10 @@ for (const name of DEMO_NAMES.filter((n) => n !== 'complex-plane' && n !== 'rota
     await openRoute(page, `#/demo/${name}`);
     const figure = page.locator('.demo-figure').first();
     await expect(figure).toHaveAttribute('data-frames', /^[1-9]/);
-    await page.evaluate(() => {
-      const canvas = document.querySelector('.demo-figure canvas') as HTMLCanvasElement;
-      const gl = canvas.getContext('webgl2')!;
-      (window as unknown as { __lose: WEBGL_lose_context }).__lose = gl.getExtension('WEBGL_lose_context')!;
-      (window as unknown as { __lose: WEBGL_lose_context }).__lose.loseContext();
-    });
+    await setContextLost(page, true);
     await expect(figure.getByRole('status')).toHaveText(LOST);
     const framesLost = Number(await figure.getAttribute('data-frames'));
-    await page.evaluate(() => (window as unknown as { __lose: WEBGL_lose_context }).__lose.restoreContext());
+    await setContextLost(page, false);
     await expect(figure).toHaveAttribute('data-context', 'ok');
     await expect(figure.getByRole('status')).toBeHidden();
     await expect.poll(async () => Number(await figure.getAttribute('data-frames'))).toBeGreaterThan(framesLost);

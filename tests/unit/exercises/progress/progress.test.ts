@@ -1,34 +1,6 @@
 import { describe, expect, test } from 'vitest';
 import { ProgressStore } from '../../../../src/exercises/progress';
-
-/** A Storage in memory, with switches to make it fail like real browsers do. */
-class FakeStorage implements Storage {
-  data = new Map<string, string>();
-  full = false;
-  broken = false;
-  get length() {
-    return this.data.size;
-  }
-  clear() {
-    this.data.clear();
-  }
-  key(i: number) {
-    return [...this.data.keys()][i] ?? null;
-  }
-  getItem(k: string) {
-    if (this.broken) throw new DOMException('denied', 'SecurityError');
-    return this.data.get(k) ?? null;
-  }
-  setItem(k: string, v: string) {
-    if (this.broken) throw new DOMException('denied', 'SecurityError');
-    if (this.full) throw new DOMException('full', 'QuotaExceededError');
-    this.data.set(k, v);
-  }
-  removeItem(k: string) {
-    if (this.broken) throw new DOMException('denied', 'SecurityError');
-    this.data.delete(k);
-  }
-}
+import { FakeStorage } from '../fake-storage';
 
 describe('progress store', () => {
   test('counts attempts and remembers solved across store instances (a reload)', () => {

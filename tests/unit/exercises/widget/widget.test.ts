@@ -3,37 +3,16 @@ import { afterEach, beforeEach, describe, expect, test } from 'vitest';
 import { ProgressStore } from '../../../../src/exercises/progress';
 import { CONVENTION_TEXT, mountExerciseWidget, pickVariant, type WidgetHandle } from '../../../../src/exercises/widget/widget';
 import { LEFT_90, TWO_PARTS } from './fixture';
-
-class MemoryStorage implements Storage {
-  data = new Map<string, string>();
-  get length() {
-    return this.data.size;
-  }
-  clear() {
-    this.data.clear();
-  }
-  key(i: number) {
-    return [...this.data.keys()][i] ?? null;
-  }
-  getItem(k: string) {
-    return this.data.get(k) ?? null;
-  }
-  setItem(k: string, v: string) {
-    this.data.set(k, v);
-  }
-  removeItem(k: string) {
-    this.data.delete(k);
-  }
-}
+import { FakeStorage } from '../fake-storage';
 
 let host: HTMLElement;
-let storage: MemoryStorage;
+let storage: FakeStorage;
 let widget: WidgetHandle | undefined;
 
 beforeEach(() => {
   host = document.createElement('div');
   document.body.append(host);
-  storage = new MemoryStorage();
+  storage = new FakeStorage();
 });
 afterEach(() => {
   widget?.dispose();
