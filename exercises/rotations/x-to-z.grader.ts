@@ -3,7 +3,7 @@
  * infinitely many, so instead of comparing with one expected value this grader applies the
  * student's rotation to +X (q·i·q̄, slide 53) and looks where it lands.
  */
-import { quat, read } from '../../src/exercises/expr';
+import { quat, read } from '../../src/notation';
 import type { CustomGrader, Verdict } from '../../src/exercises/types';
 
 const TOLERANCE = 1e-6;

@@ -2,7 +2,7 @@
  * Pieces every grader shares: reading the student's text at the sample points, and matching the
  * exercise's own misconceptions (`equals` an answer, or `pattern` on the input without spaces).
  */
-import { parse, type Env, type Node, type Q } from '../expr';
+import { parse, type Env, type Node, type Q } from '../../notation';
 import type { FeedbackItem, GradeContext, Misconception, QuaternionPart, Tolerance, VectorPart, Verdict } from '../types';
 import { DEFAULT_TOLERANCE, instructorNames, instructorValues, samplePoints, valuesAt } from './sample';
 

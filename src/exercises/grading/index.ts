@@ -3,7 +3,7 @@
  * exercise's own. `gradePart` is what the widget calls; `gradeTestAnswer` is what
  * `npm run check-exercises` calls for the `correct:`/`wrong:` answers written in an exercise file.
  */
-import { parse, read } from '../expr';
+import { parse, read } from '../../notation';
 import type { AnswerPart, GradeContext, StudentAnswer, Verdict } from '../types';
 import { gradeChoice } from './choice';
 import { ExerciseError } from './common';

@@ -2,12 +2,12 @@
  * Grader of `number` parts: a real number, optionally an angle in the part's unit. An angle typed
  * with its unit (`22.5°`, `22.5 deg`) always counts as degrees, whatever the part's unit.
  */
-import { usesDegrees } from '../expr';
+import { usesDegrees } from '../../notation';
 import type { FeedbackItem, GradeContext, NumberPart, Verdict } from '../types';
 import { expectedValues, exerciseMisconceptions, readStudent, unreadable } from './common';
 import { numberRules } from './rules';
 import { closeTo, DEFAULT_TOLERANCE, instructorNames, samplePoints } from './sample';
-import { parse } from '../expr';
+import { parse } from '../../notation';
 
 const RAD_TO_DEG = 180 / Math.PI;
 

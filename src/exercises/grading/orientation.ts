@@ -2,7 +2,7 @@
  * Grader of `orientation` parts: the student turned a model to match a ghost target; graded by the
  * angle between the two rotations (q and −q are the same), within `toleranceDeg`.
  */
-import { quat as Qm, type Q } from '../expr';
+import { quat as Qm, type Q } from '../../notation';
 import type { FeedbackItem, GradeContext, OrientationPart, Verdict } from '../types';
 import { expectedValues, exerciseMisconceptions, fmt } from './common';
 import { describeRotation } from './rules';

@@ -2,7 +2,7 @@
  * Grader of `quaternion` parts: the student's expression (quaternion algebra or labelled components)
  * against the expected one, at the sample points; `rotation` equivalence accepts q and −q.
  */
-import { quat as Qm } from '../expr';
+import { quat as Qm } from '../../notation';
 import type { FeedbackItem, GradeContext, QuaternionPart, Verdict } from '../types';
 import { exerciseMisconceptions, sampleAnswer } from './common';
 import { describeAnswer, isBareTuple4, pointRules, roundedRule, rotationRules, type RuleInput } from './rules';

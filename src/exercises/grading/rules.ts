@@ -9,7 +9,7 @@
  * sandwich-reversed, unrotated, not-a-point, length, rounded, negated (on an accepted −q),
  * negated-exact, orientation-off, describe; the graders add choice, choice-count and exercise.
  */
-import { productFactors, quat as Qm, ungroup, walk, type Env, type Node, type Q } from '../expr';
+import { productFactors, quat as Qm, ungroup, walk, type Env, type Node, type Q } from '../../notation';
 import type { FeedbackItem, Tolerance } from '../types';
 import { fmt, fmtQ } from './common';
 import { allClose, closeQ, closeTo, valuesAt } from './sample';

@@ -4,8 +4,8 @@
  * seed, so a verdict is the same on every machine and every reload (the idea of STACK's and
  * PrairieLearn's symbolic checks, without a computer algebra system).
  */
-import { evaluate, parse, type Env, type EvaluateOptions, type Node, type Q } from '../expr';
-import type { ExprError } from '../expr';
+import { evaluate, parse, type Env, type EvaluateOptions, type Node, type Q } from '../../notation';
+import type { ExprError } from '../../notation';
 import type { GradeContext, Tolerance } from '../types';
 import { hashString, mulberry32 } from '../../math';
 

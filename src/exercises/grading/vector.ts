@@ -3,7 +3,7 @@
  * (the student may also type the product itself, `j*(x i + y j + z k)*conj(j)`), numeric or symbolic
  * in the exercise's variables, compared component-wise at the sample points.
  */
-import { quat as Qm } from '../expr';
+import { quat as Qm } from '../../notation';
 import type { FeedbackItem, GradeContext, VectorPart, Verdict } from '../types';
 import { exerciseMisconceptions, fmt, fmtQ, sampleAnswer } from './common';
 import { pointRules, roundedRule, type RuleInput } from './rules';

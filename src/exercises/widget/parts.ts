@@ -5,7 +5,7 @@
  * reads when the student presses Check.
  */
 import { h, setTrustedHtml } from '../../ui/dom';
-import { quat as Qm, type Q } from '../expr';
+import { quat as Qm, type Q } from '../../notation';
 import type { AnswerPart, ChoicePart, ExplainPart, OrientationPart, Params, StudentAnswer } from '../types';
 import { labelledQuaternion, previewModel, startRotation, targetRotation, type PreviewModel } from './preview-model';
 

@@ -3,7 +3,7 @@
  * the parsed expression as LaTeX, its value in words and labelled numbers, and for rotation answers
  * the rotation to draw beside the target. Unreadable input gives the message and the position.
  */
-import { formatShort, parse, quat as Qm, toLatex, usesDegrees, evaluate, type Q } from '../expr';
+import { formatShort, parse, quat as Qm, toLatex, usesDegrees, evaluate, type Q } from '../../notation';
 import { describeRotation } from '../grading';
 import type { AnswerPart, Params } from '../types';
 

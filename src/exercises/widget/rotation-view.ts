@@ -11,7 +11,7 @@ import { createStage, placeCamera, setQuaternion, type Stage } from '../../demos
 import { createAircraft, createAxes, createLights } from '../../demos/shared/model';
 import { attachTrackball, screenBasis } from '../../demos/shared/trackball';
 import { h } from '../../ui/dom';
-import type { Q } from '../expr';
+import type { Q } from '../../notation';
 
 const EYE: [number, number, number] = [3.4, 2.6, 4.6];
 

@@ -1,5 +1,5 @@
 import { describe, expect, test } from 'vitest';
-import { parse, read, toLatex, tokenize, LIMITS } from '../../../../src/exercises/expr';
+import { parse, read, toLatex, tokenize, LIMITS } from '../../../src/notation';
 
 const XYZ = ['x', 'y', 'z'];
 const value = (text: string, env: Record<string, number> = {}) => {

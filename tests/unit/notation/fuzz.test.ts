@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
-import { ExprError, LIMITS, read } from '../../../../src/exercises/expr';
+import { ExprError, LIMITS, read } from '../../../src/notation';
 
 /** Every input must give a value with finite components, or an ExprError with a 1-based position inside (or just past) the input. */
 function checkOne(text: string): number {
