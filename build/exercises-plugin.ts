@@ -12,7 +12,7 @@
  * adding or removing a file reloads the page.
  */
 import type { Plugin, ViteDevServer } from 'vite';
-import { discoverExercises, exerciseDirs, type DiscoveredExercise } from '../src/exercises/format/discover';
+import { discoverExercises, exerciseDirs, type DiscoveredExercise } from './exercises/discover';
 import type { Exercise } from '../src/exercises/types';
 
 const INDEX_ID = 'virtual:exercises-index';

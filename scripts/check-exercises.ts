@@ -6,8 +6,8 @@
  *   npm run check-exercises                 # all of exercises/
  *   npm run check-exercises -- left-90      # only the exercises whose id contains "left-90"
  */
-import { discoverExercises } from '../src/exercises/format/discover';
-import { selfTest } from '../src/exercises/format/self-test';
+import { discoverExercises } from '../build/exercises/discover';
+import { selfTest } from '../build/exercises/self-test';
 
 const args = process.argv.slice(2);
 const filters = args.filter((a) => !a.startsWith('--'));

@@ -6,10 +6,10 @@
  */
 import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { join, relative, resolve } from 'node:path';
-import { discoverExercises, EXERCISES_DIR, loadExerciseFile, REPO_ROOT } from '../src/exercises/format/discover';
-import { ID_PATTERN, KINDS } from '../src/exercises/format/schema';
-import { selfTest } from '../src/exercises/format/self-test';
-import { exerciseTemplate, type TemplateKind } from '../src/exercises/format/template';
+import { discoverExercises, EXERCISES_DIR, loadExerciseFile, REPO_ROOT } from '../build/exercises/discover';
+import { ID_PATTERN, KINDS } from '../build/exercises/schema';
+import { selfTest } from '../build/exercises/self-test';
+import { exerciseTemplate, type TemplateKind } from '../build/exercises/template';
 
 function fail(message: string): never {
   console.error(`new-exercise: ${message}`);

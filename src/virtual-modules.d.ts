@@ -41,7 +41,7 @@ declare module 'virtual:exercises-index' {
   /** What `loadExercise` resolves to: the exercise data and its custom grader, if it has one. */
   export interface LoadedExercise {
     readonly exercise: Exercise;
-    /** From `exercises/<id>.grader.ts`; grade with `gradeAnswer` from src/exercises/format/grade.ts. */
+    /** From `exercises/<id>.grader.ts`; grade with `gradeAnswer` from src/exercises/custom-grader.ts. */
     readonly grader?: CustomGrader;
   }
 

@@ -13,7 +13,7 @@ import { dirname, extname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import AxeBuilder from '@axe-core/playwright';
 import type { Page } from '@playwright/test';
-import { discoverExercises } from '../../src/exercises/format/discover';
+import { discoverExercises } from '../../build/exercises/discover';
 import { test, expect } from './fixtures';
 
 const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '../..');

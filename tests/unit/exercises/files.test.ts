@@ -4,9 +4,9 @@
  * adding a file to exercises/ adds it here.
  */
 import { describe, expect, test } from 'vitest';
-import { discoverExercises, exerciseDirs, REPO_ROOT } from '../../../src/exercises/format/discover';
-import { parseExerciseSource } from '../../../src/exercises/format/compile';
-import { selfTest } from '../../../src/exercises/format/self-test';
+import { discoverExercises, exerciseDirs, REPO_ROOT } from '../../../build/exercises/discover';
+import { parseExerciseSource } from '../../../build/exercises/compile';
+import { selfTest } from '../../../build/exercises/self-test';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 

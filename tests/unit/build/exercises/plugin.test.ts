@@ -4,7 +4,7 @@ import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { describe, expect, test } from 'vitest';
 import { exerciseModuleCode, exercisesPlugin } from '../../../../build/exercises-plugin';
-import { REPO_ROOT } from '../../../../src/exercises/format/discover';
+import { REPO_ROOT } from '../../../../build/exercises/discover';
 
 const BROKEN = join(REPO_ROOT, 'tests/fixtures/exercises/broken');
 const EXTRA = join(REPO_ROOT, 'tests/fixtures/exercises/extra');

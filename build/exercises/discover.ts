@@ -9,8 +9,8 @@ import { basename, dirname, join, relative, resolve, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { ExerciseFormatError, parseExerciseSource, type ParsedExercise } from './compile';
 
-/** The repository root (this file is src/exercises/format/discover.ts). */
-export const REPO_ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '../../..');
+/** The repository root (this file is build/exercises/discover.ts). */
+export const REPO_ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 /** Where instructors put exercise files. */
 export const EXERCISES_DIR = join(REPO_ROOT, 'exercises');
 

@@ -4,7 +4,7 @@
  * says what was expected and what was found, so an instructor can fix the file without reading code.
  */
 import * as v from 'valibot';
-import { DEMO_NAMES } from '../../demos/names';
+import { DEMO_NAMES } from '../../src/demos/names';
 
 /** The answer kinds, as written in `kind:`. */
 export const KINDS = ['quaternion', 'vector', 'number', 'choice', 'explain', 'orientation'] as const;

@@ -5,9 +5,9 @@
  * Node/TS only: it renders Markdown with build/markdown.ts, so the browser never imports it.
  */
 import { parseDocument } from 'yaml';
-import { MathRenderError, renderMarkdown, renderMarkdownInline } from '../../../build/markdown';
-import { validatePart } from '../grading';
-import type { AnswerPart, Choice, Exercise, ExerciseVariant, Misconception, Params, Tolerance } from '../types';
+import { MathRenderError, renderMarkdown, renderMarkdownInline } from '../markdown';
+import { validatePart } from '../../src/exercises/grading';
+import type { AnswerPart, Choice, Exercise, ExerciseVariant, Misconception, Params, Tolerance } from '../../src/exercises/types';
 import { drawParams, interpolate, InterpolationError, paramValues, type ParamSpec } from './params';
 import { DEFAULT_VARIANTS, ID_PATTERN, validateFrontMatter, type FrontMatter, type RawPart } from './schema';
 import { SourceLayoutError, splitSource } from './source';

@@ -5,11 +5,11 @@
  * grades not correct, with feedback that contains the words (or comes from the rule) the file says.
  */
 import { pathToFileURL } from 'node:url';
-import { answerFromString, gradeUnsafe, validatePart } from '../grading';
-import type { AnswerPart, CustomGrader, FeedbackItem, Verdict } from '../types';
+import { answerFromString, gradeUnsafe, validatePart } from '../../src/exercises/grading';
+import type { AnswerPart, CustomGrader, FeedbackItem, Verdict } from '../../src/exercises/types';
 import type { TestValue } from './compile';
 import type { DiscoveredExercise } from './discover';
-import { gradeAnswer } from './grade';
+import { gradeAnswer } from '../../src/exercises/custom-grader';
 
 /** The outcome for one exercise file. */
 export interface SelfTestResult {

@@ -1,6 +1,6 @@
 import { describe, expect, test, vi } from 'vitest';
-import { gradeAnswer } from '../../../../src/exercises/format/grade';
-import type { CustomGrader, QuaternionPart, Verdict } from '../../../../src/exercises/types';
+import { gradeAnswer } from '../../../src/exercises/custom-grader';
+import type { CustomGrader, QuaternionPart, Verdict } from '../../../src/exercises/types';
 
 const part: QuaternionPart = {
   kind: 'quaternion',

@@ -2,7 +2,7 @@
 import { spawnSync } from 'node:child_process';
 import { join } from 'node:path';
 import { describe, expect, test } from 'vitest';
-import { REPO_ROOT } from '../../../../src/exercises/format/discover';
+import { REPO_ROOT } from '../../../../build/exercises/discover';
 
 function run(args: string[], extraDir?: string) {
   const result = spawnSync(process.execPath, [join(REPO_ROOT, 'node_modules/tsx/dist/cli.mjs'), 'scripts/check-exercises.ts', ...args], {

@@ -1,5 +1,5 @@
 import { describe, expect, test } from 'vitest';
-import { SourceLayoutError, splitSource } from '../../../../src/exercises/format/source';
+import { SourceLayoutError, splitSource } from '../../../../build/exercises/source';
 
 describe('splitting an exercise file', () => {
   test('front matter, prompt, hints in order, solution', () => {

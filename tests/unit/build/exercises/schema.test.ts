@@ -1,8 +1,8 @@
 import { readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, test } from 'vitest';
-import { discoverExercises, REPO_ROOT } from '../../../../src/exercises/format/discover';
-import { formatPath, validateFrontMatter } from '../../../../src/exercises/format/schema';
+import { discoverExercises, REPO_ROOT } from '../../../../build/exercises/discover';
+import { formatPath, validateFrontMatter } from '../../../../build/exercises/schema';
 
 const BROKEN = join(REPO_ROOT, 'tests/fixtures/exercises/broken');
 const F = 'tests/fixtures/exercises/broken';

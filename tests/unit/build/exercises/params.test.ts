@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
-import { drawParams, evaluateArithmetic, formatNumber, interpolate, InterpolationError, paramValues } from '../../../../src/exercises/format/params';
+import { drawParams, evaluateArithmetic, formatNumber, interpolate, InterpolationError, paramValues } from '../../../../build/exercises/params';
 
 describe('drawing parameters per seed', () => {
   const specs = { theta: { values: [15, 30, 45, 60, 90] }, n: { min: 1, max: 3, step: 1 } };

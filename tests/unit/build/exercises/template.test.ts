@@ -1,8 +1,8 @@
 import { describe, expect, test } from 'vitest';
-import { parseExerciseSource } from '../../../../src/exercises/format/compile';
-import { KINDS } from '../../../../src/exercises/format/schema';
-import { selfTest } from '../../../../src/exercises/format/self-test';
-import { exerciseTemplate, titleFromId } from '../../../../src/exercises/format/template';
+import { parseExerciseSource } from '../../../../build/exercises/compile';
+import { KINDS } from '../../../../build/exercises/schema';
+import { selfTest } from '../../../../build/exercises/self-test';
+import { exerciseTemplate, titleFromId } from '../../../../build/exercises/template';
 
 describe('the new-exercise template', () => {
   for (const kind of KINDS) {
