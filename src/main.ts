@@ -1,6 +1,6 @@
 import './ui/styles.css';
-import { startApp } from './ui/app';
-import { startOfflineSupport } from './ui/offline';
+import { startApp } from './app/shell';
+import { startOfflineSupport } from './app/offline';
 
 const root = document.getElementById('app')!;
 startApp(root);

@@ -2,7 +2,7 @@
  * The contract between the app shell and the pages it shows. Each route kind has one view module,
  * loaded lazily (so a text slide never downloads three.js or the exercise engine), exporting `mountView`.
  */
-import type { Route } from './router';
+import type { Route } from '../app/router';
 
 /** Routes that a view can show (everything but not-found, which the shell draws itself). */
 export type PageRoute = Exclude<Route, { kind: 'notFound' }>;

@@ -2,7 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import { EULER_SEQUENCES, Quaternion } from '../../../../src/math';
 import { DEFAULT_STATE, readState, stateHash, stateQuery } from '../../../../src/demos/playground/state';
-import { parseQuery } from '../../../../src/ui/router';
+import { parseQuery } from '../../../../src/app/router';
 import { RUNS, rotation } from './arbitraries';
 
 describe('the URL state #/demo/playground?q=x,y,z,w', () => {

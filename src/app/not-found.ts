@@ -1,4 +1,4 @@
-import { h } from './dom';
+import { h } from '../ui/dom';
 
 /** The not-found page: names the bad route and why, and links home. */
 export function renderNotFound(host: HTMLElement, path: string, reason: string): void {

@@ -2,7 +2,7 @@
  * Offline support in the page: registers the service worker of the built site and shows a visible
  * note while the browser is offline (the precached lecture keeps working).
  */
-import { h } from './dom';
+import { h } from '../ui/dom';
 
 /** Registers `sw.js` (built site only) and keeps an offline note in `root` in sync with the network. */
 export function startOfflineSupport(root: HTMLElement): void {

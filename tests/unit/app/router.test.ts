@@ -1,5 +1,5 @@
 import { describe, expect, test } from 'vitest';
-import { parseQuery, parseRoute, routeHash } from '../../../src/ui/router';
+import { parseQuery, parseRoute, routeHash } from '../../../src/app/router';
 
 const known = { slides: [40, 41, 42, 74], demos: ['complex-plane', 'slerp-nlerp'] };
 
