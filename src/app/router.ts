@@ -3,18 +3,9 @@
  *
  * `#/slide/<n>`, `#/demo/<name>`, `#/exercise/<id>`, `#/exercises`; `#/` opens the first slide.
  * Any route may carry a query (`#/exercise/left-turn?seed=7`, `#/demo/playground?q=…`).
+ * The `Route` and `Query` types live with the view contract (src/ui/view.ts), which the pages import.
  */
-
-/** A parsed route. `notFound` names what was wrong so the not-found view can say it. */
-export type Route =
-  | { kind: 'slide'; slide: number; query: Query }
-  | { kind: 'demo'; name: string; query: Query }
-  | { kind: 'exercise'; id: string; query: Query }
-  | { kind: 'exercises'; query: Query }
-  | { kind: 'notFound'; path: string; reason: string };
-
-/** Query parameters of a route, decoded. */
-export type Query = Readonly<Record<string, string>>;
+import type { Query, Route } from '../ui/view';
 
 /** What the router needs to know to tell a real slide or demo from a typo. */
 export interface KnownTargets {

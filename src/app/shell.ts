@@ -6,8 +6,8 @@ import slideIndex from 'virtual:slides-index';
 import { DEMO_NAMES, DEMO_TITLES } from '../demos/names';
 import { h } from '../ui/dom';
 import { renderNotFound } from './not-found';
-import { parseRoute, type Route } from './router';
-import type { AppContext, MountView, PageRoute, ViewHandle } from '../ui/view';
+import { parseRoute } from './router';
+import type { AppContext, MountView, PageRoute, Route, ViewHandle } from '../ui/view';
 
 /** The lecture's title, shown in the header and in every document title. */
 export const SITE_TITLE = 'Representations of 3D rotations';

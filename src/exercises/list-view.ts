@@ -8,8 +8,7 @@ import exercises, { loadExercise, type ExerciseInfo } from 'virtual:exercises-in
 import slideIndex from 'virtual:slides-index';
 import 'katex/dist/katex.min.css';
 import { h, setTrustedHtml } from '../ui/dom';
-import type { Query } from '../app/router';
-import type { AppContext, MountView, PageRoute } from '../ui/view';
+import type { AppContext, MountView, PageRoute, Query } from '../ui/view';
 import type { AnswerPart, Exercise, ExerciseVariant } from './types';
 import { readProgress, type Progress } from './progress';
 import './list-view.css';

@@ -7,9 +7,6 @@
  * trusted (they come from the repository, never from a student).
  */
 
-/** The kinds of answer an exercise part can ask for (exercises issue, "Answer kinds"). */
-export type AnswerKind = 'quaternion' | 'vector' | 'number' | 'choice' | 'explain' | 'orientation';
-
 /** Numeric tolerance: an answer is close if within `abs` OR within `rel` × |expected|. */
 export interface Tolerance {
   readonly abs?: number;

@@ -20,11 +20,6 @@ export function h<K extends keyof HTMLElementTagNameMap>(tag: K, attrs: Attrs = 
   return el;
 }
 
-/** Escapes text for inclusion in HTML (for the rare template that must build an HTML string). */
-export function escapeHtml(text: string): string {
-  return text.replace(/[&<>"']/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;' })[c]!);
-}
-
 /**
  * Puts HTML that the build produced from the project's own content (Markdown + KaTeX) into `el`.
  * Never pass anything a user typed: use text nodes for that.

@@ -2,7 +2,17 @@
  * The contract between the app shell and the pages it shows. Each route kind has one view module,
  * loaded lazily (so a text slide never downloads three.js or the exercise engine), exporting `mountView`.
  */
-import type { Route } from '../app/router';
+
+/** A parsed route. `notFound` names what was wrong so the not-found view can say it. */
+export type Route =
+  | { kind: 'slide'; slide: number; query: Query }
+  | { kind: 'demo'; name: string; query: Query }
+  | { kind: 'exercise'; id: string; query: Query }
+  | { kind: 'exercises'; query: Query }
+  | { kind: 'notFound'; path: string; reason: string };
+
+/** Query parameters of a route, decoded. */
+export type Query = Readonly<Record<string, string>>;
 
 /** Routes that a view can show (everything but not-found, which the shell draws itself). */
 export type PageRoute = Exclude<Route, { kind: 'notFound' }>;

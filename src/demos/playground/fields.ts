@@ -16,7 +16,7 @@
  * z-x-y order seen from its side). Aviation's Z-down frames (NED) make yaw right and roll right
  * positive instead; the page says so.
  */
-import { Mat3, Quaternion, isEulerSequence, isProperEuler, type EulerSequence } from '../../math';
+import { Mat3, Quaternion, isProperEuler, type EulerSequence } from '../../math';
 import { ExprError, evaluate, evaluateReal } from './expr';
 
 const DEG = Math.PI / 180;
@@ -351,8 +351,3 @@ export const MATRIX_FIELD: NumericField = {
 
 /** The number-box fields, in page order. */
 export const NUMERIC_FIELDS: readonly NumericField[] = [COMPONENTS_FIELD, AXIS_ANGLE_FIELD, ROTATION_VECTOR_FIELD, EULER_FIELD, MATRIX_FIELD, RPY_FIELD];
-
-/** The Euler sequence named by `text`, or null. */
-export function parseSequence(text: string): EulerSequence | null {
-  return isEulerSequence(text) ? text : null;
-}
