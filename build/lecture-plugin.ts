@@ -18,6 +18,8 @@ import type { Plugin } from 'vite';
 import { parse as parseYaml } from 'yaml';
 import { DEMO_NAMES } from '../src/demos/names';
 import { renderMarkdown, renderMarkdownInline } from './markdown';
+// Declared once, for the browser and for this plugin, in src/lecture/virtual-slides.d.ts.
+import type { RenderedSlide } from 'virtual:slides-content';
 
 // import.meta.url, not __dirname: this file is also loaded as an ES module (Playwright specs import it).
 const SLIDES_DIR = resolve(fileURLToPath(new URL('.', import.meta.url)), '../src/lecture/slides');
@@ -34,17 +36,6 @@ export interface SlideSource {
   readonly body: string;
   /** Markdown of the speaker notes ('' when there are none). */
   readonly notes: string;
-}
-
-/** A slide rendered at build time: what `virtual:slide/<n>` exports as default. */
-export interface RenderedSlide {
-  readonly n: number;
-  readonly title: string;
-  readonly added: boolean;
-  /** The title as HTML (it may contain math). */
-  readonly titleHtml: string;
-  readonly html: string;
-  readonly notesHtml: string;
 }
 
 /** A slide file that cannot be read; the message names the file and what is wrong. */

@@ -3,6 +3,7 @@
  * the text of a variant as `{{theta}}` or `{{ cosd(theta/2) | 4 }}` before the Markdown is rendered.
  */
 import { hashString, mulberry32, shuffledIndices } from './random';
+import { DEG_PER_RAD, RAD_PER_DEG } from '../../src/math';
 
 /** A parameter: one of a list of values, or a range `min..max` in steps of `step` (default 1). */
 export type ParamSpec = { readonly values: readonly number[] } | { readonly min: number; readonly max: number; readonly step: number };
@@ -96,7 +97,6 @@ export function interpolate(text: string, params: Readonly<Record<string, number
   });
 }
 
-const DEG = Math.PI / 180;
 const FUNCTIONS: Readonly<Record<string, (...args: number[]) => number>> = {
   sqrt: Math.sqrt,
   abs: Math.abs,
@@ -112,12 +112,12 @@ const FUNCTIONS: Readonly<Record<string, (...args: number[]) => number>> = {
   acos: Math.acos,
   atan: Math.atan,
   atan2: Math.atan2,
-  sind: (d) => Math.sin(d * DEG),
-  cosd: (d) => Math.cos(d * DEG),
-  tand: (d) => Math.tan(d * DEG),
-  asind: (x) => Math.asin(x) / DEG,
-  acosd: (x) => Math.acos(x) / DEG,
-  atand: (x) => Math.atan(x) / DEG,
+  sind: (d) => Math.sin(d * RAD_PER_DEG),
+  cosd: (d) => Math.cos(d * RAD_PER_DEG),
+  tand: (d) => Math.tan(d * RAD_PER_DEG),
+  asind: (x) => Math.asin(x) * DEG_PER_RAD,
+  acosd: (x) => Math.acos(x) * DEG_PER_RAD,
+  atand: (x) => Math.atan(x) * DEG_PER_RAD,
 };
 const CONSTANTS: Readonly<Record<string, number>> = { pi: Math.PI, e: Math.E };
 

@@ -11,7 +11,7 @@
  * `q=x,y,z,w`, `seq` (Euler sequence), `digits`. On its own page the URL follows the state with
  * `history.replaceState` (no history entry per keystroke); inside a slide the URL is left alone.
  */
-import { EULER_SEQUENCES, Quaternion, isProperEuler, type EulerSequence } from '../math';
+import { DEG_PER_RAD, EULER_SEQUENCES, Quaternion, isProperEuler, type EulerSequence } from '../math';
 import { h } from '../ui/dom';
 import {
   ENGINE_IDS,
@@ -39,7 +39,6 @@ import { createLayout } from './shared/layout';
 import type { MountDemo } from './types';
 import './playground.css';
 
-const DEG = Math.PI / 180;
 let nextId = 0;
 
 /** A field on the page: its boxes, what they show, and its message line. */
@@ -353,8 +352,8 @@ export const mount: MountDemo = (host, options) => {
     const rv = q.toRotationVector();
     const texts = [
       q.toMatrix3().toRows().flat().map(n).join(', '),
-      q.toEuler(state.seq).angles.map((a) => n(a / DEG)).join(', '),
-      [axis.x, axis.y, axis.z, angle / DEG].map(n).join(', '),
+      q.toEuler(state.seq).angles.map((a) => n(a * DEG_PER_RAD)).join(', '),
+      [axis.x, axis.y, axis.z, angle * DEG_PER_RAD].map(n).join(', '),
       [rv.x, rv.y, rv.z].map(n).join(', '),
       [q.x, q.y, q.z, q.w].map(n).join(', '),
     ];
@@ -495,7 +494,7 @@ export const mount: MountDemo = (host, options) => {
     }
     renderGimbal(source);
     const rv = state.q.toRotationVector();
-    if (rotvecNote) rotvecNote.textContent = `Length |v| = θ = ${formatNumber(rv.length(), state.digits)} rad = ${formatNumber(rv.length() / DEG, 2)}°; direction = the axis.`;
+    if (rotvecNote) rotvecNote.textContent = `Length |v| = θ = ${formatNumber(rv.length(), state.digits)} rad = ${formatNumber(rv.length() * DEG_PER_RAD, 2)}°; direction = the axis.`;
     if (eulerDescription) eulerDescription.textContent = describeSequence(state.seq);
     view?.show(state.q);
     if (heavyTimer !== undefined) clearTimeout(heavyTimer);

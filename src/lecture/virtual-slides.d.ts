@@ -1,8 +1,11 @@
-/** Modules generated at build time by build/lecture-plugin.ts (besides virtual:slides-index). */
+/**
+ * Modules generated at build time by build/lecture-plugin.ts (besides virtual:slides-index).
+ * `RenderedSlide` is declared here once; the plugin imports it from `virtual:slides-content`.
+ */
 
-declare module 'virtual:slide/*' {
+declare module 'virtual:slides-content' {
   /** One slide rendered at build time (Markdown + KaTeX → HTML + MathML). */
-  const slide: {
+  export interface RenderedSlide {
     readonly n: number;
     readonly title: string;
     readonly added: boolean;
@@ -12,21 +15,15 @@ declare module 'virtual:slide/*' {
     readonly html: string;
     /** The speaker notes as HTML ('' when the slide has none). */
     readonly notesHtml: string;
-  };
-  export default slide;
-}
-
-declare module 'virtual:slides-content' {
-  /** A rendered slide (the default export of `virtual:slide/<n>`). */
-  export interface RenderedSlide {
-    readonly n: number;
-    readonly title: string;
-    readonly added: boolean;
-    readonly titleHtml: string;
-    readonly html: string;
-    readonly notesHtml: string;
   }
   /** Lazy loaders of the slides, keyed by slide number: one chunk per slide. */
   const loaders: Readonly<Record<number, () => Promise<{ default: RenderedSlide }>>>;
   export default loaders;
+}
+
+declare module 'virtual:slide/*' {
+  import type { RenderedSlide } from 'virtual:slides-content';
+  /** One slide: the default export is its `RenderedSlide`. */
+  const slide: RenderedSlide;
+  export default slide;
 }

@@ -5,14 +5,20 @@
  * @module
  */
 
+/** Radians in one degree (π/180): multiply degrees by it to get radians. */
+export const RAD_PER_DEG = Math.PI / 180;
+
+/** Degrees in one radian (180/π): multiply radians by it to get degrees. */
+export const DEG_PER_RAD = 180 / Math.PI;
+
 /** Degrees to radians. */
 export function degToRad(angleDeg: number): number {
-  return angleDeg * (Math.PI / 180);
+  return angleDeg * RAD_PER_DEG;
 }
 
 /** Radians to degrees. */
 export function radToDeg(angleRad: number): number {
-  return angleRad * (180 / Math.PI);
+  return angleRad * DEG_PER_RAD;
 }
 
 /** The angle in radians wrapped into (−π, π] (the range of the first and third Euler angles). */

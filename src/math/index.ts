@@ -7,7 +7,7 @@
  * @module
  */
 
-export { degToRad, radToDeg, wrapAngle } from './angle';
+export { DEG_PER_RAD, RAD_PER_DEG, degToRad, radToDeg, wrapAngle } from './angle';
 export { Complex } from './complex';
 export {
   EULER_SEQUENCES,

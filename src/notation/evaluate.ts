@@ -8,6 +8,7 @@ import { CONSTANTS } from './ast';
 import { ExprError, LIMITS } from './errors';
 import * as Qm from './quat';
 import type { Q } from './quat';
+import { RAD_PER_DEG } from '../math';
 
 /** Values of the variables, by name. */
 export type Env = Readonly<Record<string, number>>;
@@ -22,8 +23,6 @@ export interface EvaluateOptions {
 
 /** The result: a value, or a positioned error. */
 export type EvalResult = { readonly ok: true; readonly value: Q } | { readonly ok: false; readonly error: ExprError };
-
-const DEG = Math.PI / 180;
 
 /** Evaluates a tree; never throws. */
 export function evaluate(node: Node, env: Env = {}, options: EvaluateOptions = {}): EvalResult {
@@ -77,7 +76,7 @@ export function evaluateOrThrow(node: Node, env: Env = {}, options: EvaluateOpti
       return ev(node.arg);
     case 'deg': {
       const v = ev(node.arg);
-      return checked(Qm.scale(v, DEG), node);
+      return checked(Qm.scale(v, RAD_PER_DEG), node);
     }
     case 'tuple': {
       const vals = node.items.map((item) => {
@@ -158,7 +157,7 @@ function call(node: Node & { type: 'call' }, args: Q[], options: EvaluateOptions
   const argNode = node.args[0];
   const trig = (f: (x: number) => number) => {
     let x = realArg(fn, a, node);
-    if (options.trigInDegrees && argNode.type !== 'deg' && !containsDeg(argNode)) x *= DEG;
+    if (options.trigInDegrees && argNode.type !== 'deg' && !containsDeg(argNode)) x *= RAD_PER_DEG;
     return Qm.real(f(x));
   };
   switch (fn) {

@@ -27,11 +27,9 @@
  *   SciPy `Rotation.from_quat([w, x, y, z], scalar_first=True)` (default is scalar last),
  *   glm's `glm::quat(w, x, y, z)`.
  */
-import { Quaternion, isEulerSequence, isProperEuler, type EulerSequence, type QuaternionLike } from '../../math';
+import { DEG_PER_RAD, Quaternion, RAD_PER_DEG, isEulerSequence, isProperEuler, type EulerSequence, type QuaternionLike } from '../../math';
 import { ExprError, evaluateReal } from './expr';
 import { formatNumber, readMatrix } from './fields';
-
-const DEG = Math.PI / 180;
 
 /** The engines the panel knows. */
 export type EngineId = 'three' | 'unity' | 'unreal' | 'opengl' | 'gltf' | 'wfirst';
@@ -83,13 +81,13 @@ export function fromUnity(u: QuaternionLike): Quaternion {
 
 /** Unity `Quaternion.Euler(x, y, z)` (degrees) in our axes. */
 export function fromUnityEuler(xDeg: number, yDeg: number, zDeg: number): Quaternion {
-  return fromUnity(Quaternion.fromEuler([yDeg * DEG, xDeg * DEG, zDeg * DEG], 'YXZ'));
+  return fromUnity(Quaternion.fromEuler([yDeg * RAD_PER_DEG, xDeg * RAD_PER_DEG, zDeg * RAD_PER_DEG], 'YXZ'));
 }
 
 /** Unity's Euler angles (x, y, z) in degrees in (−180, 180] for the rotation q (ours). */
 export function unityEuler(q: QuaternionLike): [number, number, number] {
   const [y, x, z] = toUnity(q).toEuler('YXZ').angles;
-  return [x / DEG, y / DEG, z / DEG];
+  return [x * DEG_PER_RAD, y * DEG_PER_RAD, z * DEG_PER_RAD];
 }
 
 /** Unity's `eulerAngles` getter returns angles in [0, 360). */
@@ -110,7 +108,7 @@ export function fromUnreal(u: QuaternionLike): Quaternion {
 
 /** Unreal `FRotator(Pitch, Yaw, Roll).Quaternion()` (degrees), as an FQuat in Unreal's axes. */
 export function unrealRotatorToFQuat(pitchDeg: number, yawDeg: number, rollDeg: number): Quaternion {
-  return Quaternion.fromEuler([yawDeg * DEG, -pitchDeg * DEG, -rollDeg * DEG], 'ZYX');
+  return Quaternion.fromEuler([yawDeg * RAD_PER_DEG, -pitchDeg * RAD_PER_DEG, -rollDeg * RAD_PER_DEG], 'ZYX');
 }
 
 /** `FRotator(Pitch, Yaw, Roll)` (degrees) in our axes. */
@@ -121,13 +119,13 @@ export function fromUnrealRotator(pitchDeg: number, yawDeg: number, rollDeg: num
 /** The FRotator (pitch, yaw, roll) in degrees, each in (−180, 180], of the rotation q (ours). */
 export function unrealRotator(q: QuaternionLike): { pitch: number; yaw: number; roll: number } {
   const [yaw, negPitch, negRoll] = toUnreal(q).toEuler('ZYX').angles;
-  return { pitch: clean(-negPitch / DEG), yaw: clean(yaw / DEG), roll: clean(-negRoll / DEG) };
+  return { pitch: clean(-negPitch * DEG_PER_RAD), yaw: clean(yaw * DEG_PER_RAD), roll: clean(-negRoll * DEG_PER_RAD) };
 }
 
 /** `glRotatef(angle, x, y, z)` arguments: angle in degrees, the unit axis. */
 export function glRotateArgs(q: Quaternion): { angleDeg: number; x: number; y: number; z: number } {
   const { axis, angle } = q.toAxisAngle();
-  return { angleDeg: angle / DEG, x: axis.x, y: axis.y, z: axis.z };
+  return { angleDeg: angle * DEG_PER_RAD, x: axis.x, y: axis.y, z: axis.z };
 }
 
 /** The 4×4 OpenGL matrix of q, column-major (16 numbers, as glGetFloatv(GL_MODELVIEW_MATRIX) returns). */
@@ -236,7 +234,7 @@ export function engineView(id: EngineId, q: Quaternion, options: EngineViewOptio
       const r = q.toEuler(seq).angles;
       const angles = t.reversed ? [r[2], r[1], r[0]] : r;
       const rad = angles.map((a) => n(a)).join(', ');
-      const deg = angles.map((a) => `${n(a / DEG)}°`).join(', ');
+      const deg = angles.map((a) => `${n(a * DEG_PER_RAD)}°`).join(', ');
       const note = isProperEuler(options.seq)
         ? `three.js has no proper Euler orders such as '${options.seq}': the Euler line uses 'XYZ'.`
         : t.reversed
@@ -313,7 +311,7 @@ export function engineView(id: EngineId, q: Quaternion, options: EngineViewOptio
       };
     case 'wfirst': {
       const seq = options.seq;
-      const e = q.toEuler(seq).angles.map((a) => n(a / DEG)).join(', ');
+      const e = q.toEuler(seq).angles.map((a) => n(a * DEG_PER_RAD)).join(', ');
       return {
         ...base,
         stores: [
@@ -551,7 +549,7 @@ const READERS: Readonly<Record<EngineId, Reader>> = {
       const angle = num(angleAxis[0]!, 'AngleAxis angle');
       const axis = vec(angleAxis[1]!, 'AngleAxis axis');
       if (Math.hypot(...axis) === 0) throw new PasteError('the axis is the zero vector');
-      const u = Quaternion.fromAxisAngle({ x: axis[0], y: axis[1], z: axis[2] }, angle * DEG);
+      const u = Quaternion.fromAxisAngle({ x: axis[0], y: axis[1], z: axis[2] }, angle * RAD_PER_DEG);
       return { q: fromUnity(u), read: 'Quaternion.AngleAxis(degrees, axis), Z mirrored into our axes.' };
     }
     const quat = callArgs(text, 'new\\s+Quaternion|\\bQuaternion');
@@ -613,7 +611,7 @@ const READERS: Readonly<Record<EngineId, Reader>> = {
     if (rot) {
       const [angle, x, y, z] = nums(rot, 4, 'glRotatef', ['angle', 'x', 'y', 'z']) as [number, number, number, number];
       if (Math.hypot(x, y, z) === 0) throw new PasteError('glRotatef with the zero vector as axis does not define a rotation');
-      return { q: Quaternion.fromAxisAngle({ x, y, z }, angle * DEG), read: 'glRotatef(angle in degrees, x, y, z), right-hand rule.' };
+      return { q: Quaternion.fromAxisAngle({ x, y, z }, angle * RAD_PER_DEG), read: 'glRotatef(angle in degrees, x, y, z), right-hand rule.' };
     }
     const braces = /\{([^{}]*)\}/.exec(text);
     const body = braces ? braces[1]! : text;
@@ -664,7 +662,7 @@ const READERS: Readonly<Record<EngineId, Reader>> = {
       if (!list) throw new PasteError('from_euler: the angles must be a list [a, b, c]');
       const degrees = sciEuler.slice(2).some((a) => /degrees\s*=\s*True/.test(a));
       const v = nums(splitArgs(list[1]!), 3, 'from_euler', ['a', 'b', 'c']);
-      const k = degrees ? DEG : 1;
+      const k = degrees ? RAD_PER_DEG : 1;
       return { q: Quaternion.fromEuler([v[0]! * k, v[1]! * k, v[2]! * k], seq), read: `SciPy from_euler('${seq}', …) in ${degrees ? 'degrees' : 'radians (no degrees=True)'}.` };
     }
     const sciQuat = callArgs(text, 'from_quat');

@@ -16,10 +16,8 @@
  * z-x-y order seen from its side). Aviation's Z-down frames (NED) make yaw right and roll right
  * positive instead; the page says so.
  */
-import { Mat3, Quaternion, isProperEuler, type EulerSequence } from '../../math';
+import { DEG_PER_RAD, Mat3, Quaternion, RAD_PER_DEG, isProperEuler, type EulerSequence } from '../../math';
 import { ExprError, evaluate, evaluateReal } from './expr';
-
-const DEG = Math.PI / 180;
 
 /** The result of reading a field: the rotation it means, or what is wrong and in which boxes. */
 export type FieldResult =
@@ -151,18 +149,18 @@ export const AXIS_ANGLE_FIELD: NumericField = {
   units: () => ['', '', '', '°'],
   toValues(q) {
     const { axis, angle } = q.toAxisAngle();
-    return [axis.x, axis.y, axis.z, angle / DEG];
+    return [axis.x, axis.y, axis.z, angle * DEG_PER_RAD];
   },
   fromValues(v) {
     const [ax, ay, az, angleDeg] = v as [number, number, number, number];
     const len = Math.hypot(ax, ay, az);
     if (!(len > 1e-12)) {
-      if (Math.abs(Math.sin((angleDeg * DEG) / 2)) < 1e-12) {
+      if (Math.abs(Math.sin((angleDeg * RAD_PER_DEG) / 2)) < 1e-12) {
         return { ok: true, q: Quaternion.identity(), note: 'Angle 0: no rotation, so any axis (even none) will do.' };
       }
       return { ok: false, message: 'The axis is the zero vector: a rotation by a non-zero angle needs a direction to turn about.', invalid: [0, 1, 2] };
     }
-    const q = Quaternion.fromAxisAngle({ x: ax, y: ay, z: az }, angleDeg * DEG);
+    const q = Quaternion.fromAxisAngle({ x: ax, y: ay, z: az }, angleDeg * RAD_PER_DEG);
     return Math.abs(len - 1) > 1e-9 ? { ok: true, q, note: `The axis had length ${formatNumber(len, 4)}; only its direction counts.` } : { ok: true, q };
   },
 };
@@ -209,10 +207,10 @@ export const EULER_FIELD: NumericField = {
   units: () => ['°', '°', '°'],
   toValues(q, ctx) {
     const { angles } = q.toEuler(ctx.seq);
-    return angles.map((a) => a / DEG);
+    return angles.map((a) => a * DEG_PER_RAD);
   },
   fromValues(v, ctx) {
-    return { ok: true, q: Quaternion.fromEuler([v[0]! * DEG, v[1]! * DEG, v[2]! * DEG], ctx.seq) };
+    return { ok: true, q: Quaternion.fromEuler([v[0]! * RAD_PER_DEG, v[1]! * RAD_PER_DEG, v[2]! * RAD_PER_DEG], ctx.seq) };
   },
 };
 
@@ -227,10 +225,10 @@ export const RPY_FIELD: NumericField = {
   labels: () => ['yaw (about +Y)', 'pitch (about +X)', 'roll (about +Z)'],
   units: () => ['°', '°', '°'],
   toValues(q) {
-    return q.toEuler(RPY_SEQUENCE).angles.map((a) => a / DEG);
+    return q.toEuler(RPY_SEQUENCE).angles.map((a) => a * DEG_PER_RAD);
   },
   fromValues(v) {
-    return { ok: true, q: Quaternion.fromEuler([v[0]! * DEG, v[1]! * DEG, v[2]! * DEG], RPY_SEQUENCE) };
+    return { ok: true, q: Quaternion.fromEuler([v[0]! * RAD_PER_DEG, v[1]! * RAD_PER_DEG, v[2]! * RAD_PER_DEG], RPY_SEQUENCE) };
   },
 };
 
@@ -264,7 +262,7 @@ export function gimbalFamily(q: Quaternion, seq: EulerSequence): GimbalFamily | 
   const diffFixed = Quaternion.fromEuler([a + t, b, c + t], seq).equalsRotation(q, 1e-6);
   if (!sumFixed && !diffFixed) return null;
   const fixed = sumFixed ? 'sum' : 'difference';
-  const chosen = [a / DEG, b / DEG, c / DEG] as const;
+  const chosen = [a * DEG_PER_RAD, b * DEG_PER_RAD, c * DEG_PER_RAD] as const;
   const valueDeg = wrap180(fixed === 'sum' ? chosen[0] + chosen[2] : chosen[0] - chosen[2]);
   const member = (third: number): readonly [number, number, number] => {
     const first = fixed === 'sum' ? valueDeg - third : valueDeg + third;
@@ -316,7 +314,7 @@ export function readMatrix(v: readonly number[]): FieldResult {
   for (const [a, b] of [[0, 1], [0, 2], [1, 2]] as const) {
     const dot = cols[a]!.dot(cols[b]!) / (cols[a]!.length() * cols[b]!.length());
     if (Math.abs(dot) > TYPED_MATRIX_TOLERANCE) {
-      const angle = Math.acos(Math.max(-1, Math.min(1, dot))) / DEG;
+      const angle = Math.acos(Math.max(-1, Math.min(1, dot))) * DEG_PER_RAD;
       return {
         ok: false,
         message: `Columns ${AXIS_NAMES[a]} and ${AXIS_NAMES[b]} meet at ${formatNumber(angle, 2)}°, not 90°: this matrix skews, so it is not a rotation.`,

@@ -8,8 +8,7 @@ import { expectedValues, exerciseMisconceptions, readStudent, unreadable } from 
 import { numberRules } from './rules';
 import { closeTo, DEFAULT_TOLERANCE, instructorNames, samplePoints } from './sample';
 import { parse } from '../../notation';
-
-const RAD_TO_DEG = 180 / Math.PI;
+import { DEG_PER_RAD } from '../../math';
 
 /** Grades a number typed as text. */
 export function gradeNumber(part: NumberPart, text: string, ctx: GradeContext): Verdict {
@@ -18,7 +17,7 @@ export function gradeNumber(part: NumberPart, text: string, ctx: GradeContext): 
   const [e] = expectedValues(part.expected, [], ctx, points, `${part.id}: the expected answer`);
   // The expected value is in the part's unit; written with ° it evaluates to radians, so convert back.
   const expectedParsed = parse(part.expected, { variables: instructorNames([], ctx) });
-  const expected = part.unit === 'deg' && expectedParsed.ok && usesDegrees(expectedParsed.node) ? e.w * RAD_TO_DEG : e.w;
+  const expected = part.unit === 'deg' && expectedParsed.ok && usesDegrees(expectedParsed.node) ? e.w * DEG_PER_RAD : e.w;
 
   const student = readStudent(text, [], points);
   if (!student.ok) return student.verdict;
@@ -27,7 +26,7 @@ export function gradeNumber(part: NumberPart, text: string, ctx: GradeContext): 
     if (Math.hypot(s.x, s.y, s.z) > 1e-12) return unreadable('this answer is a single number, but yours has i, j or k parts');
   }
   const explicitDegrees = usesDegrees(student.node);
-  const value = part.unit === 'deg' && explicitDegrees ? s.w * RAD_TO_DEG : s.w;
+  const value = part.unit === 'deg' && explicitDegrees ? s.w * DEG_PER_RAD : s.w;
   if (closeTo(value, expected, tolerance)) return { status: 'correct', feedback: [] };
 
   const feedback: FeedbackItem[] = exerciseMisconceptions(part.misconceptions, text, [], ctx, points, (values) => closeTo(value, values[0].w, tolerance));

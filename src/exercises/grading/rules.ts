@@ -13,8 +13,7 @@ import { productFactors, quat as Qm, ungroup, walk, type Env, type Node, type Q 
 import type { FeedbackItem, Tolerance } from '../types';
 import { fmt, fmtQ } from './common';
 import { allClose, closeQ, closeTo, valuesAt } from './sample';
-
-const DEG = 180 / Math.PI;
+import { DEG_PER_RAD, RAD_PER_DEG } from '../../math';
 
 /** Student's values, expected values, and how they were compared, at every sample point. */
 export interface RuleInput {
@@ -44,7 +43,7 @@ const isIdentityRotation = (a: Q, tol: Tolerance = LOOSE): boolean => closeQ(a, 
 export function describeRotation(a: Q): string {
   const { axis, angle } = Qm.toAxisAngle(a);
   if (angle < 1e-9) return 'the identity (no rotation)';
-  const deg = fmt(angle * DEG);
+  const deg = fmt(angle * DEG_PER_RAD);
   const named = namedAxis(axis);
   if (named) {
     const turn = named === '+Y' ? ' (a turn to the left)' : named === '−Y' ? ' (a turn to the right)' : '';
@@ -102,7 +101,7 @@ export function rotationRules(input: RuleInput, options: { unit: boolean; tuple:
       if (matches(input, [full])) {
         out.push({
           rule: 'full-angle',
-          text: `This rotates by ${fmt(2 * angle * DEG)}°, twice the asked angle: the formula uses half the angle, q = (sin(α/2) â, cos(α/2)) (slide 55).`,
+          text: `This rotates by ${fmt(2 * angle * DEG_PER_RAD)}°, twice the asked angle: the formula uses half the angle, q = (sin(α/2) â, cos(α/2)) (slide 55).`,
         });
       }
       // The opposite turn: conjugate (= inverse). For 180° it is the same rotation, so it says nothing.
@@ -237,11 +236,11 @@ export function roundedRule(input: RuleInput): FeedbackItem[] {
 export function numberRules(student: number, expected: number, unit: 'deg' | 'rad' | undefined, explicitDegrees: boolean, tolerance: Tolerance): FeedbackItem[] {
   const out: FeedbackItem[] = [];
   const near = (a: number, b: number) => closeTo(a, b, tolerance) || closeTo(a, b, { abs: 1e-3, rel: 1e-4 });
-  if (unit === 'rad' && !explicitDegrees && near(student / DEG, expected)) {
-    out.push({ rule: 'degrees-for-radians', text: `That looks like degrees (${fmt(student)}° = ${fmt(student / DEG)} rad), but this answer is in radians. Type the unit if you mean degrees: ${fmt(student)}°.` });
+  if (unit === 'rad' && !explicitDegrees && near(student * RAD_PER_DEG, expected)) {
+    out.push({ rule: 'degrees-for-radians', text: `That looks like degrees (${fmt(student)}° = ${fmt(student * RAD_PER_DEG)} rad), but this answer is in radians. Type the unit if you mean degrees: ${fmt(student)}°.` });
   }
-  if (unit === 'deg' && !explicitDegrees && near(student * DEG, expected)) {
-    out.push({ rule: 'radians-for-degrees', text: `That looks like radians (${fmt(student)} rad = ${fmt(student * DEG)}°), but this answer is in degrees.` });
+  if (unit === 'deg' && !explicitDegrees && near(student * DEG_PER_RAD, expected)) {
+    out.push({ rule: 'radians-for-degrees', text: `That looks like radians (${fmt(student)} rad = ${fmt(student * DEG_PER_RAD)}°), but this answer is in degrees.` });
   }
   if (unit !== undefined && expected !== 0) {
     if (near(student, 2 * expected)) {

@@ -7,9 +7,9 @@
 import 'katex/dist/katex.min.css';
 import '../exercises.css';
 import { h, setTrustedHtml } from '../../ui/dom';
-import { gradePart } from '../grading';
+import { gradeAnswer } from '../custom-grader';
 import { NOT_SAVED_MESSAGE, progressStore, type ProgressResult, type ProgressStore } from '../progress';
-import type { AnswerPart, CustomGrader, Exercise, ExerciseVariant, GradeContext, StudentAnswer, Verdict } from '../types';
+import type { CustomGrader, Exercise, ExerciseVariant, GradeContext, Verdict } from '../types';
 import { createPartUI, type PartEnv, type PartUI } from './parts';
 
 /** Options of `mountExerciseWidget`. */
@@ -40,19 +40,6 @@ export const CONVENTION_TEXT =
 /** Picks the variant for `seed`: the one with that seed, else the first. */
 export function pickVariant(exercise: Exercise, seed: number | undefined): ExerciseVariant {
   return (seed !== undefined && exercise.variants.find((v) => v.seed === seed)) || exercise.variants[0];
-}
-
-/** Grades with the custom grader when the exercise has one (it may defer with undefined; a throw defers too). */
-function grade(part: AnswerPart, answer: StudentAnswer, ctx: GradeContext, grader?: CustomGrader): Verdict {
-  if (grader) {
-    try {
-      const v = grader(part, answer, ctx, gradePart);
-      if (v) return v;
-    } catch (error) {
-      console.error('custom grader failed; using the built-in grader', error);
-    }
-  }
-  return gradePart(part, answer, ctx);
 }
 
 let widgetCount = 0;
@@ -203,7 +190,7 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
         const written = answer.kind === 'text' && answer.text.trim() !== '';
         return { ui: p, verdict: (written ? { status: 'self-assessed' } : { status: 'unreadable', message: 'write your explanation first, then compare it with the model answer' }) as Verdict };
       }
-      return { ui: p, verdict: grade(p.part, answer, ctx, options.grader) };
+      return { ui: p, verdict: gradeAnswer(p.part, answer, ctx, options.grader) };
     });
     const graded = results.filter((r) => r.ui.part.kind !== 'explain');
     const explains = results.filter((r) => r.ui.part.kind === 'explain');
