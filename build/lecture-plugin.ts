@@ -30,6 +30,8 @@ export interface SlideSource {
   readonly n: number;
   readonly title: string;
   readonly added: boolean;
+  /** An added slide that stands in for an original slide whose content was lost (badge "reconstructed"). */
+  readonly reconstructed: boolean;
   /** Markdown of the slide body (without the title heading, which the renderer adds as the one h1). */
   readonly body: string;
   /** Markdown of the speaker notes ('' when there are none). */
@@ -41,6 +43,7 @@ export interface RenderedSlide {
   readonly n: number;
   readonly title: string;
   readonly added: boolean;
+  readonly reconstructed: boolean;
   /** The title as HTML (it may contain math). */
   readonly titleHtml: string;
   readonly html: string;
@@ -71,11 +74,13 @@ export function parseSlideFile(text: string, file: string): SlideSource {
     throw new SlideFormatError(file, `the front matter is not valid YAML: ${error instanceof Error ? error.message : String(error)}`);
   }
   if (typeof meta !== 'object' || meta === null) throw new SlideFormatError(file, 'the front matter must be key: value lines');
-  const { title, added, ...rest } = meta as Record<string, unknown>;
+  const { title, added, reconstructed, ...rest } = meta as Record<string, unknown>;
   if (typeof title !== 'string' || title.trim() === '') throw new SlideFormatError(file, 'the front matter needs a non-empty "title:"');
   if (added !== undefined && typeof added !== 'boolean') throw new SlideFormatError(file, '"added:" must be true or false');
+  if (reconstructed !== undefined && typeof reconstructed !== 'boolean') throw new SlideFormatError(file, '"reconstructed:" must be true or false');
+  if (reconstructed === true && added !== true) throw new SlideFormatError(file, '"reconstructed: true" is for an added slide that replaces a lost one: add "added: true" too');
   const unknown = Object.keys(rest);
-  if (unknown.length) throw new SlideFormatError(file, `unknown front-matter key(s): ${unknown.join(', ')} (known: title, added)`);
+  if (unknown.length) throw new SlideFormatError(file, `unknown front-matter key(s): ${unknown.join(', ')} (known: title, added, reconstructed)`);
 
   const after = text.slice(fm[0].length);
   const notesAt = after.search(NOTES_LINE);
@@ -91,7 +96,7 @@ export function parseSlideFile(text: string, file: string): SlideSource {
       throw new SlideFormatError(file, `unknown demo in ${match[0]}: use one of ${DEMO_NAMES.join(', ')}`);
     }
   }
-  return { n: Number(name[1]), title: title.trim(), added: added === true, body: body.trim(), notes: notes.trim() };
+  return { n: Number(name[1]), title: title.trim(), added: added === true, reconstructed: reconstructed === true, body: body.trim(), notes: notes.trim() };
 }
 
 /**
@@ -119,6 +124,7 @@ export function renderSlide(source: SlideSource, file = `${source.n}.md`): Rende
     n: source.n,
     title: source.title,
     added: source.added,
+    reconstructed: source.reconstructed,
     titleHtml: renderMarkdownInline(source.title, file),
     html: breakableCode(wrapTables(renderMarkdown(source.body, file))),
     notesHtml: source.notes ? renderMarkdown(source.notes, `${file} (notes)`) : '',
@@ -133,9 +139,9 @@ export function readSlideSources(dir = SLIDES_DIR): SlideSource[] {
     .sort((a, b) => a.n - b.n);
 }
 
-/** Reads the number, title and `added` flag of every slide file, in deck order. */
-export function readSlideIndex(dir = SLIDES_DIR): { n: number; title: string; added: boolean }[] {
-  return readSlideSources(dir).map(({ n, title, added }) => ({ n, title, added }));
+/** Reads the number, title and `added` / `reconstructed` flags of every slide file, in deck order. */
+export function readSlideIndex(dir = SLIDES_DIR): { n: number; title: string; added: boolean; reconstructed: boolean }[] {
+  return readSlideSources(dir).map(({ n, title, added, reconstructed }) => ({ n, title, added, reconstructed }));
 }
 
 /** Watches each slide file (watching the folder itself would make Vite's dev server try to import it). */

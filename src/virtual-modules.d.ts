@@ -9,6 +9,8 @@ declare module 'virtual:slides-index' {
     readonly title: string;
     /** True for the bridging slides this site added to the deck. */
     readonly added: boolean;
+    /** True for an added slide that replaces an original whose content was lost (badge "reconstructed"). */
+    readonly reconstructed: boolean;
   }
   const slides: readonly SlideInfo[];
   export default slides;

@@ -11,7 +11,7 @@ export const DEMO_DESCRIPTIONS: Readonly<Record<DemoName, string>> = {
   'rotate-point':
     'A point p and a rotation q (axis and angle); the demo shows q·p·q̄ as the rotated point, and composes two rotations q₀·q₁ (first q₁, then q₀) to show that the order matters.',
   'gimbal-lock':
-    'Three nested gimbal rings driven by Euler angles; when the middle angle reaches ±90° two rings line up, one degree of freedom is lost and the readout says “Gimbal lock”.',
+    'Three nested gimbal rings driven by Euler angles; when the middle angle reaches its singular value (±90° for sequences of three different axes such as XYZ, 0° or 180° for sequences such as ZXZ) two rings line up, one degree of freedom is lost and the readout says “Gimbal lock”.',
   'double-cover':
     'An object rotated by angle α about a fixed axis, with its quaternion drawn on a circle: at α = 360° the object is back where it started but the quaternion is −q; only at 720° is it q again.',
   'slerp-nlerp':

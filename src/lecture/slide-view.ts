@@ -71,12 +71,22 @@ function demoDescription(name: string): HTMLElement {
   );
 }
 
+/**
+ * The badge of a slide that is not the deck's own: "added" for a bridging slide, "reconstructed" for one
+ * that stands in for an original slide whose content was lost. Null for the deck's own slides.
+ */
+function slideBadge(slide: { readonly added: boolean; readonly reconstructed: boolean }): HTMLElement | null {
+  if (slide.reconstructed) return h('span', { class: 'added-badge', title: 'The original slide was lost; this one was rebuilt for the web lecture' }, 'reconstructed');
+  if (slide.added) return h('span', { class: 'added-badge', title: 'This slide was added to the original deck for the web lecture' }, 'added');
+  return null;
+}
+
 /** Builds one slide's article: its h1 (the only one) and its body. */
 function slideArticle(slide: RenderedSlide, print: boolean): HTMLElement {
   const headingId = `slide-title-${slide.n}`;
   const title = h('h1', { id: headingId, class: 'slide-title' });
   setTrustedHtml(title, slide.titleHtml);
-  const meta = h('p', { class: 'slide-meta' }, h('span', { class: 'slide-number' }, `Slide ${slide.n}`), slide.added ? h('span', { class: 'added-badge', title: 'This slide was added to the original deck for the web lecture' }, 'added') : null);
+  const meta = h('p', { class: 'slide-meta' }, h('span', { class: 'slide-number' }, `Slide ${slide.n}`), slideBadge(slide));
   const body = h('div', { class: 'slide-body' }, slideContent(slide, print));
   return h(
     'article',
@@ -418,7 +428,7 @@ class Deck {
       'ol',
       { class: 'overview-list' },
       ...slideIndex.map((s) =>
-        h('li', {}, h('a', { href: slideHash(s.n), 'data-n': s.n }, h('span', { class: 'overview-n' }, String(s.n)), ' ', h('span', { class: 'overview-title' }, s.title), s.added ? h('span', { class: 'added-badge' }, 'added') : null)),
+        h('li', {}, h('a', { href: slideHash(s.n), 'data-n': s.n }, h('span', { class: 'overview-n' }, String(s.n)), ' ', h('span', { class: 'overview-title' }, s.title), slideBadge(s))),
       ),
     );
     const dialog = h('dialog', { class: 'overview', 'aria-labelledby': 'overview-title' }, h('div', { class: 'overview-head' }, h('h2', { id: 'overview-title' }, `Contents: ${slideIndex.length} slides`), close), list) as HTMLDialogElement;

@@ -6,6 +6,8 @@ declare module 'virtual:slide/*' {
     readonly n: number;
     readonly title: string;
     readonly added: boolean;
+    /** An added slide that replaces a lost original (badge "reconstructed"). */
+    readonly reconstructed: boolean;
     /** The title as HTML (it may contain math). */
     readonly titleHtml: string;
     /** The slide body as HTML, without the title. */
@@ -22,6 +24,8 @@ declare module 'virtual:slides-content' {
     readonly n: number;
     readonly title: string;
     readonly added: boolean;
+    /** An added slide that replaces a lost original (badge "reconstructed"). */
+    readonly reconstructed: boolean;
     readonly titleHtml: string;
     readonly html: string;
     readonly notesHtml: string;

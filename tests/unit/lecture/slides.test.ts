@@ -49,7 +49,9 @@ describe('the slide content files', () => {
   test('the only slides beyond the seed are the bridging ones, each marked added', () => {
     const extra = sources.filter((s) => !SEED_NUMBERS.includes(s.n));
     for (const s of extra) expect(s.added, `slide ${s.n} is not in the seed, so it must say added: true`).toBe(true);
-    for (const s of sources.filter((x) => SEED_NUMBERS.includes(x.n))) expect(s.added, `slide ${s.n} is in the seed`).toBe(false);
+    // A seed slide whose content was lost (67, a picture) is rebuilt: added and reconstructed; the others are the deck's own.
+    for (const s of sources.filter((x) => SEED_NUMBERS.includes(x.n))) expect(s.added, `slide ${s.n} is in the seed`).toBe(s.reconstructed);
+    expect(sources.filter((s) => s.reconstructed).map((s) => s.n)).toEqual([67]);
     expect(extra.map((s) => s.n)).toEqual(expect.arrayContaining([44, 45, 46]));
     for (const s of extra) expect([44, 45, 46, 49, 61, 64, 65]).toContain(s.n);
   });
@@ -168,6 +170,11 @@ describe('slide file format errors are clear', () => {
   });
   test('a missing title is reported', () => {
     expect(() => parseSlideFile('---\nadded: true\n---\nbody', '/x/41.md')).toThrow(/needs a non-empty "title:"/);
+  });
+  test('reconstructed must be a boolean on an added slide', () => {
+    expect(() => parseSlideFile('---\ntitle: A\nreconstructed: true\n---\n', '/x/41.md')).toThrow(/add "added: true" too/);
+    expect(() => parseSlideFile('---\ntitle: A\nadded: true\nreconstructed: 1\n---\n', '/x/41.md')).toThrow(/"reconstructed:" must be true or false/);
+    expect(parseSlideFile('---\ntitle: A\nadded: true\nreconstructed: true\n---\n', '/x/41.md').reconstructed).toBe(true);
   });
   test('an unknown key and a non-boolean added are reported', () => {
     expect(() => parseSlideFile('---\ntitle: A\ncolour: red\n---\n', '/x/41.md')).toThrow(/unknown front-matter key\(s\): colour/);
