@@ -55,10 +55,27 @@ function slideContent(slide: RenderedSlide, print: boolean): DocumentFragment {
       const id = ex.getAttribute('name') ?? '';
       ex.replaceWith(h('p', { class: 'exercise-print' }, 'Exercise ', h('code', {}, id), ': answer it online at ', h('code', {}, `#/exercise/${id}`), '.'));
     }
+  } else {
+    for (const ex of holder.querySelectorAll('rotation-exercise')) {
+      const details = collapsedExercise(ex.getAttribute('name') ?? '', slide.n);
+      ex.replaceWith(details);
+      details.append(ex);
+    }
   }
   const fragment = document.createDocumentFragment();
   fragment.append(...holder.childNodes);
   return fragment;
+}
+
+/**
+ * A closed disclosure for one exercise of slide `n`, titled by the exercise: a slide with many
+ * exercises (59) stays short, and the exercises of one slide share a `name`, so opening one closes
+ * the others. The widget inside loads only once it is opened (it waits until it is visible).
+ */
+function collapsedExercise(id: string, n: number, exercise?: HTMLElement): HTMLDetailsElement {
+  const title = exerciseIndex.find((e) => e.id === id)?.title ?? id;
+  const summary = h('summary', {}, h('span', { class: 'slide-exercise-kicker' }, 'Exercise: '), title);
+  return h('details', { class: 'slide-exercise', name: `slide-${n}-exercises` }, summary, exercise ?? null);
 }
 
 function demoDescription(name: string): HTMLElement {
@@ -109,7 +126,7 @@ function slideExercises(n: number, body: HTMLElement, print: boolean): HTMLEleme
   const items = extra.map((e) =>
     print
       ? h('li', {}, e.title, ': answer it online at ', h('code', {}, `#/exercise/${e.id}`))
-      : h('li', {}, h('rotation-exercise' as 'div', { name: e.id })),
+      : h('li', {}, collapsedExercise(e.id, n, h('rotation-exercise' as 'div', { name: e.id }))),
   );
   return h('section', { class: 'slide-exercises', 'aria-labelledby': headingId }, h('h2', { id: headingId }, 'Exercises on this slide'), h('ul', { class: 'slide-exercise-list' }, ...items));
 }

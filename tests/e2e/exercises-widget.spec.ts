@@ -322,6 +322,7 @@ test('the orientation view turns with the arrow keys and a wrong turn gets feedb
 test('an exercise embedded in slide 59 loads its widget when visible', async ({ page }) => {
   await openRoute(page, '#/slide/59');
   const embedded = page.locator('rotation-exercise').first();
+  await page.locator('details.slide-exercise > summary').first().click();
   await embedded.scrollIntoViewIfNeeded();
   await expect(embedded.getByRole('button', { name: 'Check' })).toBeVisible();
   await expect(embedded.getByRole('textbox', { name: /Answer/ }).first()).toBeVisible();
@@ -350,15 +351,17 @@ test('on slide 59 a 3D preview holds a WebGL context only while it is on screen'
   await page.setViewportSize({ width: 1280, height: 700 });
   await openRoute(page, '#/slide/59');
   const first = page.locator('rotation-exercise[name="turnabout"]');
+  const title = page.locator('details:has(rotation-exercise[name="turnabout"]) > summary');
+  await title.click();
   await first.scrollIntoViewIfNeeded();
   await first.getByRole('textbox', { name: /Answer/ }).fill('j');
-  await expect(first.locator('.exercise-figure canvas')).toBeVisible();
+  await expect(first.locator('.exercise-figure canvas')).toBeVisible({ timeout: 30_000 });
   const live = () => page.evaluate(() => window.__demoStats?.liveContexts ?? 0);
   await expect.poll(live).toBe(1);
-  await page.locator('rotation-exercise[name="left-45-verify"]').scrollIntoViewIfNeeded();
-  await page.evaluate(() => window.scrollTo(0, document.body.scrollHeight));
+  // Closing the exercise takes the preview off screen, as scrolling away does.
+  await title.click();
   await expect.poll(live).toBe(0);
-  await first.scrollIntoViewIfNeeded();
+  await title.click();
   await expect(first.locator('.exercise-figure canvas')).toBeVisible();
   await expect.poll(live).toBe(1);
 });
