@@ -8,13 +8,13 @@ import type { MountDemo } from './types';
 type DemoModule = { mount: MountDemo };
 
 export const DEMO_MODULES: Readonly<Record<DemoName, () => Promise<DemoModule>>> = {
-  'complex-plane': () => import('./complex-plane'),
-  'rotate-point': () => import('./rotate-point'),
-  'gimbal-lock': () => import('./gimbal-lock'),
-  'double-cover': () => import('./double-cover'),
-  'slerp-nlerp': () => import('./slerp-nlerp'),
-  gizmos: () => import('./gizmos'),
-  playground: () => import('./playground'),
+  'complex-plane': () => import('./complex-plane/view'),
+  'rotate-point': () => import('./rotate-point/view'),
+  'gimbal-lock': () => import('./gimbal-lock/view'),
+  'double-cover': () => import('./double-cover/view'),
+  'slerp-nlerp': () => import('./slerp-nlerp/view'),
+  gizmos: () => import('./gizmos/view'),
+  playground: () => import('./playground/view'),
 };
 
 /** Loads a demo's module (downloading three.js the first time) and returns its `mount`. */

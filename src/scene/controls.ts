@@ -3,7 +3,7 @@
  * checkboxes: they work with mouse, touch and keyboard (arrows, Page Up/Down, Home/End) and screen
  * readers for free. Every slider shows its label and its value with the unit next to it.
  */
-import { h } from '../../ui/dom';
+import { h } from '../ui/dom';
 
 let nextId = 0;
 const uid = (prefix: string): string => `${prefix}-${++nextId}`;

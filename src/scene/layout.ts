@@ -3,7 +3,7 @@
  * canvas and its views) next to a panel of readouts, controls and a text description. On a narrow
  * container (a 375 px phone, or a narrow slide column) the panel stacks below the figure.
  */
-import { h } from '../../ui/dom';
+import { h } from '../ui/dom';
 import './demo.css';
 
 /** The elements of a demo's layout. */

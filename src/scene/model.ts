@@ -19,7 +19,7 @@ import {
   SRGBColorSpace,
   type Object3D,
 } from 'three';
-import { Quaternion, Vec3, type Vec3Like } from '../../math';
+import { Quaternion, Vec3, type Vec3Like } from '../math';
 
 /** Axis colours (DESIGN.md / issue 5: X red, Y green, Z blue), as in the page's --x/--y/--z. */
 export const AXIS_COLORS = { x: 0xc62828, y: 0x2e7d32, z: 0x1565c0 } as const;

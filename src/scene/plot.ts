@@ -5,7 +5,7 @@
  * Colours come from CSS classes (`plot-series--x` …) so the page's light and dark themes apply.
  */
 import { h } from '../ui/dom';
-import './demos-b.css';
+import './plot.css';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
 

@@ -2,8 +2,8 @@
  * Monospace readouts of the numbers a demo shows, always labelled (DESIGN.md: anything that shows
  * four bare numbers must label them, because w-first order also exists).
  */
-import type { QuaternionLike, Vec3Like } from '../../math';
-import { h } from '../../ui/dom';
+import type { QuaternionLike, Vec3Like } from '../math';
+import { h } from '../ui/dom';
 import { formatNumber } from './controls';
 
 /** A titled block of labelled values. */

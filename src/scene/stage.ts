@@ -31,7 +31,7 @@ import {
 } from 'three';
 import type { QuaternionLike } from '../math';
 import { h } from '../ui/dom';
-import './shared/demo.css';
+import './demo.css';
 
 /** Highest device pixel ratio the stage renders at: sharper costs fill rate for little gain (issue 5). */
 export const MAX_PIXEL_RATIO = 2;

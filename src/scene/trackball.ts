@@ -4,7 +4,7 @@
  * 180° per view height, like Blender's and three.js's TrackballControls. Arrow keys turn by 5°
  * (15° with Shift), so the drag also works from the keyboard.
  */
-import { Quaternion, Vec3, type Vec3Like } from '../../math';
+import { Quaternion, Vec3, type Vec3Like } from '../math';
 
 /** The camera's right and up directions in world space (what a screen drag maps to). */
 export interface ScreenBasis {

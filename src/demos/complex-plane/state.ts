@@ -4,7 +4,7 @@
  * whose magnitude is |z|·|c|. With |c| = 1 the product is a pure rotation; the conjugate z̄ mirrors
  * z across the real axis; multiplying again and again walks z around the circle.
  */
-import { Complex, degToRad, radToDeg, wrapAngle } from '../math';
+import { Complex, degToRad, radToDeg, wrapAngle } from '../../math';
 
 /** Limits of the sliders: z's coordinates and c's magnitude. */
 export const Z_LIMIT = 2;

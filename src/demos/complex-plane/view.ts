@@ -7,8 +7,8 @@
  *
  * State keys: `z` = re,im; `angle` (of c, degrees); `mag` (|c|); `conj` = 1 to show z̄.
  */
-import { Complex, radToDeg } from '../math';
-import { h } from '../ui/dom';
+import { Complex, radToDeg } from '../../math';
+import { h } from '../../ui/dom';
 import {
   clampZ,
   MAG_MAX,
@@ -20,12 +20,12 @@ import {
   wrapDeg,
   Z_LIMIT,
   type ComplexPlaneState,
-} from './complex-plane-state';
-import { button, checkbox, formatNumber, slider } from './shared/controls';
-import { createLayout } from './shared/layout';
-import { lineReadout } from './shared/readouts';
-import type { MountDemo } from './types';
-import './complex-plane.css';
+} from './state';
+import { button, checkbox, formatNumber, slider } from '../../scene/controls';
+import { createLayout } from '../../scene/layout';
+import { lineReadout } from '../../scene/readouts';
+import type { MountDemo } from '../types';
+import './style.css';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
 /** Half the width of the plane shown, in plane units. */

@@ -22,7 +22,7 @@
  *
  * @module
  */
-import { Quaternion, Vec3, degToRad, radToDeg, type QuaternionLike, type Vec3Like } from '../math';
+import { Quaternion, Vec3, degToRad, radToDeg, type QuaternionLike, type Vec3Like } from '../../math';
 
 /** The largest angle the slider reaches: two full turns, where q comes back to q₀. */
 export const MAX_ALPHA_DEG = 720;

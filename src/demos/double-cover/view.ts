@@ -23,12 +23,12 @@ import {
   MeshStandardMaterial,
   Vector3,
 } from 'three';
-import { Quaternion, Vec3, degToRad, type Vec3Like } from '../math';
-import { createStage, placeCamera, setQuaternion } from './stage';
-import { createLayout } from './shared/layout';
-import { button, checkbox, select, slider, formatNumber } from './shared/controls';
-import { lineReadout, quaternionReadout } from './shared/readouts';
-import { createAircraft, createArrow, createLabel, createLights } from './shared/model';
+import { Quaternion, Vec3, degToRad, type Vec3Like } from '../../math';
+import { createStage, placeCamera, setQuaternion } from '../../scene/stage';
+import { createLayout } from '../../scene/layout';
+import { button, checkbox, select, slider, formatNumber } from '../../scene/controls';
+import { lineReadout, quaternionReadout } from '../../scene/readouts';
+import { createAircraft, createArrow, createLabel, createLights } from '../../scene/model';
 import {
   AXIS_PRESETS,
   MAX_ALPHA_DEG,
@@ -40,11 +40,11 @@ import {
   isAxisPreset,
   perpendicular,
   type AxisPreset,
-} from './double-cover-state';
-import { createPlot } from './plot';
-import { h } from '../ui/dom';
-import type { MountDemo } from './types';
-import './demos-b.css';
+} from './state';
+import { createPlot } from '../../scene/plot';
+import { h } from '../../ui/dom';
+import type { MountDemo } from '../types';
+import '../../scene/plot.css';
 
 /** Belt cross-sections: enough for a smooth twist of 720°. */
 const BELT_SEGMENTS = 64;

@@ -17,7 +17,7 @@ import {
   radToDeg,
   Vec3,
   type IntrinsicEulerSequence,
-} from '../math';
+} from '../../math';
 
 /** The sequences the demo offers: all 12 intrinsic ones (a physical gimbal nests intrinsically). */
 export const GIMBAL_SEQUENCES: readonly IntrinsicEulerSequence[] = [

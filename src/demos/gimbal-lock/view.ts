@@ -13,8 +13,8 @@
  * `seq` (an intrinsic sequence such as XYZ, YXZ, ZYX, ZXZ), `a`, `b`, `c` (degrees).
  */
 import { CylinderGeometry, Group, Mesh, MeshStandardMaterial, SphereGeometry, TorusGeometry } from 'three';
-import { degToRad, isProperEuler, Quaternion, type IntrinsicEulerSequence } from '../math';
-import { h } from '../ui/dom';
+import { degToRad, isProperEuler, Quaternion, type IntrinsicEulerSequence } from '../../math';
+import { h } from '../../ui/dom';
 import {
   GIMBAL_SEQUENCES,
   lockStatus,
@@ -26,14 +26,14 @@ import {
   stateFromQuaternion,
   stateQuaternion,
   type GimbalState,
-} from './gimbal-lock-state';
-import { button, formatNumber, select, slider, type Slider } from './shared/controls';
-import { createLayout } from './shared/layout';
-import { AXIS_COLORS, createAircraft, createAxes, createLabel, createLights } from './shared/model';
-import { quaternionReadout, readout, vectorReadout } from './shared/readouts';
-import { attachTrackball, screenBasis } from './shared/trackball';
-import { createStage, disposeObject, placeCamera, setQuaternion } from './stage';
-import type { MountDemo } from './types';
+} from './state';
+import { button, formatNumber, select, slider, type Slider } from '../../scene/controls';
+import { createLayout } from '../../scene/layout';
+import { AXIS_COLORS, createAircraft, createAxes, createLabel, createLights } from '../../scene/model';
+import { quaternionReadout, readout, vectorReadout } from '../../scene/readouts';
+import { attachTrackball, screenBasis } from '../../scene/trackball';
+import { createStage, disposeObject, placeCamera, setQuaternion } from '../../scene/stage';
+import type { MountDemo } from '../types';
 
 const RING_RADII = [2.1, 1.78, 1.46] as const;
 const CAMERA_POSITION: [number, number, number] = [5.6, 3.9, 6.6];

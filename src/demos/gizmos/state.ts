@@ -7,7 +7,7 @@
  *
  * @module
  */
-import { Mat3, Quaternion, Vec3, degToRad, radToDeg, type EulerSequence, type QuaternionLike, type Vec3Like } from '../math';
+import { Mat3, Quaternion, Vec3, degToRad, radToDeg, type EulerSequence, type QuaternionLike, type Vec3Like } from '../../math';
 
 /** The three gizmos of slides 69–71. */
 export const GIZMO_MODES = ['rotate', 'translate', 'scale'] as const;

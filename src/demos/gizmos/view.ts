@@ -13,12 +13,12 @@
 import { GridHelper, Vector3, type Sprite } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
-import { Quaternion, Vec3, degToRad, type EulerSequence } from '../math';
-import { createStage, placeCamera, setQuaternion } from './stage';
-import { createLayout } from './shared/layout';
-import { button, checkbox, select } from './shared/controls';
-import { lineReadout, quaternionReadout, readout, vectorReadout } from './shared/readouts';
-import { createAircraft, createLabel, createLights } from './shared/model';
+import { Quaternion, Vec3, degToRad, type EulerSequence } from '../../math';
+import { createStage, placeCamera, setQuaternion } from '../../scene/stage';
+import { createLayout } from '../../scene/layout';
+import { button, checkbox, select } from '../../scene/controls';
+import { lineReadout, quaternionReadout, readout, vectorReadout } from '../../scene/readouts';
+import { createAircraft, createLabel, createLights } from '../../scene/model';
 import {
   AXES,
   AXIS_COLORS,
@@ -38,10 +38,10 @@ import {
   type GizmoMode,
   type Space,
   type Transform,
-} from './gizmos-state';
-import { h } from '../ui/dom';
-import type { MountDemo } from './types';
-import './demos-b.css';
+} from './state';
+import { h } from '../../ui/dom';
+import type { MountDemo } from '../types';
+import '../../scene/plot.css';
 
 /** TransformControls' handle size (1 = three.js default); a bit larger is easier to hit on a phone. */
 const GIZMO_SIZE = 1.1;

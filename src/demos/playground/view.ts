@@ -11,15 +11,15 @@
  * `q=x,y,z,w`, `seq` (Euler sequence), `digits`. On its own page the URL follows the state with
  * `history.replaceState` (no history entry per keystroke); inside a slide the URL is left alone.
  */
-import { EULER_SEQUENCES, Quaternion, isProperEuler, type EulerSequence } from '../math';
-import { h } from '../ui/dom';
+import { EULER_SEQUENCES, Quaternion, isProperEuler, type EulerSequence } from '../../math';
+import { h } from '../../ui/dom';
 import {
   ENGINE_IDS,
   ENGINE_NAMES,
   engineView,
   readEngineText,
   type EngineId,
-} from './playground/engines';
+} from './engines';
 import {
   EULER_FIELD,
   NUMERIC_FIELDS,
@@ -31,13 +31,13 @@ import {
   readField,
   type FieldId,
   type FieldResult,
-} from './playground/fields';
-import { formatCounts, recapRows } from './playground/recap';
-import { DIGIT_CHOICES, readState, stateHash, type PlaygroundState } from './playground/state';
-import { createPlaygroundView, type PlaygroundView } from './playground/view3d';
-import { createLayout } from './shared/layout';
-import type { MountDemo } from './types';
-import './playground.css';
+} from './fields';
+import { formatCounts, recapRows } from './recap';
+import { DIGIT_CHOICES, readState, stateHash, type PlaygroundState } from './state';
+import { createPlaygroundView, type PlaygroundView } from './view3d';
+import { createLayout } from '../../scene/layout';
+import type { MountDemo } from '../types';
+import './style.css';
 
 const DEG = Math.PI / 180;
 let nextId = 0;

@@ -6,9 +6,9 @@
  */
 import { Group, type Material, type Mesh } from 'three';
 import type { Quaternion } from '../../math';
-import { createAircraft, createAxes, createLights } from '../shared/model';
-import { attachTrackball, screenBasis } from '../shared/trackball';
-import { createStage, placeCamera, setQuaternion, type Stage } from '../stage';
+import { createAircraft, createAxes, createLights } from '../../scene/model';
+import { attachTrackball, screenBasis } from '../../scene/trackball';
+import { createStage, placeCamera, setQuaternion, type Stage } from '../../scene/stage';
 
 const CAMERA: [number, number, number] = [3.4, 2.5, 4.6];
 

@@ -4,7 +4,7 @@
  * q·p alone is generally not a point (its real part −sin(α/2)·(â·p) is not 0), and the product
  * q₀·q₁ rotates by q₁ first, then by q₀ (slide 54): the order matters.
  */
-import { degToRad, Quaternion, Vec3, type Vec3Like } from '../math';
+import { degToRad, Quaternion, Vec3, type Vec3Like } from '../../math';
 
 /** Axes offered in the axis menus (unit length after normalising). */
 export const AXIS_PRESETS: readonly { id: string; label: string; axis: Vec3 }[] = [

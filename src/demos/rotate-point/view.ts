@@ -8,9 +8,9 @@
  * State keys: `p` = x,y,z; `axis`, `axis1` = X|Y|Z or x,y,z; `angle`, `angle1` (degrees); `compose` = 1.
  */
 import { BufferAttribute, BufferGeometry, GridHelper, Line, LineBasicMaterial, Mesh, MeshStandardMaterial, SphereGeometry, type Sprite } from 'three';
-import type { Vec3Like } from '../math';
-import { Vec3 } from '../math';
-import { h } from '../ui/dom';
+import type { Vec3Like } from '../../math';
+import { Vec3 } from '../../math';
+import { h } from '../../ui/dom';
 import {
   arcPoints,
   AXIS_PRESETS,
@@ -21,13 +21,13 @@ import {
   rotationOf,
   sandwich,
   type RotatePointState,
-} from './rotate-point-state';
-import { button, checkbox, formatNumber, select, slider, type Slider } from './shared/controls';
-import { createLayout } from './shared/layout';
-import { createAxes, createLabel, createLights, createVectorArrow } from './shared/model';
-import { lineReadout, quaternionReadout } from './shared/readouts';
-import { createStage, placeCamera } from './stage';
-import type { MountDemo } from './types';
+} from './state';
+import { button, checkbox, formatNumber, select, slider, type Slider } from '../../scene/controls';
+import { createLayout } from '../../scene/layout';
+import { createAxes, createLabel, createLights, createVectorArrow } from '../../scene/model';
+import { lineReadout, quaternionReadout } from '../../scene/readouts';
+import { createStage, placeCamera } from '../../scene/stage';
+import type { MountDemo } from '../types';
 
 const COLORS = {
   p: 0x334155,

@@ -10,7 +10,7 @@
  *
  * @module
  */
-import { Quaternion, Vec3, degToRad, lerp, nlerp, radToDeg, slerp, slerpAngle, type QuaternionLike, type Vec3Like } from '../math';
+import { Quaternion, Vec3, degToRad, lerp, nlerp, radToDeg, slerp, slerpAngle, type QuaternionLike, type Vec3Like } from '../../math';
 
 /** The three interpolation methods of slide 58. */
 export const METHODS = ['lerp', 'nlerp', 'slerp'] as const;

@@ -27,12 +27,12 @@ import {
   SphereGeometry,
   Vector3,
 } from 'three';
-import { Quaternion, degToRad, radToDeg, type EulerSequence } from '../math';
-import { createStage, placeCamera, setQuaternion, type StageView } from './stage';
-import { createLayout } from './shared/layout';
-import { button, checkbox, formatNumber, select, slider, type Slider } from './shared/controls';
-import { lineReadout, quaternionReadout } from './shared/readouts';
-import { createAircraft, createLabel, createLights } from './shared/model';
+import { Quaternion, degToRad, radToDeg, type EulerSequence } from '../../math';
+import { createStage, placeCamera, setQuaternion, type StageView } from '../../scene/stage';
+import { createLayout } from '../../scene/layout';
+import { button, checkbox, formatNumber, select, slider, type Slider } from '../../scene/controls';
+import { lineReadout, quaternionReadout } from '../../scene/readouts';
+import { createAircraft, createLabel, createLights } from '../../scene/model';
 import {
   METHODS,
   METHOD_LABELS,
@@ -50,11 +50,11 @@ import {
   type KeyPair,
   type Method,
   type PresetName,
-} from './slerp-nlerp-state';
-import { createPlot } from './plot';
-import { h } from '../ui/dom';
-import type { MountDemo } from './types';
-import './demos-b.css';
+} from './state';
+import { createPlot } from '../../scene/plot';
+import { h } from '../../ui/dom';
+import type { MountDemo } from '../types';
+import '../../scene/plot.css';
 
 /** Radius of the sphere the nose is traced on (the aircraft's nose tip is at about 1.2). */
 const SPHERE_RADIUS = 1.3;

@@ -7,9 +7,9 @@
  */
 import { Group, Mesh, MeshStandardMaterial, type Material, type Object3D } from 'three';
 import { Quaternion } from '../../math';
-import { createStage, placeCamera, setQuaternion, type Stage } from '../../demos/stage';
-import { createAircraft, createAxes, createLights } from '../../demos/shared/model';
-import { attachTrackball, screenBasis } from '../../demos/shared/trackball';
+import { createStage, placeCamera, setQuaternion, type Stage } from '../../scene/stage';
+import { createAircraft, createAxes, createLights } from '../../scene/model';
+import { attachTrackball, screenBasis } from '../../scene/trackball';
 import { h } from '../../ui/dom';
 import type { Q } from '../expr';
 

@@ -5,8 +5,8 @@
  * nothing moves and frees what it made.
  */
 import type { Locator, Page } from '@playwright/test';
-import { test, expect, openRoute } from './fixtures';
-import { demoStats, pixelStats, waitForVisibleDemos } from './demo-pixels';
+import { test, expect, openRoute } from '../fixtures';
+import { demoStats, pixelStats, waitForVisibleDemos } from '../demo-pixels';
 
 const DEMOS = [
   { name: 'complex-plane', slide: 43, webgl: false },

@@ -4,8 +4,8 @@
  * every control works from the keyboard, and double-cover reports q = −q₀ at 360°.
  */
 import type { Locator, Page } from '@playwright/test';
-import { test, expect, openRoute } from './fixtures';
-import { pixelStats } from './demo-pixels';
+import { test, expect, openRoute } from '../fixtures';
+import { pixelStats } from '../demo-pixels';
 
 /** The demo region (the shared layout's section) with the given accessible name. */
 function demo(page: Page, name: RegExp): Locator {

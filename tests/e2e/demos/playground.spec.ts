@@ -1,4 +1,4 @@
-import { test, expect, openRoute } from './fixtures';
+import { test, expect, openRoute } from '../fixtures';
 import type { Locator, Page } from '@playwright/test';
 
 // The representations playground (issue 8): one rotation, every field, the model, the URL, the engines.

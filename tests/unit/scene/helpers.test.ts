@@ -1,10 +1,10 @@
 // @vitest-environment happy-dom
 import { describe, expect, test, vi } from 'vitest';
 import { Quaternion } from '../../../src/math';
-import { formatNumber, slider } from '../../../src/demos/shared/controls';
-import { quaternionReadout } from '../../../src/demos/shared/readouts';
-import { createLayout } from '../../../src/demos/shared/layout';
-import { screenBasis, trackballDelta, trackballKey } from '../../../src/demos/shared/trackball';
+import { formatNumber, slider } from '../../../src/scene/controls';
+import { quaternionReadout } from '../../../src/scene/readouts';
+import { createLayout } from '../../../src/scene/layout';
+import { screenBasis, trackballDelta, trackballKey } from '../../../src/scene/trackball';
 import { stateFromAttributes } from '../../../src/demos/element';
 
 describe('trackball', () => {

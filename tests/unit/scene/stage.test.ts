@@ -1,7 +1,7 @@
 // @vitest-environment happy-dom
 import { afterEach, beforeEach, describe, expect, test, vi } from 'vitest';
 import { BoxGeometry, CanvasTexture, Group, Mesh, MeshStandardMaterial } from 'three';
-import { createStage, demoStats, disposeObject, NO_WEBGL_MESSAGE } from '../../../src/demos/stage';
+import { createStage, demoStats, disposeObject, NO_WEBGL_MESSAGE } from '../../../src/scene/stage';
 
 describe('createStage without WebGL (happy-dom has none)', () => {
   let frames: FrameRequestCallback[];

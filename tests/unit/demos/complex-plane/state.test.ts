@@ -1,6 +1,6 @@
 import { describe, expect, test } from 'vitest';
 import fc from 'fast-check';
-import { Complex } from '../../../src/math';
+import { Complex } from '../../../../src/math';
 import {
   clampZ,
   defaultComplexState,
@@ -10,8 +10,8 @@ import {
   stepsForFullTurn,
   walk,
   wrapDeg,
-} from '../../../src/demos/complex-plane-state';
-import { complexText } from '../../../src/demos/complex-plane';
+} from '../../../../src/demos/complex-plane/state';
+import { complexText } from '../../../../src/demos/complex-plane/view';
 
 const part = fc.double({ min: -2, max: 2, noNaN: true });
 const z = fc.tuple(part, part).filter(([a, b]) => Math.hypot(a, b) > 1e-3).map(([a, b]) => new Complex(a, b));

@@ -1,5 +1,5 @@
 import { describe, expect, test } from 'vitest';
-import { Quaternion, Vec3, degToRad } from '../../../src/math';
+import { Quaternion, Vec3, degToRad } from '../../../../src/math';
 import {
   AXIS_PRESETS,
   beltCentreLine,
@@ -10,7 +10,7 @@ import {
   coverSign,
   doubleCoverQuaternion,
   perpendicular,
-} from '../../../src/demos/double-cover-state';
+} from '../../../../src/demos/double-cover/state';
 
 const axes = Object.values(AXIS_PRESETS).map((p) => p.axis);
 const q0 = Quaternion.identity();

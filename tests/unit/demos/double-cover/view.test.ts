@@ -4,8 +4,8 @@
  * readouts and controls keep working, and dispose() removes everything.
  */
 import { describe, expect, test } from 'vitest';
-import { mount as mountDoubleCover } from '../../../src/demos/double-cover';
-import { disposeMounted, mountIn, setRange } from './mount-helpers';
+import { mount as mountDoubleCover } from '../../../../src/demos/double-cover/view';
+import { disposeMounted, mountIn, setRange } from '../mount-helpers';
 
 describe('double-cover without WebGL', () => {
   test('says there is no WebGL, and the readout still reports q = −q₀ at 360°', async () => {

@@ -1,6 +1,6 @@
 import { describe, expect, test } from 'vitest';
 import fc from 'fast-check';
-import { degToRad, isProperEuler, Quaternion } from '../../../src/math';
+import { degToRad, isProperEuler, Quaternion } from '../../../../src/math';
 import {
   GIMBAL_SEQUENCES,
   lineAngleDeg,
@@ -12,7 +12,7 @@ import {
   stateFromQuaternion,
   stateQuaternion,
   defaultState,
-} from '../../../src/demos/gimbal-lock-state';
+} from '../../../../src/demos/gimbal-lock/state';
 
 const angle = fc.double({ min: -180, max: 180, noNaN: true });
 

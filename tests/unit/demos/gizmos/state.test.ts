@@ -1,5 +1,5 @@
 import { describe, expect, test } from 'vitest';
-import { Quaternion, Vec3, degToRad } from '../../../src/math';
+import { Quaternion, Vec3, degToRad } from '../../../../src/math';
 import {
   MAX_OFFSET,
   NUDGE,
@@ -15,7 +15,7 @@ import {
   nudgeTranslation,
   rotationFromEulerDeg,
   transformReadout,
-} from '../../../src/demos/gizmos-state';
+} from '../../../../src/demos/gizmos/state';
 
 const deg = degToRad;
 

@@ -4,8 +4,8 @@
  * readouts and controls keep working, and dispose() removes everything.
  */
 import { describe, expect, test } from 'vitest';
-import { mount as mountGizmos } from '../../../src/demos/gizmos';
-import { mountIn, setRange } from './mount-helpers';
+import { mount as mountGizmos } from '../../../../src/demos/gizmos/view';
+import { mountIn, setRange } from '../mount-helpers';
 
 describe('gizmos without WebGL', () => {
   test('the nudge buttons change the quaternion readout', async () => {

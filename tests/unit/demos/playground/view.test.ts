@@ -1,7 +1,7 @@
 // @vitest-environment happy-dom
 import { describe, expect, test } from 'vitest';
 import { Quaternion } from '../../../../src/math';
-import { mount } from '../../../../src/demos/playground';
+import { mount } from '../../../../src/demos/playground/view';
 
 // The page wiring without a browser (no WebGL here: the stage shows its message, the fields still work).
 

@@ -1,6 +1,6 @@
 import { describe, expect, test } from 'vitest';
 import fc from 'fast-check';
-import { Vec3 } from '../../../src/math';
+import { Vec3 } from '../../../../src/math';
 import {
   arcPoints,
   compose,
@@ -10,7 +10,7 @@ import {
   presetIdOf,
   rotationOf,
   sandwich,
-} from '../../../src/demos/rotate-point-state';
+} from '../../../../src/demos/rotate-point/state';
 
 const coord = fc.double({ min: -1.5, max: 1.5, noNaN: true });
 const vec = fc.tuple(coord, coord, coord).map(([x, y, z]) => new Vec3(x, y, z));

@@ -1,5 +1,5 @@
 import { describe, expect, test } from 'vitest';
-import { Quaternion, Vec3, degToRad, radToDeg } from '../../../src/math';
+import { Quaternion, Vec3, degToRad, radToDeg } from '../../../../src/math';
 import {
   METHODS,
   NOSE,
@@ -14,7 +14,7 @@ import {
   plotSamples,
   totalAngle,
   type KeyPair,
-} from '../../../src/demos/slerp-nlerp-state';
+} from '../../../../src/demos/slerp-nlerp/state';
 
 const pairs = Object.entries(PRESETS).map(([name, p]) => [name, p.pair] as [string, KeyPair]);
 const ts = Array.from({ length: 21 }, (_, i) => i / 20);

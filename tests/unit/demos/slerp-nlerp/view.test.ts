@@ -4,9 +4,9 @@
  * readouts and controls keep working, and dispose() removes everything.
  */
 import { describe, expect, test } from 'vitest';
-import { mount as mountSlerp } from '../../../src/demos/slerp-nlerp';
-import { createPlot } from '../../../src/demos/plot';
-import { mountIn, setRange } from './mount-helpers';
+import { mount as mountSlerp } from '../../../../src/demos/slerp-nlerp/view';
+import { createPlot } from '../../../../src/scene/plot';
+import { mountIn, setRange } from '../mount-helpers';
 
 describe('slerp-nlerp without WebGL', () => {
   test('the t slider moves all three readouts', async () => {
