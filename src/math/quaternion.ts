@@ -55,6 +55,12 @@ const TINY_SQ = 1e-290;
 const HUGE_SQ = 1e290;
 /** Below this, the series of sin(θ/2)/θ and friends replace the closed forms (their error is below 1e-20). */
 const SERIES_THRESHOLD = 1e-4;
+/**
+ * |axis|² within this of 1 counts as a unit axis: 2⁻⁵⁰ ≈ 8.9e-16 (4 rounding steps of a double
+ * near 1; a normalized vector is within 3), so skipping the normalization leaves |q| off 1 by at
+ * most 4.4e-16.
+ */
+const UNIT_LEN2_SLACK = 2 ** -50;
 
 /** |q| for (x, y, z, w), with `Math.hypot` only when the squares could under- or overflow. */
 function length4(x: number, y: number, z: number, w: number): number {
@@ -709,9 +715,16 @@ export class Quaternion implements QuaternionLike {
   static fromAxisAngleInto<T extends Quaternion>(out: T, axis: Vec3Like, angleRad: number): T {
     const ax = axis.x, ay = axis.y, az = axis.z;
     const len2 = ax * ax + ay * ay + az * az;
-    if (!(len2 > TINY_SQ && len2 < HUGE_SQ) || angleRad - angleRad !== 0) return fromAxisAngleSlow(out, axis, angleRad);
     const h = 0.5 * angleRad;
-    const s = Math.sin(h) / Math.sqrt(len2); // the axis need not be unit
+    let s = Math.sin(h); // NaN for a non-finite angle
+    const off = len2 - 1;
+    // A unit axis (within a few rounding steps) skips the square root and the division, so the
+    // common case costs what three.js's setFromAxisAngle costs; a NaN length fails this test too.
+    if (!(off < UNIT_LEN2_SLACK && off > -UNIT_LEN2_SLACK)) {
+      if (!(len2 > TINY_SQ && len2 < HUGE_SQ)) return fromAxisAngleSlow(out, axis, angleRad);
+      s /= Math.sqrt(len2); // the axis need not be unit
+    }
+    if (s - s !== 0) return fromAxisAngleSlow(out, axis, angleRad);
     out.x = ax * s;
     out.y = ay * s;
     out.z = az * s;

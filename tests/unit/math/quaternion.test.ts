@@ -261,6 +261,21 @@ describe('axis–angle and rotation vectors (slides 55, 63, 68)', () => {
     }), opts);
   });
 
+  test('fromAxisAngle on a unit axis matches three.js; an axis a hair off unit length is still normalized', () => {
+    const three = new THREE.Quaternion();
+    fc.assert(fc.property(unitVec, angle, fc.double({ min: 1e-12, max: 1e-6, noNaN: true }), (a, t, stretch) => {
+      const q = Quaternion.fromAxisAngle(a, t);
+      three.setFromAxisAngle(new THREE.Vector3(a.x, a.y, a.z), t);
+      expect(q).toEqualQuaternion(three, 1e-15);
+      expect(q).toBeUnitQuaternion(1e-15);
+      // |a|² = 1 ± ~2·stretch: too far from 1 to skip the normalization.
+      for (const f of [1 + stretch, 1 - stretch]) {
+        expect(Quaternion.fromAxisAngle(a.scale(f), t)).toBeUnitQuaternion(1e-15);
+        expect(Quaternion.fromAxisAngle(a.scale(f), t)).toEqualQuaternion(q, 1e-15);
+      }
+    }), opts);
+  });
+
   test('toAxisAngle round-trips, with the angle in [0, π]', () => {
     fc.assert(fc.property(unitQuat, (q) => {
       const { axis, angle: a } = q.toAxisAngle();
