@@ -3,21 +3,41 @@
 //  - first slide: navigation → slide text and math painted
 //  - each demo: navigation → first rendered frame; median script time per frame while a control moves;
 //    frames rendered during 2 s of idling (render on demand: should be 0)
+//  - blocking time on load per route (text slide, exercise, every demo): the long tasks (> 50 ms)
+//    after the first contentful paint, as Lighthouse's total blocking time counts them, unthrottled
+//  - Lighthouse 12 (desktop and mobile presets) on the same routes: scores, TBT, LCP, FCP
+// Environment: BENCH_PORT (4399), BENCH_DIST (the build to serve, dist/), BENCH_RUNS (cold loads per
+// timing, 5), BENCH_ROUTES (a regular expression: only the routes it matches), BENCH_LIGHTHOUSE=0
+// (skip Lighthouse), BENCH_LH_RUNS (Lighthouse runs per route and preset, 1; the median is shown),
+// BENCH_NO_WEBGL=1 (also Lighthouse with WebGL turned off, to see what drawing through SwiftShader
+// costs), BENCH_JSON (write every number there as JSON).
 import { spawn } from 'node:child_process';
-import { readFileSync } from 'node:fs';
+import { readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { chromium } from '@playwright/test';
 import { findChromium, CHROMIUM_ARGS } from './browser.mjs';
+import { formatLighthouse, lighthouseRoutes } from './lighthouse-routes.mjs';
 
 const PORT = Number(process.env.BENCH_PORT ?? 4399);
 const BASE = `http://127.0.0.1:${PORT}/`;
 const RUNS = Number(process.env.BENCH_RUNS ?? 5);
+// BENCH_DIST: another build to measure (default dist/), e.g. a copy of an older build for before/after.
+const DIST = process.env.BENCH_DIST ?? 'dist';
+const ROUTE_FILTER = new RegExp(process.env.BENCH_ROUTES ?? '.');
+/** Every number printed, for BENCH_JSON. */
+const report = {};
 
 // Injected before any page script: times rAF callbacks and the first WebGL draw, and when the
 // slide heading and math appear.
 const INSTRUMENT = () => {
-  const stats = { rafCount: 0, rafDurations: [], handlerDurations: [], firstDraw: null, h1At: null, mathAt: null, svgAt: null };
+  const stats = { rafCount: 0, rafDurations: [], handlerDurations: [], firstDraw: null, h1At: null, mathAt: null, svgAt: null, longTasks: [] };
   window.__bench = stats;
+  // Long tasks (> 50 ms on the main thread) from the very start: the observer exists before any page script.
+  try {
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) stats.longTasks.push({ start: e.startTime, duration: e.duration });
+    }).observe({ type: 'longtask', buffered: true });
+  } catch {}
   // Time spent in the page's own handlers of a control move: from the capture phase at window to the
   // bubble phase at window (the demo's listeners run in between).
   for (const type of ['input', 'keydown', 'pointermove']) {
@@ -73,7 +93,7 @@ async function waitForServer() {
 async function main() {
   // Vite's own CLI run by this Node (not through npx, whose child would outlive server.kill()).
   const viteCli = fileURLToPath(new URL('../node_modules/vite/bin/vite.js', import.meta.url));
-  const server = spawn(process.execPath, [viteCli, 'preview', '--port', String(PORT), '--strictPort', '--host', '127.0.0.1', '--bypass-lock'], { stdio: 'ignore' });
+  const server = spawn(process.execPath, [viteCli, 'preview', '--outDir', DIST, '--port', String(PORT), '--strictPort', '--host', '127.0.0.1', '--bypass-lock'], { stdio: 'ignore' });
   try {
     await waitForServer();
     const found = findChromium();
@@ -86,7 +106,8 @@ async function main() {
 
     // First slide: text (slide 40) and a slide with math (slide 47).
     console.log(`\nFirst slide painted (median of ${RUNS} cold loads)`);
-    for (const slide of [40, 47]) {
+    report.firstSlide = [];
+    for (const slide of [40, 47].filter((n) => ROUTE_FILTER.test(`#/slide/${n}`))) {
       const text = [];
       const math = [];
       const fcp = [];
@@ -102,63 +123,140 @@ async function main() {
         if (s.fcp !== null) fcp.push(s.fcp);
         await context.close();
       }
+      report.firstSlide.push({ slide, headingMs: median(text), mathMs: median(math), fcpMs: median(fcp) });
       console.log(`  slide ${slide}: heading in DOM ${fmt(median(text))}, math ${fmt(median(math))}, first contentful paint ${fmt(median(fcp))}   (goal < 500 ms)`);
     }
 
-    // The demo names, read from their one list (plain Node cannot import the TypeScript module).
-    const namesSource = readFileSync(new URL('../src/demos/names.ts', import.meta.url), 'utf8');
-    const DEMO_NAMES = [...namesSource.slice(namesSource.indexOf('DEMO_NAMES'), namesSource.indexOf('] as const')).matchAll(/'([a-z-]+)'/g)].map((m) => m[1]);
-    console.log('\nDemos');
-    console.log('  demo             first frame   script/frame (median, control moving)   frames in 2 s idle');
-    for (const name of DEMO_NAMES) {
+    const DEMO_NAMES = demoNames();
+    const shownDemos = DEMO_NAMES.filter((n) => ROUTE_FILTER.test(`#/demo/${n}`));
+    report.demos = [];
+    console.log('\nDemos (script per move = the handlers of one move + the frame it asks for, median)');
+    console.log('  demo             first frame   per slider step   per drag move   frames in 2 s idle');
+    for (const name of shownDemos) {
       const { context, page } = await newPage();
       await page.goto(`${BASE}#/demo/${name}`);
       await page.waitForSelector('main canvas, main svg', { timeout: 15000 }).catch(() => undefined);
       await page.waitForTimeout(1000);
       const first = await page.evaluate(() => window.__bench.firstDraw ?? window.__bench.svgAt);
-      // Move a control: the first slider on the page by keyboard, else drag across the 3D view.
-      await page.evaluate(() => {
-        window.__bench.rafDurations = [];
-        window.__bench.handlerDurations = [];
-      });
-      const slider = page.locator('main input[type=range]').first();
-      const canvas = page.locator('main canvas').first();
-      if (await slider.count()) {
-        await slider.focus();
-        for (let i = 0; i < 40; i++) {
-          await page.keyboard.press(i % 20 < 10 ? 'ArrowRight' : 'ArrowLeft');
-          await page.waitForTimeout(16);
-        }
-      } else if (await canvas.count()) {
-        const box = await canvas.boundingBox();
-        if (box) {
-          const cx = box.x + box.width / 2, cy = box.y + box.height / 2;
-          await page.mouse.move(cx, cy);
-          await page.mouse.down();
-          for (let i = 0; i < 40; i++) {
-            await page.mouse.move(cx + 60 * Math.sin(i / 6), cy + 40 * Math.cos(i / 6));
-            await page.waitForTimeout(16);
-          }
-          await page.mouse.up();
-        }
-      }
-      await page.waitForTimeout(200);
-      const moved = await page.evaluate(() => ({ raf: window.__bench.rafDurations, handlers: window.__bench.handlerDurations }));
-      // Script per frame: the handlers of one move plus the frame it asks for (0 when nothing is drawn).
-      const perFrame = moved.handlers.length ? median(moved.handlers) + (moved.raf.length ? median(moved.raf) : 0) : NaN;
+      const slider = await scriptPerMove(page, () => stepFirstSlider(page));
+      const drag = await scriptPerMove(page, () => dragAcrossView(page));
       await page.mouse.move(0, 0);
       await page.waitForTimeout(500);
       const before = await page.evaluate(() => window.__bench.rafCount);
       await page.waitForTimeout(2000);
       const idle = (await page.evaluate(() => window.__bench.rafCount)) - before;
-      console.log(`  ${name.padEnd(16)} ${fmt(first).padStart(11)}   ${fmt(perFrame).padStart(10)}                              ${String(idle).padStart(3)}`);
+      report.demos.push({ name, firstFrameMs: first, sliderStepMs: slider, dragMoveMs: drag, idleFrames: idle });
+      console.log(`  ${name.padEnd(16)} ${fmt(first).padStart(11)}   ${fmt(slider).padStart(15)}   ${fmt(drag).padStart(13)}   ${String(idle).padStart(18)}`);
       await context.close();
     }
-    console.log('\nGoals: first frame < 1000 ms, script per frame < 4 ms, 0 frames while idle.');
+    console.log('\nGoals: first frame < 1000 ms, script per move < 4 ms, 0 frames while idle.');
+
+    // Blocking time on load, per route, unthrottled (Lighthouse below adds its presets' throttling).
+    const routes = ['#/slide/47', '#/exercise/left-90', ...DEMO_NAMES.map((n) => `#/demo/${n}`)].filter((r) => ROUTE_FILTER.test(r));
+    report.blocking = [];
+    console.log(`\nBlocking time on load (long tasks after first contentful paint, no throttling; median of ${RUNS} cold loads)`);
+    console.log('  route                    TBT        longest task   long tasks');
+    for (const route of routes) {
+      const samples = [];
+      for (let r = 0; r < RUNS; r++) {
+        const { context, page } = await newPage();
+        samples.push(await blockingOnLoad(page, `${BASE}${route}`));
+        await context.close();
+      }
+      const row = { route, tbtMs: median(samples.map((x) => x.tbt)), longestMs: median(samples.map((x) => x.longest)), count: median(samples.map((x) => x.count)) };
+      report.blocking.push(row);
+      console.log(`  ${route.padEnd(24)} ${fmt(row.tbtMs).padStart(9)}   ${fmt(row.longestMs).padStart(12)}   ${String(row.count).padStart(10)}`);
+    }
+    console.log('\nGoal: total blocking time < 200 ms on every demo page.');
     await browser.close();
+
+    if (process.env.BENCH_LIGHTHOUSE !== '0') {
+      const runs = Number(process.env.BENCH_LH_RUNS ?? 1);
+      console.log(`\nLighthouse 12 (headless Chromium, WebGL through SwiftShader; median of ${runs} run${runs === 1 ? '' : 's'})`);
+      report.lighthouse = await lighthouseRoutes({ executablePath: found?.path, base: BASE, routes, runs });
+      console.log(formatLighthouse(report.lighthouse));
+      console.log('\nGoals: demo pages performance ≥ 90 (desktop) and ≥ 75 (mobile), TBT < 200 ms.');
+      if (process.env.BENCH_NO_WEBGL === '1') {
+        const demoRoutes = routes.filter((r) => r.startsWith('#/demo/'));
+        console.log('\nThe same demo pages with WebGL turned off (--disable-3d-apis): what drawing through SwiftShader costs');
+        report.lighthouseNoWebgl = await lighthouseRoutes({ executablePath: found?.path, base: BASE, routes: demoRoutes, runs, extraArgs: ['--disable-3d-apis'] });
+        console.log(formatLighthouse(report.lighthouseNoWebgl));
+      }
+    }
+    if (process.env.BENCH_JSON) writeFileSync(process.env.BENCH_JSON, JSON.stringify(report, null, 2));
   } finally {
     server.kill();
   }
+}
+
+/** The demo names, read from their one list (plain Node cannot import the TypeScript module). */
+function demoNames() {
+  const source = readFileSync(new URL('../src/demos/names.ts', import.meta.url), 'utf8');
+  return [...source.slice(source.indexOf('DEMO_NAMES'), source.indexOf('] as const')).matchAll(/'([a-z-]+)'/g)].map((m) => m[1]);
+}
+
+/** Median script time per move while `move()` moves a control: handlers plus the frame asked for; NaN if nothing moved. */
+async function scriptPerMove(page, move) {
+  await page.evaluate(() => {
+    window.__bench.rafDurations = [];
+    window.__bench.handlerDurations = [];
+  });
+  if (!(await move())) return NaN;
+  await page.waitForTimeout(200);
+  const moved = await page.evaluate(() => ({ raf: window.__bench.rafDurations, handlers: window.__bench.handlerDurations }));
+  return moved.handlers.length ? median(moved.handlers) + (moved.raf.length ? median(moved.raf) : 0) : NaN;
+}
+
+/** Steps the page's first slider 40 times by keyboard; false if there is none. */
+async function stepFirstSlider(page) {
+  const slider = page.locator('main input[type=range]').first();
+  if (!(await slider.count())) return false;
+  await slider.focus();
+  for (let i = 0; i < 40; i++) {
+    await page.keyboard.press(i % 20 < 10 ? 'ArrowRight' : 'ArrowLeft');
+    await page.waitForTimeout(16);
+  }
+  return true;
+}
+
+/** Drags 40 moves in a loop across the middle of the first 3D view; false if there is none. */
+async function dragAcrossView(page) {
+  const canvas = page.locator('main canvas').first();
+  const box = (await canvas.count()) ? await canvas.boundingBox() : null;
+  if (!box) return false;
+  const cx = box.x + box.width / 2, cy = box.y + box.height / 2;
+  await page.mouse.move(cx, cy);
+  await page.mouse.down();
+  for (let i = 0; i < 40; i++) {
+    await page.mouse.move(cx + 60 * Math.sin(i / 6), cy + 40 * Math.cos(i / 6));
+    await page.waitForTimeout(16);
+  }
+  await page.mouse.up();
+  return true;
+}
+
+/**
+ * Loads `url` and waits until the main thread has had no long task for 2 s (at most 10 s); returns the
+ * blocking time (the part of each long task over 50 ms, counted from the first contentful paint, as
+ * Lighthouse's TBT), the longest task and how many there were.
+ */
+async function blockingOnLoad(page, url) {
+  await page.goto(url);
+  await page.waitForSelector('main h1');
+  const startedAt = Date.now();
+  let lastCount = -1, quietSince = Date.now();
+  while (Date.now() - startedAt < 10_000 && Date.now() - quietSince < 2000) {
+    await page.waitForTimeout(250);
+    const count = await page.evaluate(() => window.__bench.longTasks.length);
+    if (count !== lastCount) {
+      lastCount = count;
+      quietSince = Date.now();
+    }
+  }
+  const { tasks, fcp } = await page.evaluate(() => ({ tasks: window.__bench.longTasks, fcp: performance.getEntriesByName('first-contentful-paint')[0]?.startTime ?? 0 }));
+  const counted = tasks.filter((t) => t.start + t.duration > fcp);
+  const tbt = counted.reduce((sum, t) => sum + Math.max(0, t.start + t.duration - Math.max(t.start, fcp) - 50), 0);
+  return { tbt, longest: tasks.reduce((m, t) => Math.max(m, t.duration), 0), count: tasks.length };
 }
 
 main().catch((error) => {

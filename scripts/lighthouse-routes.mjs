@@ -1,0 +1,102 @@
+// Lighthouse 12 on a few routes of the served site, with the desktop and the mobile presets, for
+// `npm run bench:site`. It starts its own headless Chromium (the one the e2e tests use, with the same
+// SwiftShader WebGL flags) with a DevTools port, and lets Lighthouse open one fresh tab per run
+// (Lighthouse resets the cache, storage and service workers before each run).
+import { spawn } from 'node:child_process';
+import { mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import lighthouse from 'lighthouse';
+import desktopConfig from 'lighthouse/core/config/desktop-config.js';
+import { CHROMIUM_ARGS } from './browser.mjs';
+
+/** The presets, as `lighthouse --preset=desktop` and the default (mobile: Moto G Power, slow 4G, 4× CPU). */
+export const PRESETS = { desktop: desktopConfig, mobile: undefined };
+
+const CATEGORIES = ['performance', 'accessibility', 'best-practices', 'seo'];
+
+/** Starts Chromium with a DevTools port chosen by the system; resolves once it listens. */
+async function launchChromium(executablePath, extraArgs) {
+  const profile = mkdtempSync(join(tmpdir(), 'bench-lighthouse-'));
+  const child = spawn(executablePath, ['--headless=new', '--remote-debugging-port=0', `--user-data-dir=${profile}`, ...CHROMIUM_ARGS, ...extraArgs, 'about:blank'], {
+    stdio: ['ignore', 'ignore', 'pipe'],
+  });
+  const port = await new Promise((resolve, reject) => {
+    let text = '';
+    const timer = setTimeout(() => reject(new Error(`Chromium printed no DevTools port in 20 s:\n${text}`)), 20_000);
+    child.stderr.on('data', (chunk) => {
+      text += chunk;
+      const match = /DevTools listening on ws:\/\/[^:]+:(\d+)\//.exec(text);
+      if (match) {
+        clearTimeout(timer);
+        resolve(Number(match[1]));
+      }
+    });
+    child.on('exit', (code) => reject(new Error(`Chromium exited (${code}) before listening:\n${text}`)));
+  });
+  return {
+    port,
+    async close() {
+      const exited = new Promise((resolve) => child.once('exit', resolve));
+      child.kill();
+      await Promise.race([exited, new Promise((resolve) => setTimeout(resolve, 5000))]);
+      rmSync(profile, { recursive: true, force: true });
+    },
+  };
+}
+
+const median = (xs) => {
+  const s = xs.filter(Number.isFinite).sort((a, b) => a - b);
+  return s.length ? (s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2) : NaN;
+};
+
+/**
+ * Runs Lighthouse `runs` times per route and preset; returns one row per (route, preset) with the
+ * median of each number: scores 0–100, TBT/LCP/FCP in ms, CLS, and the main thread's script time.
+ * `extraArgs` go to Chromium (e.g. `--disable-3d-apis` to see what WebGL costs).
+ */
+export async function lighthouseRoutes({ executablePath, base, routes, presets = Object.keys(PRESETS), runs = 1, extraArgs = [] }) {
+  const browser = await launchChromium(executablePath, extraArgs);
+  const rows = [];
+  try {
+    for (const route of routes) {
+      for (const preset of presets) {
+        const samples = [];
+        for (let r = 0; r < runs; r++) {
+          const result = await lighthouse(`${base}${route}`, { port: browser.port, hostname: '127.0.0.1', output: 'json', logLevel: 'error', onlyCategories: CATEGORIES }, PRESETS[preset]);
+          const lhr = result?.lhr;
+          if (!lhr) throw new Error(`Lighthouse returned nothing for ${route}`);
+          if (lhr.runtimeError) throw new Error(`Lighthouse on ${route}: ${lhr.runtimeError.code} ${lhr.runtimeError.message}`);
+          const audit = (id) => lhr.audits[id]?.numericValue ?? NaN;
+          samples.push({
+            ...Object.fromEntries(CATEGORIES.map((c) => [c, Math.round((lhr.categories[c]?.score ?? NaN) * 100)])),
+            tbt: audit('total-blocking-time'),
+            lcp: audit('largest-contentful-paint'),
+            fcp: audit('first-contentful-paint'),
+            cls: audit('cumulative-layout-shift'),
+            script: audit('bootup-time'),
+            lcpElement: lhr.audits['largest-contentful-paint-element']?.details?.items?.[0]?.items?.[0]?.node?.snippet ?? '',
+          });
+        }
+        const row = { route, preset, runs };
+        for (const key of Object.keys(samples[0])) row[key] = key === 'lcpElement' ? samples[0][key] : median(samples.map((s) => s[key]));
+        rows.push(row);
+      }
+    }
+  } finally {
+    await browser.close();
+  }
+  return rows;
+}
+
+/** The rows as an aligned table for the terminal. */
+export function formatLighthouse(rows) {
+  const ms = (v) => (Number.isFinite(v) ? `${Math.round(v)} ms` : 'n/a');
+  const lines = ['  route                    preset    perf  a11y  best  seo     TBT       LCP       FCP     CLS    script'];
+  for (const r of rows) {
+    lines.push(
+      `  ${r.route.padEnd(24)} ${r.preset.padEnd(8)} ${String(r.performance).padStart(5)} ${String(r.accessibility).padStart(5)} ${String(r['best-practices']).padStart(5)} ${String(r.seo).padStart(4)} ${ms(r.tbt).padStart(9)} ${ms(r.lcp).padStart(9)} ${ms(r.fcp).padStart(9)} ${r.cls.toFixed(3).padStart(7)} ${ms(r.script).padStart(9)}`,
+    );
+  }
+  return lines.join('\n');
+}
