@@ -1,7 +1,7 @@
 /**
- * The exercise widget in the browser: every slide-59 exercise answered right (including −q and an
- * unexpanded product), wrong (the feedback that names the mistake is visible), and unreadable (a
- * message, no attempt counted); progress survives a reload; the orientation exercise by keyboard.
+ * The exercise widget in the browser: answered right, and unreadable (a message, no attempt counted),
+ * with real accessible names, KaTeX and a 3D preview; progress survives a reload; the orientation
+ * exercise by keyboard; exercises embedded in slides. Each exercise's grading is in Vitest.
  */
 import type { Locator, Page } from '@playwright/test';
 import { test, expect, openRoute } from './fixtures';
@@ -29,237 +29,39 @@ test.beforeEach(async ({ page }) => {
   });
 });
 
-test.describe('turnabout', () => {
-  test('−j is accepted as the same rotation, with a note on the double cover', async ({ page }) => {
-    await open(page, 'turnabout');
-    await answer(page, '-j');
-    await expect(status(page)).toHaveText(/^Correct\./);
-    await expect(status(page)).toContainText('double cover');
-    await expect(page.getByRole('heading', { name: 'Worked solution' })).toBeVisible();
-    await expect(attempts(page)).toHaveText('Attempts: 1 · Solved');
-  });
-
-  test('the identity is named as the identity, the full-angle slip as such', async ({ page }) => {
-    await open(page, 'turnabout');
-    await answer(page, '1');
-    await expect(status(page)).toHaveText(/^Not yet\./);
-    await expect(status(page)).toContainText('That is the identity rotation');
-    await expect(status(page)).toContainText('twice the asked angle');
-    await expect(page.getByRole('heading', { name: 'Worked solution' })).toBeHidden();
-  });
-
-  test('unreadable input says what and where, and counts no attempt', async ({ page }) => {
-    await open(page, 'turnabout');
-    await answer(page, '(j + 1');
-    await expect(status(page)).toHaveText(/^Could not read Answer: the bracket "\(" at character 1 is never closed\./);
-    await expect(status(page)).toContainText('Nothing was counted');
-    await expect(attempts(page)).toHaveText('Attempts: 0 · Not solved yet');
-    await expect(page.getByRole('textbox', { name: /^Answer/ })).toHaveAttribute('aria-invalid', 'true');
-  });
+// The grading of each slide-59 exercise (right, wrong with its feedback, unreadable) runs in Vitest
+// on the real widget and files: tests/unit/exercises/widget/shipped-exercises.test.ts. Here stays
+// what needs the browser: accessible names, KaTeX and 3D previews, reloads, keyboard, slides, WebGL.
+test('turnabout: unreadable input says what and where, marks the field, and counts no attempt', async ({ page }) => {
+  await open(page, 'turnabout');
+  await answer(page, '(j + 1');
+  await expect(status(page)).toHaveText(/^Could not read Answer: the bracket "\(" at character 1 is never closed\./);
+  await expect(status(page)).toContainText('Nothing was counted');
+  await expect(attempts(page)).toHaveText('Attempts: 0 · Not solved yet');
+  await expect(page.getByRole('textbox', { name: /^Answer/ })).toHaveAttribute('aria-invalid', 'true');
 });
 
-test.describe('turnabout-apply', () => {
-  test('the unexpanded product j·p·conj(j) is right', async ({ page }) => {
-    await open(page, 'turnabout-apply');
-    await answer(page, 'j*(x i + y j + z k)*conj(j)');
-    await expect(status(page)).toHaveText(/^Correct\./);
-  });
-
-  test('q·p instead of q·p·q̄ is named', async ({ page }) => {
-    await open(page, 'turnabout-apply');
-    await answer(page, 'j*(x i + y j + z k)');
-    await expect(status(page)).toHaveText(/^Not yet\./);
-    await expect(status(page)).toContainText('That is q·p');
-    await expect(status(page)).toContainText('q·p·q̄');
-  });
-
-  test('a name the exercise does not know is unreadable', async ({ page }) => {
-    await open(page, 'turnabout-apply');
-    await answer(page, '(-x, y, -w)');
-    await expect(status(page)).toHaveText(/^Could not read Answer: unknown name "w" at character 10/);
-    await expect(attempts(page)).toHaveText('Attempts: 0 · Not solved yet');
-  });
+test('identity-other: three parts right (a choice, −1, and the sandwich typed as a product)', async ({ page }) => {
+  await open(page, 'identity-other');
+  await page.getByRole('radio', { name: 'No, there is another one' }).check();
+  await page.getByRole('textbox', { name: /^Answer \(b\)/ }).fill('-1');
+  await page.getByRole('textbox', { name: /^Answer \(c\)/ }).fill('(-1)*(x i + y j + z k)*conj(-1)');
+  await page.getByRole('button', { name: 'Check' }).click();
+  await expect(status(page)).toHaveText(/^Correct\. Every part is right\./);
 });
 
-test.describe('identity', () => {
-  test('−1 is right too', async ({ page }) => {
-    await open(page, 'identity');
-    await answer(page, '-1');
-    await expect(status(page)).toHaveText(/^Correct\./);
-  });
-
-  test("the exercise's own feedback for j", async ({ page }) => {
-    await open(page, 'identity');
-    await answer(page, 'j');
-    await expect(status(page)).toHaveText(/^Not yet\./);
-    await expect(status(page)).toContainText('is the turnabout of the first exercise');
-  });
-
-  test('unreadable', async ({ page }) => {
-    await open(page, 'identity');
-    await answer(page, '1 +* 2');
-    await expect(status(page)).toHaveText(/^Could not read Answer: unexpected "\*" at character 4/);
-    await expect(attempts(page)).toHaveText('Attempts: 0 · Not solved yet');
-  });
-});
-
-test.describe('identity-other', () => {
-  test('three parts right: choice, −1, and the sandwich typed as a product', async ({ page }) => {
-    await open(page, 'identity-other');
-    await page.getByRole('radio', { name: 'No, there is another one' }).check();
-    await page.getByRole('textbox', { name: /^Answer \(b\)/ }).fill('-1');
-    await page.getByRole('textbox', { name: /^Answer \(c\)/ }).fill('(-1)*(x i + y j + z k)*conj(-1)');
-    await page.getByRole('button', { name: 'Check' }).click();
-    await expect(status(page)).toHaveText(/^Correct\. Every part is right\./);
-  });
-
-  test('1 gets "that is the one you already found"', async ({ page }) => {
-    await open(page, 'identity-other');
-    await page.getByRole('radio', { name: 'No, there is another one' }).check();
-    await page.getByRole('textbox', { name: /^Answer \(b\)/ }).fill('1');
-    await page.getByRole('textbox', { name: /^Answer \(c\)/ }).fill('(x, y, z)');
-    await page.getByRole('button', { name: 'Check' }).click();
-    await expect(status(page)).toHaveText(/^Not yet\. 2 of 3 parts are right\./);
-    await expect(status(page)).toContainText('That is the one you already found');
-  });
-
-  test('an empty part is unreadable and counts nothing', async ({ page }) => {
-    await open(page, 'identity-other');
-    await page.getByRole('radio', { name: 'No, there is another one' }).check();
-    await page.getByRole('textbox', { name: /^Answer \(b\)/ }).fill('-1');
-    await page.getByRole('button', { name: 'Check' }).click();
-    await expect(status(page)).toHaveText(/^Could not read Answer \(c\).*: the answer is empty/);
-    await expect(attempts(page)).toHaveText('Attempts: 0 · Not solved yet');
-  });
-});
-
-test.describe('left-90', () => {
-  test('cos(45°) + sin(45°) j is right, and the preview shows it as a labelled quaternion and in 3D', async ({ page }) => {
-    await open(page, 'left-90');
-    await page.getByRole('textbox', { name: /^Answer/ }).fill('cos(45°) + sin(45°) j');
-    const preview = page.locator('.exercise-preview');
-    await expect(preview).toContainText('x = 0, y = 0.707107, z = 0, w = 0.707107');
-    await expect(preview).toContainText('a rotation by 90° about +Y (a turn to the left)');
-    await expect(preview.locator('.katex')).toBeVisible();
-    await expect(page.locator('.exercise-figure canvas')).toBeVisible();
-    await page.getByRole('button', { name: 'Check' }).click();
-    await expect(status(page)).toHaveText(/^Correct\./);
-    await expect(page.getByRole('link', { name: 'Verify it in the demo' })).toHaveAttribute('href', /#\/demo\/rotate-point/);
-  });
-
-  test('turned right instead of left, and not normalized', async ({ page }) => {
-    await open(page, 'left-90');
-    await answer(page, '(1 - j)/sqrt(2)');
-    await expect(status(page)).toHaveText(/^Not yet\./);
-    await expect(status(page)).toContainText('This turns right instead of left');
-    await answer(page, '1 + j');
-    await expect(status(page)).toContainText('Right direction, but |q| = 1.4142');
-    await expect(attempts(page)).toHaveText('Attempts: 2 · Not solved yet');
-  });
-
-  test('unreadable input shows its message in the live preview too', async ({ page }) => {
-    await open(page, 'left-90');
-    await page.getByRole('textbox', { name: /^Answer/ }).fill('sqrt(2 + j');
-    await expect(page.locator('.exercise-preview')).toContainText('Cannot read this yet: the bracket "(" at character 5 is never closed.');
-    await page.getByRole('button', { name: 'Check' }).click();
-    await expect(status(page)).toHaveText(/^Could not read Answer/);
-    await expect(attempts(page)).toHaveText('Attempts: 0 · Not solved yet');
-  });
-
-  test('hints come one at a time', async ({ page }) => {
-    await open(page, 'left-90');
-    const hint = page.getByRole('button', { name: /^Show a hint/ });
-    await expect(hint).toHaveText('Show a hint (1 of 2)');
-    await hint.click();
-    await expect(page.locator('.exercise-hint')).toHaveCount(1);
-    await expect(hint).toHaveText('Show a hint (2 of 2)');
-    await hint.click();
-    await expect(page.locator('.exercise-hint')).toHaveCount(2);
-    await expect(page.getByRole('button', { name: 'No more hints' })).toBeDisabled();
-  });
-});
-
-test.describe('left-45', () => {
-  test('interpolating and normalizing is right', async ({ page }) => {
-    await open(page, 'left-45');
-    await answer(page, 'normalize(1 + (1 + j)/sqrt(2))');
-    await expect(status(page)).toHaveText(/^Correct\./);
-  });
-
-  test('interpolating towards the turnabout gets the exercise feedback; sin(22.5) gets the degrees rule', async ({ page }) => {
-    await open(page, 'left-45');
-    await answer(page, '(1 + j)/2');
-    await expect(status(page)).toHaveText(/^Not yet\./);
-    await expect(status(page)).toContainText('is the turnabout');
-    await answer(page, 'cos(22.5) + sin(22.5) j');
-    await expect(status(page)).toContainText('read their argument in radians');
-  });
-
-  test('unreadable', async ({ page }) => {
-    await open(page, 'left-45');
-    await answer(page, 'cos(22.5°) + sine(22.5°) j');
-    await expect(status(page)).toHaveText(/^Could not read Answer: unknown name "sine" at character 14: did you mean sin/);
-    await expect(attempts(page)).toHaveText('Attempts: 0 · Not solved yet');
-  });
-});
-
-test.describe('left-45-nlerp', () => {
-  test('the right choice, then the explanation compared with the model answer', async ({ page }) => {
-    await open(page, 'left-45-nlerp');
-    await page.getByRole('radio', { name: /NLERP is enough, because at/ }).check();
-    await page.getByRole('textbox', { name: /^Answer \(b\)/ }).fill('The midpoint is symmetric, so normalizing it gives the arc midpoint.');
-    await page.getByRole('button', { name: 'Check' }).click();
-    await expect(status(page)).toHaveText(/^Correct\./);
-    await expect(page.getByRole('heading', { name: 'Model answer' })).toBeVisible();
-    await page.getByRole('button', { name: 'Yes, I had the main point' }).click();
-    await expect(page.getByText('Marked as understood.')).toBeVisible();
-  });
-
-  test('a wrong choice gets its own feedback', async ({ page }) => {
-    await open(page, 'left-45-nlerp');
-    await page.getByRole('radio', { name: /always give the same result/ }).check();
-    await page.getByRole('button', { name: 'Check' }).click();
-    await expect(status(page)).toHaveText(/^Not yet\./);
-    await expect(status(page)).toContainText('varying speed');
-  });
-
-  test('no choice made is unreadable, not wrong', async ({ page }) => {
-    await open(page, 'left-45-nlerp');
-    await page.getByRole('button', { name: 'Check' }).click();
-    await expect(status(page)).toHaveText(/^Could not read Answer \(a\).*: choose one of the options first/);
-    await expect(attempts(page)).toHaveText('Attempts: 0 · Not solved yet');
-  });
-});
-
-test.describe('left-45-verify', () => {
-  test('the three numbers, exact or rounded within the tolerance', async ({ page }) => {
-    await open(page, 'left-45-verify');
-    await page.getByRole('textbox', { name: /^Answer \(a\)/ }).fill('45/2');
-    await page.getByRole('textbox', { name: /^Answer \(b\)/ }).fill('0.92388');
-    await page.getByRole('textbox', { name: /^Answer \(c\)/ }).fill('sin(pi/8)');
-    await page.getByRole('button', { name: 'Check' }).click();
-    await expect(status(page)).toHaveText(/^Correct\. Every part is right\./);
-  });
-
-  test('the full angle is named', async ({ page }) => {
-    await open(page, 'left-45-verify');
-    await page.getByRole('textbox', { name: /^Answer \(a\)/ }).fill('45');
-    await page.getByRole('textbox', { name: /^Answer \(b\)/ }).fill('cos(22.5°)');
-    await page.getByRole('textbox', { name: /^Answer \(c\)/ }).fill('sin(22.5°)');
-    await page.getByRole('button', { name: 'Check' }).click();
-    await expect(status(page)).toHaveText(/^Not yet\. 2 of 3 parts are right\./);
-    await expect(status(page)).toContainText('uses half the angle');
-  });
-
-  test('unreadable', async ({ page }) => {
-    await open(page, 'left-45-verify');
-    await page.getByRole('textbox', { name: /^Answer \(a\)/ }).fill('22,5');
-    await page.getByRole('textbox', { name: /^Answer \(b\)/ }).fill('cos(22.5°)');
-    await page.getByRole('textbox', { name: /^Answer \(c\)/ }).fill('sin(22.5°)');
-    await page.getByRole('button', { name: 'Check' }).click();
-    await expect(status(page)).toHaveText(/^Could not read Answer \(a\).*: unexpected "," at character 3/);
-    await expect(attempts(page)).toHaveText('Attempts: 0 · Not solved yet');
-  });
+test('left-90: cos(45°) + sin(45°) j is right, and the preview shows it as a labelled quaternion and in 3D', async ({ page }) => {
+  await open(page, 'left-90');
+  await page.getByRole('textbox', { name: /^Answer/ }).fill('cos(45°) + sin(45°) j');
+  const preview = page.locator('.exercise-preview');
+  await expect(preview).toContainText('x = 0, y = 0.707107, z = 0, w = 0.707107');
+  await expect(preview).toContainText('a rotation by 90° about +Y (a turn to the left)');
+  await expect(preview.locator('.katex')).toBeVisible();
+  await expect(page.locator('.exercise-figure canvas')).toBeVisible();
+  await page.getByRole('button', { name: 'Check' }).click();
+  await expect(status(page)).toHaveText(/^Correct\./);
+  await expect(page.getByRole('link', { name: 'Verify it in the demo' })).toHaveAttribute('href', /#\/demo\/rotate-point/);
+  await expect(page.getByRole('heading', { name: 'Worked solution' })).toBeVisible();
 });
 
 test('progress survives a reload, and the reset button forgets it', async ({ page }) => {

@@ -1,7 +1,7 @@
 /**
  * The WebGL rules of the demo stage (issue 5, DESIGN.md "Three.js stage rules"): a canvas really
- * draws; walking every slide with a demo forward and back twice never exceeds Chromium's context
- * budget; without WebGL the demo says so in words and its numbers keep working; a lost context shows
+ * draws; visiting every slide with a demo or an exercise forward and back twice never exceeds
+ * Chromium's context budget; without WebGL the demo says so in words and its numbers keep working; a lost context shows
  * a message and the demo recovers when it is restored.
  */
 import { readdirSync, readFileSync } from 'node:fs';
@@ -11,6 +11,7 @@ import { chromium, type Page } from '@playwright/test';
 import { test, expect, openRoute } from './fixtures';
 import { demoStats, pixelStats, waitForVisibleDemos } from './demo-pixels';
 import { DEMO_NAMES } from '../../src/demos/names';
+import { discoverExercises } from '../../src/exercises/format/discover';
 // @ts-expect-error plain ES module without types, shared with playwright.config.ts
 import { findChromium, CHROMIUM_ARGS } from '../../scripts/browser.mjs';
 
@@ -20,6 +21,12 @@ const SLIDES = readdirSync(SLIDES_DIR)
   .map((f) => Number(f.slice(0, -3)))
   .sort((a, b) => a - b);
 const SLIDES_WITH_DEMOS = SLIDES.filter((n) => readFileSync(join(SLIDES_DIR, `${n}.md`), 'utf8').includes('<rotation-demo'));
+// Where a WebGL context can be made: a demo or an exercise (with a 3D figure or preview) in the
+// slide's text, or an exercise file that names the slide.
+const SLIDES_WITH_EXERCISES = new Set(discoverExercises().map((e) => e.parsed?.exercise.slide));
+const SLIDES_WITH_3D = SLIDES.filter(
+  (n) => SLIDES_WITH_DEMOS.includes(n) || SLIDES_WITH_EXERCISES.has(n) || readFileSync(join(SLIDES_DIR, `${n}.md`), 'utf8').includes('<rotation-exercise'),
+);
 
 /** Loses (or restores) the first demo canvas's WebGL context through WEBGL_lose_context, as a GPU reset would. */
 async function setContextLost(page: Page, lost: boolean): Promise<void> {
@@ -47,12 +54,14 @@ test('smoke: a WebGL canvas draws pixels that are not all one colour', async ({ 
   expect(stats.black).toBeLessThan(0.05);
 });
 
-test('context budget: walking every slide forward and back twice never exceeds the WebGL context limit', async ({ page, consoleWatch }) => {
+test('context budget: visiting every slide with a demo or an exercise forward and back twice never exceeds the WebGL context limit', async ({ page, consoleWatch }) => {
   test.setTimeout(300_000);
   expect(SLIDES_WITH_DEMOS.length, 'slides that embed demos').toBeGreaterThan(0);
   await openRoute(page, `#/slide/${SLIDES[0]}`);
   let most = 0;
-  const walk = [...SLIDES, ...[...SLIDES].reverse()];
+  // Slides without demos or exercises make no context; leaving a slide for any other disposes its
+  // demos, so going straight from one such slide to the next is the walk that matters.
+  const walk = [...SLIDES_WITH_3D, ...[...SLIDES_WITH_3D].reverse()];
   for (let round = 0; round < 2; round++) {
     for (const n of walk) {
       await page.evaluate((hash) => (location.hash = hash), `#/slide/${n}`);
@@ -64,6 +73,11 @@ test('context budget: walking every slide forward and back twice never exceeds t
       expect(stats.liveContexts, `live WebGL contexts on slide ${n}`).toBeLessThanOrEqual(4);
     }
   }
+  // A slide with nothing 3D on it holds no context.
+  const plain = SLIDES.find((n) => !SLIDES_WITH_3D.includes(n))!;
+  await page.evaluate((hash) => (location.hash = hash), `#/slide/${plain}`);
+  await expect(page.locator(`article[data-slide="${plain}"]`)).toBeVisible();
+  await expect.poll(async () => (await demoStats(page)).liveContexts, 'live contexts on a slide without demos').toBe(0);
   const stats = await demoStats(page);
   expect(consoleWatch.messages.filter((m) => /Too many active WebGL contexts/.test(m))).toEqual([]);
   expect(stats.disposed, 'every stage but the ones on the last slide was disposed').toBeGreaterThanOrEqual(stats.created - stats.liveContexts);

@@ -4,6 +4,7 @@ import { ProgressStore } from '../../../../src/exercises/progress';
 import { CONVENTION_TEXT, mountExerciseWidget, pickVariant, type WidgetHandle } from '../../../../src/exercises/widget/widget';
 import { LEFT_90, TWO_PARTS } from './fixture';
 import { FakeStorage } from '../fake-storage';
+import { attemptsText, buttonByName, fieldByName as fieldIn, statusText as statusIn, typeInto } from './dom-queries';
 
 let host: HTMLElement;
 let storage: FakeStorage;
@@ -23,24 +24,11 @@ afterEach(() => {
 const mount = (exercise = LEFT_90, seed?: number) =>
   (widget = mountExerciseWidget(host, exercise, { embedded: false, allow3d: false, seed, store: new ProgressStore(() => storage) }));
 
-/** The accessible name of a field: its <label for> or its fieldset's legend. */
-function fieldByName(name: RegExp): HTMLInputElement | HTMLTextAreaElement {
-  for (const label of host.querySelectorAll('label[for]')) {
-    if (name.test(label.textContent ?? '')) return host.querySelector(`#${CSS.escape(label.getAttribute('for')!)}`)!;
-  }
-  throw new Error(`no field named ${name}`);
-}
-const button = (name: string | RegExp) => {
-  const b = [...host.querySelectorAll('button')].find((x) => (typeof name === 'string' ? x.textContent === name : name.test(x.textContent ?? '')));
-  if (!b) throw new Error(`no button ${name}`);
-  return b;
-};
-const statusText = () => host.querySelector('[role="status"].exercise-status')!.textContent ?? '';
-const attempts = () => host.querySelector('.exercise-attempts')!.textContent;
-const type = (field: HTMLInputElement | HTMLTextAreaElement, text: string) => {
-  field.value = text;
-  field.dispatchEvent(new Event('input', { bubbles: true }));
-};
+const fieldByName = (name: RegExp) => fieldIn(host, name);
+const button = (name: string | RegExp) => buttonByName(host, name);
+const statusText = () => statusIn(host);
+const attempts = () => attemptsText(host);
+const type = typeInto;
 
 describe('exercise widget', () => {
   test('shows title, prompt, the convention, one Answer textbox and a Check button', () => {
