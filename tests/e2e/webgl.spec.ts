@@ -11,7 +11,7 @@ import { chromium, type Page } from '@playwright/test';
 import { test, expect, openRoute } from './fixtures';
 import { demoStats, pixelStats, waitForVisibleDemos } from './demo-pixels';
 import { DEMO_NAMES } from '../../src/demos/names';
-import { discoverExercises } from '../../src/exercises/format/discover';
+import { discoverExercises } from '../../build/exercises/discover';
 // @ts-expect-error plain ES module without types, shared with playwright.config.ts
 import { findChromium, CHROMIUM_ARGS } from '../../scripts/browser.mjs';
 

@@ -7,7 +7,7 @@
  * a real one: the 3D and KaTeX previews, reloads, keyboard, embedding in slides, WebGL contexts).
  */
 import { afterEach, beforeEach, describe, expect, test } from 'vitest';
-import { discoverExercises, exerciseDirs } from '../../../../src/exercises/format/discover';
+import { discoverExercises, exerciseDirs } from '../../../../build/exercises/discover';
 import { ProgressStore } from '../../../../src/exercises/progress';
 import type { Exercise } from '../../../../src/exercises/types';
 import { mountExerciseWidget, type WidgetHandle } from '../../../../src/exercises/widget/widget';
