@@ -19,6 +19,8 @@ import { h, setTrustedHtml } from '../ui/dom';
 import type { AppContext, MountView, PageRoute } from '../ui/view';
 import { DEMO_DESCRIPTIONS } from './demo-descriptions';
 import { actionForKey, keyBelongsToTarget, modesFromQuery, neighbours, slideHash, targetSlide, type DeckAction, type DeckModes } from './navigation';
+import { fitDisplayMath, keepDisplayMathFitted } from './fit-math';
+import { labelTableForCards } from './table-cards';
 import { defineLectureWidgets } from './widgets';
 
 defineLectureWidgets();
@@ -40,6 +42,7 @@ function loadSlide(n: number): Promise<RenderedSlide> {
 function slideContent(slide: RenderedSlide, print: boolean): DocumentFragment {
   const holder = document.createElement('div');
   setTrustedHtml(holder, slide.html);
+  for (const table of holder.querySelectorAll<HTMLTableElement>('.table-scroll > table')) labelTableForCards(table);
   // Live demos get a description that only print shows (a still of a WebGL canvas may be blank).
   for (const demo of holder.querySelectorAll('rotation-demo')) {
     const name = demo.getAttribute('name') ?? '';
@@ -176,6 +179,7 @@ class Deck {
     this.listen(document, 'keydown', (e) => this.onKey(e as KeyboardEvent));
     this.listen(document, 'fullscreenchange', () => this.fullscreenButton.setAttribute('aria-pressed', String(document.fullscreenElement === this.root)));
     this.listenSwipe();
+    this.cleanups.push(keepDisplayMathFitted(this.stage));
   }
 
   /** Shows the route's slide and modes (called on mount and for every later slide route). */
@@ -246,6 +250,7 @@ class Deck {
     const focusWasInSlide = this.stage.contains(document.activeElement);
     const article = slideArticle(slide, false);
     this.stage.replaceChildren(article);
+    fitDisplayMath(article);
     this.renderNotes(slide);
     if (focusWasInSlide) article.focus({ preventScroll: true });
     this.root.scrollIntoView?.({ block: 'start' });

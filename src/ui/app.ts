@@ -111,6 +111,13 @@ function renderHeader(): HTMLElement {
   document.addEventListener('click', (event) => {
     if (!menu.contains(event.target as Node)) menu.open = false;
   });
+  // Escape closes it, as any popup; focus goes back to its button if it was inside the menu.
+  document.addEventListener('keydown', (event) => {
+    if (event.key !== 'Escape' || !menu.open) return;
+    menu.open = false;
+    event.preventDefault();
+    if (menu.contains(document.activeElement)) menu.querySelector('summary')?.focus();
+  });
   const first = slideIndex[0]?.n ?? 40;
   return h(
     'header',
