@@ -28,7 +28,8 @@ export function smallestTextPx(root: Element): number {
     // KaTeX's struts hold zero-width spaces at tiny sizes; they are layout, not text.
     if (!/[^\s\u200b]/.test(node.textContent ?? '')) continue;
     const parent = node.parentElement;
-    if (!parent) continue;
+    // Script glyphs are held at the floor by CSS (styles.css), so scaling cannot push them below it.
+    if (!parent || parent.closest('.mtight')) continue;
     const size = parseFloat(getComputedStyle(parent).fontSize);
     if (size > 0 && size < smallest) smallest = size;
   }

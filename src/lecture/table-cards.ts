@@ -8,17 +8,20 @@
 /** One cell of the table's layout grid: the element that covers it. */
 type Grid = (HTMLTableCellElement | undefined)[][];
 
+/** A cell's `rowspan` or `colspan` (1 when absent or not a positive number). */
+const span = (cell: Element, name: 'rowspan' | 'colspan') => Math.max(1, Number(cell.getAttribute(name)) || 1);
+
 /** Lays the rows out on a grid, honouring `rowspan` and `colspan` (the HTML table model, simplified). */
 export function tableGrid(rows: readonly HTMLTableRowElement[]): Grid {
   const grid: Grid = rows.map(() => []);
   rows.forEach((row, r) => {
     let c = 0;
-    for (const cell of Array.from(row.cells)) {
+    for (const cell of row.querySelectorAll<HTMLTableCellElement>(':scope > th, :scope > td')) {
       while (grid[r]![c]) c++;
-      for (let dr = 0; dr < Math.max(1, cell.rowSpan) && r + dr < rows.length; dr++) {
-        for (let dc = 0; dc < Math.max(1, cell.colSpan); dc++) grid[r + dr]![c + dc] = cell;
+      for (let dr = 0; dr < span(cell, 'rowspan') && r + dr < rows.length; dr++) {
+        for (let dc = 0; dc < span(cell, 'colspan'); dc++) grid[r + dr]![c + dc] = cell;
       }
-      c += Math.max(1, cell.colSpan);
+      c += span(cell, 'colspan');
     }
   });
   return grid;
@@ -31,8 +34,8 @@ const textOf = (cell: Element | undefined) => (cell?.textContent ?? '').replace(
  * for the card layout. Tables without a header row are left as they are.
  */
 export function labelTableForCards(table: HTMLTableElement): void {
-  const headRows = table.tHead ? Array.from(table.tHead.rows) : [];
-  const bodyRows = Array.from(table.tBodies).flatMap((b) => Array.from(b.rows));
+  const headRows = Array.from(table.querySelectorAll<HTMLTableRowElement>(':scope > thead > tr'));
+  const bodyRows = Array.from(table.querySelectorAll<HTMLTableRowElement>(':scope > tbody > tr'));
   if (headRows.length === 0 || bodyRows.length === 0) return;
   const head = tableGrid(headRows);
   const body = tableGrid(bodyRows);
@@ -45,7 +48,7 @@ export function labelTableForCards(table: HTMLTableElement): void {
       if (label) cell.dataset.label = label;
     });
     // A row header spanning several rows names a group: repeat it on each of its rows' cards.
-    const group = cells.find((cell) => cell?.tagName === 'TH' && cell.rowSpan > 1);
+    const group = cells.find((cell) => cell?.tagName === 'TH' && span(cell, 'rowspan') > 1);
     if (group) {
       row.dataset.group = textOf(group);
       group.classList.add('row-group');

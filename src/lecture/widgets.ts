@@ -6,6 +6,7 @@
  * Light module: no three.js, no KaTeX JavaScript.
  */
 import { h } from '../ui/dom';
+import { deviceHint } from '../ui/hints';
 import {
   COLUMN_COEFFICIENTS,
   ROW_COEFFICIENTS,
@@ -46,7 +47,7 @@ class QuaternionProductTable extends HTMLElement {
   }
 
   /** The detail panel under the table, read politely by screen readers when it changes. */
-  private detailPanel(hint: string): { panel: HTMLElement; show(title: Node | string, why: string): void } {
+  private detailPanel(hint: HTMLElement): { panel: HTMLElement; show(title: Node | string, why: string): void } {
     const title = h('p', { class: 'pt-detail-title hint' }, hint);
     const why = h('p', { class: 'pt-detail-why' });
     const panel = h('div', { class: 'pt-detail', 'aria-live': 'polite', id: nextId('pt-detail') }, title, why);
@@ -54,14 +55,14 @@ class QuaternionProductTable extends HTMLElement {
       panel,
       show(t, w) {
         title.classList.toggle('hint', t === '');
-        title.replaceChildren(t === '' ? hint : t);
+        title.replaceChildren(t === '' ? hint.cloneNode(true) : t);
         why.textContent = w;
       },
     };
   }
 
   private buildUnits(): void {
-    const detail = this.detailPanel('Hover or focus a cell: row × column.');
+    const detail = this.detailPanel(deviceHint('Hover or focus a cell: row × column.', 'Tap a cell: row × column.'));
     const head = h('tr', {}, h('th', { scope: 'col' }, h('span', { class: 'visually-hidden' }, 'row times column'), '×'), ...UNITS.map((u) => h('th', { scope: 'col' }, unitNode(u))));
     const rows = UNITS.map((a) =>
       h(
@@ -92,7 +93,11 @@ class QuaternionProductTable extends HTMLElement {
   }
 
   private buildTerms(groups: boolean): void {
-    const detail = this.detailPanel(groups ? 'Pick a group to see where its terms come from, or hover a cell.' : 'Hover or focus a cell to see how the term is computed.');
+    const detail = this.detailPanel(
+      groups
+        ? deviceHint('Pick a group to see where its terms come from, or hover a cell.', 'Pick a group to see where its terms come from, or tap a cell.')
+        : deviceHint('Hover or focus a cell to see how the term is computed.', 'Tap a cell to see how the term is computed.'),
+    );
     const colHead = (c: number) => (UNITS[c] === '1' ? COLUMN_COEFFICIENTS[c] : `${COLUMN_COEFFICIENTS[c]} ${UNITS[c]}`);
     const rowHead = (r: number) => (UNITS[r] === '1' ? ROW_COEFFICIENTS[r] : `${ROW_COEFFICIENTS[r]} ${UNITS[r]}`);
     const cells: { td: HTMLElement; group: TermGroup }[] = [];
