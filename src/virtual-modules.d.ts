@@ -9,6 +9,8 @@ declare module 'virtual:slides-index' {
     readonly title: string;
     /** True for the bridging slides this site added to the deck. */
     readonly added: boolean;
+    /** True for an added slide that replaces an original whose content was lost (badge "reconstructed"). */
+    readonly reconstructed: boolean;
   }
   const slides: readonly SlideInfo[];
   export default slides;
@@ -41,7 +43,7 @@ declare module 'virtual:exercises-index' {
   /** What `loadExercise` resolves to: the exercise data and its custom grader, if it has one. */
   export interface LoadedExercise {
     readonly exercise: Exercise;
-    /** From `exercises/<id>.grader.ts`; grade with `gradeAnswer` from src/exercises/format/grade.ts. */
+    /** From `exercises/<id>.grader.ts`; grade with `gradeAnswer` from src/exercises/custom-grader.ts. */
     readonly grader?: CustomGrader;
   }
 
