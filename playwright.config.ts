@@ -25,9 +25,10 @@ export default defineConfig({
     trace: 'off',
     screenshot: 'off',
   },
-  // The tests run against the built site (npm run build), served as a static host would.
+  // The tests run against the built site (npm run build), served as a static host would: a missing
+  // file is a 404 (no index.html fallback, unlike `vite preview`), so the offline test sees what a real host does.
   webServer: {
-    command: `npx vite preview --outDir ${DIST} --port ${PORT} --strictPort --host 127.0.0.1 --bypass-lock`,
+    command: `node scripts/static-server.mjs --dir ${DIST} --port ${PORT} --host 127.0.0.1`,
     url: `http://127.0.0.1:${PORT}/`,
     reuseExistingServer: !process.env.CI,
     timeout: 60_000,

@@ -1,27 +1,6 @@
 import { test, expect, openRoute } from './fixtures';
 
-test.describe('offline and hosting', () => {
-  test('after the first visit the site works offline and says it is offline', async ({ page, context }) => {
-    await openRoute(page, '#/slide/40');
-    await page.evaluate(async () => {
-      const registration = await navigator.serviceWorker.ready;
-      // Wait until the worker controlling this page has finished precaching.
-      if (!navigator.serviceWorker.controller) {
-        await new Promise<void>((resolve) => navigator.serviceWorker.addEventListener('controllerchange', () => resolve(), { once: true }));
-      }
-      return registration.active?.state;
-    });
-    await context.setOffline(true);
-    await expect(page.locator('.offline-note')).toBeVisible();
-    await page.reload();
-    await expect(page.getByRole('heading', { level: 1 }).first()).toBeVisible();
-    await expect(page.locator('.offline-note')).toBeVisible();
-    await page.goto('./#/exercises');
-    await expect(page.getByRole('heading', { level: 1 }).first()).toBeVisible();
-    await context.setOffline(false);
-    await expect(page.locator('.offline-note')).toBeHidden();
-  });
-});
+// Offline on a strict static host, at the root and under a sub-path: offline.spec.ts.
 
 test('the built page carries a Content Security Policy without unsafe-eval or inline scripts', async ({ page, request }) => {
   const html = await (await request.get('./')).text();
