@@ -3,7 +3,8 @@
  *
  * It stays light (names and the registry only, never three.js): it shows a labelled placeholder of
  * the demo's final size at once (no layout jump), loads and mounts the demo when the element comes
- * near the viewport (IntersectionObserver), and disposes it when it scrolls away or leaves the page,
+ * near the viewport (IntersectionObserver), and disposes it when it has stayed away for a moment
+ * (UNMOUNT_DELAY_MS) or leaves the page,
  * so a deck with many demos holds at most a few WebGL contexts (Chromium keeps 16).
  *
  * Every attribute other than `name` (and `class`, `id`, `style`) becomes `DemoOptions.state`, e.g.
@@ -47,6 +48,12 @@ function rememberHeight(name: DemoName, width: number, height: number): void {
 
 /** How far outside the viewport a demo is already mounted, so it is ready when scrolled to. */
 const ROOT_MARGIN = '200px 0px';
+/**
+ * How long a demo must stay out of view before it is disposed. A passing change of the viewport (a
+ * phone's address bar, a window resize, print preview, a screenshot) can report it out of view for a
+ * frame; disposing then would throw away what the student set and draw the demo anew.
+ */
+export const UNMOUNT_DELAY_MS = 1500;
 
 class RotationDemoElement extends HTMLElement {
   #observer: IntersectionObserver | null = null;
@@ -54,6 +61,7 @@ class RotationDemoElement extends HTMLElement {
   #host: HTMLElement | null = null;
   #generation = 0;
   #lastHeight = 0;
+  #unmountTimer: ReturnType<typeof setTimeout> | undefined;
 
   connectedCallback(): void {
     const name = this.getAttribute('name') ?? '';
@@ -69,9 +77,14 @@ class RotationDemoElement extends HTMLElement {
     }
     this.#observer = new IntersectionObserver(
       (entries) => {
-        const visible = entries.some((e) => e.isIntersecting);
-        if (visible && !this.#handle && !this.#host) void this.#mount(name);
-        else if (!visible && (this.#handle || this.#host)) this.#unmount(name);
+        // The last entry is the element's current state (several may be queued since the last callback).
+        const visible = entries[entries.length - 1]?.isIntersecting ?? false;
+        if (visible) {
+          this.#cancelUnmount();
+          if (!this.#handle && !this.#host) void this.#mount(name);
+        } else if ((this.#handle || this.#host) && this.#unmountTimer === undefined) {
+          this.#scheduleUnmount(name, 1);
+        }
       },
       { rootMargin: ROOT_MARGIN },
     );
@@ -79,6 +92,7 @@ class RotationDemoElement extends HTMLElement {
   }
 
   disconnectedCallback(): void {
+    this.#cancelUnmount();
     this.#observer?.disconnect();
     this.#observer = null;
     this.#generation++;
@@ -86,6 +100,31 @@ class RotationDemoElement extends HTMLElement {
     this.#handle = null;
     this.#host = null;
     this.replaceChildren();
+  }
+
+  /** Whether the element is now within ROOT_MARGIN of the viewport (the observer's entry may be stale). */
+  #isNearViewport(): boolean {
+    const r = this.getBoundingClientRect();
+    const margin = parseFloat(ROOT_MARGIN);
+    return r.height > 0 && r.bottom > -margin && r.top < window.innerHeight + margin;
+  }
+
+  /**
+   * Disposes the demo after UNMOUNT_DELAY_MS unless it came back into view. If it looks near the
+   * viewport then, the observer's report may be stale: wait once more (a clipping scroll box would
+   * fool the position check, so the second time the observer is trusted).
+   */
+  #scheduleUnmount(name: DemoName, recheck: number): void {
+    this.#unmountTimer = setTimeout(() => {
+      this.#unmountTimer = undefined;
+      if (recheck > 0 && this.#isNearViewport()) this.#scheduleUnmount(name, recheck - 1);
+      else this.#unmount(name);
+    }, UNMOUNT_DELAY_MS);
+  }
+
+  #cancelUnmount(): void {
+    clearTimeout(this.#unmountTimer);
+    this.#unmountTimer = undefined;
   }
 
   #showPlaceholder(name: DemoName): void {
