@@ -32,8 +32,9 @@ async function auditBothThemes(page: Page, label: string, darkRules?: string[]):
   await page.emulateMedia({ colorScheme: 'light' });
 }
 
+// Each test does what two did before (one per theme), so it has both budgets.
 test('every slide passes the audit in both themes', async ({ page }) => {
-  test.setTimeout(240_000);
+  test.setTimeout(480_000);
   await openRoute(page, `#/slide/${SLIDES[0].n}`);
   // Walk the deck with the keyboard so each slide is audited as a student reaches it.
   for (const [i, slide] of SLIDES.entries()) {
@@ -46,7 +47,7 @@ test('every slide passes the audit in both themes', async ({ page }) => {
 });
 
 test('every demo page passes the audit in both themes', async ({ page }) => {
-  test.setTimeout(180_000);
+  test.setTimeout(360_000);
   for (const name of DEMO_NAMES) {
     await openRoute(page, `#/demo/${name}`);
     await expect(page.getByRole('heading', { level: 1 }).first()).toBeVisible();
@@ -57,7 +58,7 @@ test('every demo page passes the audit in both themes', async ({ page }) => {
 });
 
 test('the exercise list and every exercise pass the audit in both themes', async ({ page }) => {
-  test.setTimeout(180_000);
+  test.setTimeout(360_000);
   await openRoute(page, '#/exercises');
   await auditBothThemes(page, '#/exercises');
   const hrefs = await page.locator('main a[href^="#/exercise/"]').evaluateAll((as) => [...new Set(as.map((a) => a.getAttribute('href')!))]);
