@@ -1,19 +1,25 @@
 /**
  * The quaternion calculator of slide 52: the student types two quaternions in the slides' notation
- * (`x i + y j + z k + w`) and sees p·q and q·p, computed with src/math's Hamilton product.
+ * (`x i + y j + z k + w`, `(√2/2)(j + 1)`, `j*i`: read by src/notation, as exercise answers are)
+ * and sees p·q and q·p, computed with src/math's Hamilton product.
  * Loaded lazily by `<quaternion-calculator>` (widgets.ts), so text slides never download src/math.
  */
 import { Quaternion } from '../math';
 import { h } from '../ui/dom';
-import { parseQuaternion, type QuaternionParts } from './quaternion-input';
+import { read, type Q, type ReadResult } from '../notation';
 
 /** The product p·q with the slides' notation and labelled components. */
-export function describeProduct(p: QuaternionParts, q: QuaternionParts): { pq: Quaternion; qp: Quaternion; commute: boolean } {
-  const a = new Quaternion(p.x, p.y, p.z, p.w);
-  const b = new Quaternion(q.x, q.y, q.z, q.w);
+export function describeProduct(p: Q, q: Q): { pq: Quaternion; qp: Quaternion; commute: boolean } {
+  const a = Quaternion.from(p);
+  const b = Quaternion.from(q);
   const pq = a.mul(b);
   const qp = b.mul(a);
   return { pq, qp, commute: pq.equals(qp, 1e-12) };
+}
+
+/** Reads one field: anything an exercise answer may be (`2i − j + 0.5k + 1`, `(√2/2)(j + 1)`, `j*i`). */
+export function readQuaternion(text: string): ReadResult {
+  return read(text);
 }
 
 let uid = 0;
@@ -57,10 +63,10 @@ export function buildCalculator(host: HTMLElement): void {
     );
 
   const update = () => {
-    const a = parseQuaternion(p.input.value);
-    const b = parseQuaternion(q.input.value);
+    const a = readQuaternion(p.input.value);
+    const b = readQuaternion(q.input.value);
     for (const [f, r] of [[p, a], [q, b]] as const) {
-      f.message.textContent = r.ok ? '' : `Cannot read this: ${r.error.message} (at character ${r.error.at + 1}).`;
+      f.message.textContent = r.ok ? '' : `Cannot read this: ${r.error.message}.`;
       f.input.setAttribute('aria-invalid', String(!r.ok));
     }
     if (!a.ok || !b.ok) {
@@ -73,7 +79,7 @@ export function buildCalculator(host: HTMLElement): void {
       components(pq),
       h('p', { class: 'qcalc-result' }, h('var', {}, 'q'), '·', h('var', {}, 'p'), ' = ', h('strong', { 'data-testid': 'qp' }, algebraic(qp))),
       h('p', { class: 'qcalc-note' }, commute ? 'Here p·q = q·p: these two happen to commute (their vector parts are parallel, or one is real).' : 'p·q ≠ q·p: the product is not commutative (slide 48).'),
-      h('p', { class: 'qcalc-note' }, `‖p·q‖ = ${fmtNumber(pq.norm())} = ‖p‖·‖q‖ = ${fmtNumber(new Quaternion(a.value.x, a.value.y, a.value.z, a.value.w).norm())} · ${fmtNumber(new Quaternion(b.value.x, b.value.y, b.value.z, b.value.w).norm())}`),
+      h('p', { class: 'qcalc-note' }, `‖p·q‖ = ${fmtNumber(pq.norm())} = ‖p‖·‖q‖ = ${fmtNumber(Quaternion.from(a.value).norm())} · ${fmtNumber(Quaternion.from(b.value).norm())}`),
     );
   };
   p.input.addEventListener('input', update);

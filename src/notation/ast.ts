@@ -22,6 +22,10 @@ export const FUNCTIONS = {
   norm: 1,
   inv: 1,
   normalize: 1,
+  /** Degrees to radians, as engine code writes it (`glm::radians(90.0f)`). */
+  radians: 1,
+  /** Radians to degrees. */
+  degrees: 1,
 } as const;
 
 export type FunctionName = keyof typeof FUNCTIONS;

@@ -8,7 +8,7 @@ import { CONSTANTS } from './ast';
 import { ExprError, LIMITS } from './errors';
 import * as Qm from './quat';
 import type { Q } from './quat';
-import { RAD_PER_DEG } from '../math';
+import { DEG_PER_RAD, RAD_PER_DEG } from '../math';
 
 /** Values of the variables, by name. */
 export type Env = Readonly<Record<string, number>>;
@@ -198,6 +198,10 @@ function call(node: Node & { type: 'call' }, args: Q[], options: EvaluateOptions
       }
       return l;
     }
+    case 'radians':
+      return Qm.real(realArg(fn, a, node) * RAD_PER_DEG);
+    case 'degrees':
+      return Qm.real(realArg(fn, a, node) * DEG_PER_RAD);
     case 'abs':
     case 'norm':
       return Qm.real(Qm.norm(a));

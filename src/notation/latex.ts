@@ -41,6 +41,8 @@ const FN_TEX: Readonly<Record<string, string>> = {
   exp: '\\exp',
   log: '\\log',
   ln: '\\ln',
+  radians: '\\operatorname{radians}',
+  degrees: '\\operatorname{degrees}',
 };
 
 /** The LaTeX of `n`, with the brackets its precedence needs. */

@@ -11,12 +11,14 @@
  */
 import { CONSTANTS, FUNCTIONS, UNITS, type ComponentLabel, type FunctionName, type Node } from './ast';
 import { ExprError, LIMITS, quote } from './errors';
-import { tokenize, type Token } from './tokenizer';
+import { tokenize, type Token, type TokenizeOptions } from './tokenizer';
 
 /** What the parser needs to know about the field. */
-export interface ParseOptions {
+export interface ParseOptions extends TokenizeOptions {
   /** Names of the variables this answer may use (e.g. x, y, z for a point). */
   readonly variables?: readonly string[];
+  /** False where a plain number is expected: the units i, j, k are then refused with a message. */
+  readonly units?: boolean;
 }
 
 /** Result of parsing: a tree, or a positioned error. */
@@ -35,9 +37,9 @@ export function parse(input: string, options: ParseOptions = {}): ParseResult {
 
 /** Like `parse` but throws `ExprError`. */
 export function parseOrThrow(input: string, options: ParseOptions = {}): Node {
-  const tokens = tokenize(input);
+  const tokens = tokenize(input, options);
   if (tokens.length === 1) throw new ExprError('the answer is empty', 1);
-  return new Parser(tokens, options.variables ?? []).parseAll();
+  return new Parser(tokens, options.variables ?? [], options.units ?? true).parseAll();
 }
 
 const FUNCTION_NAMES = Object.keys(FUNCTIONS) as FunctionName[];
@@ -80,6 +82,7 @@ class Parser {
   constructor(
     private readonly tokens: Token[],
     variables: readonly string[],
+    private readonly units: boolean,
   ) {
     this.variables = new Set(variables);
   }
@@ -89,6 +92,7 @@ class Parser {
     const t = this.peek();
     if (t.type !== 'end') {
       if (t.type === 'rparen') throw this.error(`unexpected ${quote(t.text)} at character ${t.start + 1}: there is no matching opening bracket`, t);
+      if (t.type === 'comma' && !this.units) throw this.error(`unexpected "," at character ${t.start + 1}: use a point, not a comma, for decimals (one number per box)`, t);
       if (t.type === 'comma') throw this.error(`unexpected "," at character ${t.start + 1}: put a vector's components in brackets, e.g. (1, 2, 3)`, t);
       throw this.error(`unexpected ${describeToken(t)} at character ${t.start + 1}`, t);
     }
@@ -250,7 +254,10 @@ class Parser {
   private atom(name: string, start: number): Node | undefined {
     const end = start + name.length;
     if (name in CONSTANTS && !this.variables.has(name)) return { type: 'const', name: name as keyof typeof CONSTANTS, start, end };
-    if ((UNITS as readonly string[]).includes(name)) return { type: 'unit', name: name as 'i' | 'j' | 'k', start, end };
+    if ((UNITS as readonly string[]).includes(name)) {
+      if (!this.units) throw new ExprError(`${quote(name)} at character ${start + 1} is a quaternion unit; this field takes a real number`, start + 1, end + 1);
+      return { type: 'unit', name: name as 'i' | 'j' | 'k', start, end };
+    }
     if (this.variables.has(name)) return { type: 'var', name, start, end };
     return undefined;
   }

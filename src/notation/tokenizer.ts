@@ -2,6 +2,7 @@
  * Tokenizer of the answer language. Positions are 0-based offsets here; errors convert them to the
  * 1-based "character N" a student reads.
  */
+import { engineName, isLiteralSuffix, QUALIFIED_NAME } from './dialect';
 import { ExprError, LIMITS, quote } from './errors';
 
 export type TokenType = 'num' | 'ident' | 'op' | 'lparen' | 'rparen' | 'comma' | 'label' | 'deg' | 'end';
@@ -41,11 +42,20 @@ const isDigit = (c: string | undefined): boolean => c !== undefined && c >= '0' 
 const isIdentStart = (c: string | undefined): boolean => c !== undefined && /[A-Za-z_]/.test(c);
 const isIdentPart = (c: string | undefined): boolean => c !== undefined && /[A-Za-z0-9_]/.test(c);
 
+/** How to read the input. */
+export interface TokenizeOptions {
+  /**
+   * Also read numbers and names as pasted from engine code: `0.5f`, `Mathf.PI`, `glm::radians(…)`,
+   * `90 * Mathf.Deg2Rad` (see ./dialect). Off for exercise answers, where `2f` is a typo.
+   */
+  readonly engine?: boolean;
+}
+
 /**
  * Splits `input` into tokens, ending with an `end` token. Throws `ExprError` for a character that
  * is not part of the language and for an input longer than `LIMITS.maxLength`.
  */
-export function tokenize(input: string): Token[] {
+export function tokenize(input: string, options: TokenizeOptions = {}): Token[] {
   if (input.length > LIMITS.maxLength) {
     throw new ExprError(`the answer is too long: ${input.length} characters (at most ${LIMITS.maxLength})`, LIMITS.maxLength + 1);
   }
@@ -70,12 +80,22 @@ export function tokenize(input: string): Token[] {
         i += input[i + 1] === '-' || input[i + 1] === '+' ? 2 : 1;
         while (isDigit(input[i])) i++;
       }
-      const text = input.slice(start, i);
-      const value = Number(text);
+      const digits = input.slice(start, i);
+      const value = Number(digits);
       if (!Number.isFinite(value)) {
-        throw new ExprError(`the number ${text} at character ${start + 1} is too large`, start + 1, i + 1);
+        throw new ExprError(`the number ${digits} at character ${start + 1} is too large`, start + 1, i + 1);
       }
-      tokens.push({ type: 'num', text, value, start, end: i });
+      if (options.engine && isLiteralSuffix(input[i], input[i + 1])) i++;
+      tokens.push({ type: 'num', text: digits, value, start, end: i });
+      continue;
+    }
+    if (options.engine && isIdentStart(c)) {
+      QUALIFIED_NAME.lastIndex = i;
+      const typed = QUALIFIED_NAME.exec(input)![0];
+      i += typed.length;
+      const meaning = engineName(typed);
+      if ('value' in meaning) tokens.push({ type: 'num', text: String(meaning.value), value: meaning.value, start, end: i });
+      else tokens.push({ type: meaning.name === 'deg' ? 'deg' : 'ident', text: meaning.name, start, end: i });
       continue;
     }
     if (isIdentStart(c)) {

@@ -28,7 +28,7 @@
  *   glm's `glm::quat(w, x, y, z)`.
  */
 import { DEG_PER_RAD, Quaternion, RAD_PER_DEG, isEulerSequence, isProperEuler, type EulerSequence, type QuaternionLike } from '../../math';
-import { ExprError, evaluateReal } from './expr';
+import { readReal } from '../../notation';
 import { formatNumber, readMatrix } from './fields';
 
 /** The engines the panel knows. */
@@ -388,12 +388,9 @@ function callArgs(text: string, name: string): string[] | null {
 class PasteError extends Error {}
 
 function num(arg: string, what: string): number {
-  try {
-    return evaluateReal(arg);
-  } catch (error) {
-    const why = error instanceof ExprError ? error.message : String(error);
-    throw new PasteError(`${what}: "${arg}" is not a number (${why})`);
-  }
+  const r = readReal(arg, { engine: true });
+  if (!r.ok) throw new PasteError(`${what}: "${arg}" is not a number (${r.error.message})`);
+  return r.value;
 }
 
 function nums(args: readonly string[], count: number, what: string, names: readonly string[]): number[] {

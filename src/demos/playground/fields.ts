@@ -17,7 +17,7 @@
  * positive instead; the page says so.
  */
 import { DEG_PER_RAD, Mat3, Quaternion, RAD_PER_DEG, isProperEuler, type EulerSequence } from '../../math';
-import { ExprError, evaluate, evaluateReal } from './expr';
+import { read, readReal } from '../../notation';
 
 /** The result of reading a field: the rotation it means, or what is wrong and in which boxes. */
 export type FieldResult =
@@ -61,12 +61,10 @@ export function formatNumber(v: number, digits: number): string {
 
 /** Reads one box: a number or a small expression (`√2/2`, `pi/4`, `45°`); the error names the box. */
 export function readNumber(text: string, label: string): { ok: true; value: number } | { ok: false; message: string } {
-  try {
-    return { ok: true, value: evaluateReal(text) };
-  } catch (error) {
-    const why = error instanceof ExprError ? error.message : String(error);
-    return { ok: false, message: `${label}: "${text.trim()}" is not a number (${why}).` };
-  }
+  if (text.trim() === '') return { ok: false, message: `${label}: "" is not a number (it is empty).` };
+  const r = readReal(text, { engine: true });
+  if (r.ok) return { ok: true, value: r.value };
+  return { ok: false, message: `${label}: "${text.trim()}" is not a number (${r.error.message}).` };
 }
 
 /**
@@ -105,14 +103,9 @@ export function formatAlgebraic(q: Quaternion, digits: number): string {
 
 /** Reads `0.7071 j + 0.7071`, `(√2/2)(j + 1)`, `-j`, `i j` …; non-unit input is normalized with a note. */
 export function readAlgebraic(text: string): FieldResult {
-  let v: [number, number, number, number];
-  try {
-    v = evaluate(text, { quaternion: true });
-  } catch (error) {
-    const why = error instanceof ExprError ? error.message : String(error);
-    return { ok: false, message: `Quaternion: "${text.trim()}" could not be read (${why}). Write it like 0.7071 j + 0.7071.`, invalid: [0] };
-  }
-  return normalized(new Quaternion(v[0], v[1], v[2], v[3]), [0]);
+  const r = read(text, [], {}, { engine: true });
+  if (!r.ok) return { ok: false, message: `Quaternion: "${text.trim()}" could not be read (${r.error.message}). Write it like 0.7071 j + 0.7071.`, invalid: [0] };
+  return normalized(Quaternion.from(r.value), [0]);
 }
 
 function normalized(q: Quaternion, boxes: readonly number[]): FieldResult {

@@ -181,8 +181,8 @@ describe('invalid input in each field is rejected with a message naming the box'
 
   test('the algebraic field names what it could not read', () => {
     const r = readAlgebraic('0.7 j + 0.7 q');
-    expect(!r.ok && r.message).toMatch(/unknown name "q" at position 13/);
-    expect(!readAlgebraic('(j + 1').ok && (readAlgebraic('(j + 1') as { message: string }).message).toMatch(/expected "\)"/);
+    expect(!r.ok && r.message).toMatch(/unknown name "q" at character 13/);
+    expect(!readAlgebraic('(j + 1').ok && (readAlgebraic('(j + 1') as { message: string }).message).toMatch(/"\(" at character 1 is never closed/);
   });
 
   test('a zero axis with a non-zero angle is rejected; with angle 0 it is the identity', () => {

@@ -1,14 +1,15 @@
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
-import { parseQuaternion } from '../../../src/lecture/quaternion-input';
+import { readQuaternion } from '../../../src/lecture/quaternion-calculator';
 
 const ok = (text: string) => {
-  const r = parseQuaternion(text);
+  const r = readQuaternion(text);
   if (!r.ok) throw new Error(`${text}: ${r.error.message}`);
-  return r.value;
+  const { x, y, z, w } = r.value;
+  return { x: x + 0, y: y + 0, z: z + 0, w: w + 0 };
 };
 
-describe('reading a typed quaternion', () => {
+describe('reading a quaternion typed into the slide-52 calculator', () => {
   test('the slides\' notation, in any term order', () => {
     expect(ok('2i - j + 0.5k + 1')).toEqual({ x: 2, y: -1, z: 0.5, w: 1 });
     expect(ok('1 + 0.5 k - j + 2 i')).toEqual({ x: 2, y: -1, z: 0.5, w: 1 });
@@ -21,21 +22,30 @@ describe('reading a typed quaternion', () => {
     expect(ok('2*i + 3·j - 1e-1×k')).toEqual({ x: 2, y: 3, z: -0.1, w: 0 });
     expect(ok('i + i')).toEqual({ x: 2, y: 0, z: 0, w: 0 });
   });
+  test('everything an exercise answer may be: the slides\' own (√2/2)(j + 1) and j*i', () => {
+    const left = ok('(√2/2)(j + 1)');
+    expect(left.y).toBeCloseTo(Math.SQRT1_2, 15);
+    expect(left.w).toBeCloseTo(Math.SQRT1_2, 15);
+    expect(left.x).toBe(0);
+    expect(left.z).toBe(0);
+    expect(ok('j*i')).toEqual({ x: 0, y: 0, z: -1, w: 0 });
+    expect(ok('ij')).toEqual({ x: 0, y: 0, z: 1, w: 0 });
+    expect(ok('(0, 1, 0, 0)')).toEqual({ x: 0, y: 1, z: 0, w: 0 });
+  });
   test('unreadable input says what and where', () => {
     const cases: [string, RegExp, number][] = [
-      ['', /type a quaternion/, 0],
-      ['2i + ', /ends with a sign/, 3],
-      ['2i 3j', /expected \+ or −/, 3],
-      ['2x', /cannot read "x"/, 1],
-      ['ij', /"ij" is not a term/, 0],
-      ['2 *', /must be followed by i, j or k/, 3],
+      ['', /the answer is empty/, 1],
+      ['2i + ', /ends too early/, 6],
+      ['2x', /unknown name "x"/, 2],
+      ['2 *', /ends too early/, 4],
+      ['(1 + j', /never closed/, 1],
     ];
-    for (const [text, message, at] of cases) {
-      const r = parseQuaternion(text);
+    for (const [text, message, position] of cases) {
+      const r = readQuaternion(text);
       expect(r.ok, text).toBe(false);
       if (!r.ok) {
         expect(r.error.message, text).toMatch(message);
-        expect(r.error.at, text).toBe(at);
+        expect(r.error.position, text).toBe(position);
       }
     }
   });
