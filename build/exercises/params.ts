@@ -4,6 +4,7 @@
  */
 import { hashString, mulberry32, shuffledIndices } from './random';
 import { DEG_PER_RAD, RAD_PER_DEG } from '../../src/math';
+import { formatNumber as printNumber } from '../../src/notation/print';
 
 /** A parameter: one of a list of values, or a range `min..max` in steps of `step` (default 1). */
 export type ParamSpec = { readonly values: readonly number[] } | { readonly min: number; readonly max: number; readonly step: number };
@@ -61,11 +62,8 @@ export function roundForText(x: number): number {
 
 /** Formats a value for text: 12 significant digits, or exactly `decimals` places when given. */
 export function formatNumber(x: number, decimals?: number): string {
-  if (decimals !== undefined) {
-    const fixed = x.toFixed(decimals);
-    return /^-0(\.0*)?$/.test(fixed) ? fixed.slice(1) : fixed;
-  }
-  return String(roundForText(x));
+  // ASCII minus: the text may be an `expected:` answer or LaTeX, read again by a parser.
+  return printNumber(x, decimals === undefined ? { significant: 12, minus: 'ascii' } : { digits: decimals, fixed: true, minus: 'ascii' });
 }
 
 // Only these characters make a `{{ … }}` an interpolation; anything else (a backslash, say) is

@@ -4,14 +4,12 @@
  * student's rotation to +X (q·i·q̄, slide 53) and looks where it lands.
  */
 import { quat, read } from '../../src/notation';
+import { formatNumber } from '../../src/notation/print';
 import type { CustomGrader, Verdict } from '../../src/exercises/types';
 
 const TOLERANCE = 1e-6;
 /** Three decimals at most, no trailing zeros, a real minus sign: (0, 0, −1), (0.707, 0, 0.707). */
-const show = (v: number) => {
-  const r = Math.round(v * 1000) / 1000;
-  return String(Object.is(r, -0) ? 0 : r).replace('-', '−');
-};
+const show = (v: number) => formatNumber(v, { digits: 3 });
 const wrong = (text: string): Verdict => ({ status: 'incorrect', feedback: [{ rule: 'x-to-z', text }] });
 
 const grader: CustomGrader = (part, answer, ctx, builtin) => {

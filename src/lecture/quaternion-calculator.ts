@@ -7,6 +7,7 @@
 import { Quaternion } from '../math';
 import { h } from '../ui/dom';
 import { read, type Q, type ReadResult } from '../notation';
+import { formatNumber, formatQuaternion } from '../notation/print';
 
 /** The product p·q with the slides' notation and labelled components. */
 export function describeProduct(p: Q, q: Q): { pq: Quaternion; qp: Quaternion; commute: boolean } {
@@ -93,12 +94,7 @@ export function buildCalculator(host: HTMLElement): void {
   update();
 }
 
-/** The slides' notation with a real minus sign (the library's toString uses ASCII for copy-paste). */
-function algebraic(q: Quaternion): string {
-  return q.toString().replace(/-/g, '\u2212');
-}
+/** The slides' notation with a true minus sign. */
+const algebraic = (q: Quaternion): string => formatQuaternion(q);
 
-function fmtNumber(v: number): string {
-  const r = Math.round(v * 1e4) / 1e4;
-  return (Object.is(r, -0) ? 0 : r).toString().replace('-', '\u2212');
-}
+const fmtNumber = (v: number): string => formatNumber(v);

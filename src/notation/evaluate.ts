@@ -6,6 +6,7 @@
 import type { Node } from './ast';
 import { CONSTANTS } from './ast';
 import { ExprError, LIMITS } from './errors';
+import { formatNumber, type NumberStyle } from './print';
 import * as Qm from './quat';
 import type { Q } from './quat';
 import { DEG_PER_RAD, RAD_PER_DEG } from '../math';
@@ -245,7 +246,8 @@ export function usesDegrees(n: Node): boolean {
 
 /** A number for a message: few digits, no exponent noise. */
 export function formatShort(v: number): string {
-  if (!Number.isFinite(v)) return String(v);
-  if (Math.abs(v) >= 1e6 || (Math.abs(v) < 1e-4 && v !== 0)) return v.toExponential(3);
-  return String(Number(v.toPrecision(6)));
+  return formatNumber(v, SHORT);
 }
+
+// ASCII minus: these messages quote the student's own input, typed with '-'.
+const SHORT: NumberStyle = { significant: 6, exponent: { below: 1e-4, above: 1e6, digits: 3 }, minus: 'ascii' };

@@ -15,6 +15,7 @@ export { tokenize, type Token, type TokenizeOptions } from './tokenizer';
 export { parse, parseOrThrow, type ParseOptions, type ParseResult } from './parser';
 export { evaluate, evaluateOrThrow, usesDegrees, formatShort, type Env, type EvalResult, type EvaluateOptions } from './evaluate';
 export { toLatex } from './latex';
+export { formatNumber, formatQuaternion, formatVector, MINUS, type NumberStyle, type QuaternionParts } from './print';
 export { FUNCTIONS, CONSTANTS, UNITS, walk, variablesOf, productFactors, ungroup, type Node } from './ast';
 export * as quat from './quat';
 export type { Q } from './quat';

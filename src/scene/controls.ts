@@ -3,6 +3,7 @@
  * checkboxes: they work with mouse, touch and keyboard (arrows, Page Up/Down, Home/End) and screen
  * readers for free. Every slider shows its label and its value with the unit next to it.
  */
+import { formatNumber as printNumber } from '../notation/print';
 import { h } from '../ui/dom';
 
 let nextId = 0;
@@ -114,7 +115,5 @@ export function select<T extends string>(
 
 /** Formats a number with fixed digits, writing −0 as 0 and using a true minus sign. */
 export function formatNumber(value: number, digits = 4): string {
-  const text = value.toFixed(digits);
-  const zero = Number(text) === 0;
-  return zero ? (0).toFixed(digits) : text.replace('-', '−');
+  return printNumber(value, { digits, fixed: true });
 }

@@ -117,6 +117,13 @@ test.describe('the lecture deck', () => {
     await expect(page).toHaveURL(/#\/slide\/52$/);
     await q.fill('2x');
     await expect(page.locator('.qcalc-msg').nth(1)).toContainText('Cannot read this');
+    // The calculator reads what exercise answers may be: the slides' own j*i and (√2/2)(j + 1).
+    await p.fill('i');
+    await q.fill('j*i');
+    await expect(page.getByTestId('pq')).toHaveText('j');
+    await p.fill('(√2/2)(j + 1)');
+    await q.fill('1');
+    await expect(page.getByTestId('pq')).toHaveText('0.7071 j + 0.7071');
   });
 
   test('presenter view shows the speaker notes and keeps them while navigating', async ({ page }) => {

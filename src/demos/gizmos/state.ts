@@ -8,6 +8,7 @@
  * @module
  */
 import { Mat3, Quaternion, Vec3, degToRad, radToDeg, type EulerSequence, type QuaternionLike, type Vec3Like } from '../../math';
+import { formatNumber as printNumber } from '../../notation/print';
 
 /** The three gizmos of slides 69–71. */
 export const GIZMO_MODES = ['rotate', 'translate', 'scale'] as const;
@@ -187,9 +188,7 @@ export function rotationFromEulerDeg(anglesDeg: readonly number[], sequence: Eul
 
 /** A number for the readouts: fixed decimals, a real minus sign, no "−0". */
 export function formatNumber(v: number, digits = 3): string {
-  const s = v.toFixed(digits);
-  const zero = Number(s) === 0;
-  return (zero ? (0).toFixed(digits) : s).replace('-', '−');
+  return printNumber(v, { digits, fixed: true });
 }
 
 /** What a key pressed on the 3D view asks for (see `keyAction`). */

@@ -18,6 +18,7 @@
  */
 import { DEG_PER_RAD, Mat3, Quaternion, RAD_PER_DEG, isProperEuler, type EulerSequence } from '../../math';
 import { read, readReal } from '../../notation';
+import { formatNumber as printNumber } from '../../notation/print';
 
 /** The result of reading a field: the rotation it means, or what is wrong and in which boxes. */
 export type FieldResult =
@@ -53,10 +54,8 @@ export interface NumericField {
 
 /** A number with at most `digits` decimals, without trailing zeros and without "-0". */
 export function formatNumber(v: number, digits: number): string {
-  if (!Number.isFinite(v)) return String(v);
-  const s = v.toFixed(digits);
-  const trimmed = s.includes('.') ? s.replace(/\.?0+$/, '') : s;
-  return trimmed === '-0' ? '0' : trimmed;
+  // ASCII minus: the boxes are edited and copied into engine code.
+  return printNumber(v, { digits, minus: 'ascii' });
 }
 
 /** Reads one box: a number or a small expression (`√2/2`, `pi/4`, `45°`); the error names the box. */

@@ -11,6 +11,7 @@
  * @module
  */
 import { Quaternion, Vec3, degToRad, lerp, nlerp, radToDeg, slerp, slerpAngle, type QuaternionLike, type Vec3Like } from '../../math';
+import { formatNumber } from '../../notation/print';
 
 /** The three interpolation methods of slide 58. */
 export const METHODS = ['lerp', 'nlerp', 'slerp'] as const;
@@ -179,7 +180,7 @@ export function noseTrace(method: Method, pair: KeyPair, shortestPath: boolean, 
 export function pathSummary(pair: KeyPair, shortestPath: boolean): string {
   const d = pair.a.dot(pair.b);
   const total = Math.round(radToDeg(totalAngle(pair, shortestPath)) * 10) / 10;
-  const dot = (Math.round(d * 1000) / 1000).toString().replace('-', '−');
+  const dot = formatNumber(d, { digits: 3 });
   if (d >= 0) return `a·b = ${dot} ≥ 0: already the short way, ${total}°`;
   if (shortestPath) return `a·b = ${dot} < 0: b is flipped to −b, the short way, ${total}°`;
   return `a·b = ${dot} < 0 and no flip: the long way round, ${total}°`;

@@ -3,6 +3,7 @@
  * exercise's own misconceptions (`equals` an answer, or `pattern` on the input without spaces).
  */
 import { parse, type Env, type Node, type Q } from '../../notation';
+import { formatNumber, formatQuaternion, type NumberStyle } from '../../notation/print';
 import type { FeedbackItem, GradeContext, Misconception, QuaternionPart, Tolerance, VectorPart, Verdict } from '../types';
 import { DEFAULT_TOLERANCE, instructorNames, instructorValues, samplePoints, valuesAt } from './sample';
 
@@ -74,25 +75,14 @@ export function exerciseMisconceptions(
 
 /** Formats a number for feedback: up to 4 significant decimals, no float noise. */
 export function fmt(v: number): string {
-  if (Math.abs(v) < 5e-13) return '0';
-  if (Math.abs(v) >= 1e5 || Math.abs(v) < 1e-3) return v.toExponential(2);
-  return String(Number(v.toFixed(4)));
+  return formatNumber(v, FEEDBACK);
 }
+
+const FEEDBACK: NumberStyle = { digits: 4, zeroBelow: 5e-13, exponent: { below: 1e-3, above: 1e5, digits: 2 }, minus: 'ascii' };
 
 /** A quaternion for feedback, labelled and real part last: `0.7071 j + 0.7071`. */
 export function fmtQ(a: Q): string {
-  const terms: string[] = [];
-  const push = (v: number, unit: string) => {
-    if (Math.abs(v) < 5e-13) return;
-    const s = fmt(Math.abs(v));
-    const body = unit ? (s === '1' ? unit : `${s} ${unit}`) : s;
-    terms.push(terms.length === 0 ? (v < 0 ? `−${body}` : body) : `${v < 0 ? '− ' : '+ '}${body}`);
-  };
-  push(a.x, 'i');
-  push(a.y, 'j');
-  push(a.z, 'k');
-  push(a.w, '');
-  return terms.length ? terms.join(' ') : '0';
+  return formatQuaternion(a, { ...FEEDBACK, minus: 'true' });
 }
 
 /** What the quaternion and vector graders compare: both sides at the same sample points. */

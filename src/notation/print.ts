@@ -1,0 +1,80 @@
+/**
+ * The one printer of the notation: numbers, quaternions (`x i + y j + z k + w`, real part last),
+ * vectors and complex numbers, as the reader reads them back. Options say what differs by context:
+ * readouts keep a fixed number of decimals so they do not jump; feedback switches to an exponent for
+ * tiny or huge values; text that is pasted into code or re-read by a parser keeps the ASCII minus.
+ */
+
+/** How to print a number. */
+export interface NumberStyle {
+  /** Decimal places: at most this many (trailing zeros dropped), or exactly this many with `fixed`. Default 4. */
+  readonly digits?: number;
+  /** Keep trailing zeros (`0.500`), for readouts whose width must not change. */
+  readonly fixed?: boolean;
+  /** Significant digits instead of decimal places (`digits` is then ignored). */
+  readonly significant?: number;
+  /** Exponent notation with `digits` decimals for |v| ≥ `above` or 0 < |v| < `below`. */
+  readonly exponent?: { readonly below: number; readonly above: number; readonly digits: number };
+  /** |v| below this prints as 0 (float noise from a computation). */
+  readonly zeroBelow?: number;
+  /** `'true'` (−, U+2212, the default: for reading) or `'ascii'` (-, for code and for text a parser reads again). */
+  readonly minus?: 'true' | 'ascii';
+}
+
+/** The true minus sign. */
+export const MINUS = '\u2212';
+
+/** Prints `v` in `style`; −0 and what rounds to 0 print as 0. */
+export function formatNumber(v: number, style: NumberStyle = {}): string {
+  const text = plainNumber(v, style);
+  return style.minus === 'ascii' ? text : text.replace(/-/g, MINUS);
+}
+
+function plainNumber(v: number, style: NumberStyle): string {
+  if (!Number.isFinite(v)) return String(v);
+  const digits = style.digits ?? 4;
+  if (style.zeroBelow !== undefined && Math.abs(v) < style.zeroBelow) return style.fixed ? (0).toFixed(digits) : '0';
+  const e = style.exponent;
+  if (e && (Math.abs(v) >= e.above || (v !== 0 && Math.abs(v) < e.below))) return v.toExponential(e.digits);
+  if (style.significant !== undefined) return String(noNegativeZero(Number(v.toPrecision(style.significant))));
+  const fixed = v.toFixed(digits);
+  if (Number(fixed) === 0) return style.fixed ? (0).toFixed(digits) : '0';
+  return style.fixed ? fixed : String(Number(fixed));
+}
+
+const noNegativeZero = (v: number): number => (Object.is(v, -0) ? 0 : v);
+
+/** Components of a quaternion, imaginary part first (DESIGN.md). */
+export interface QuaternionParts {
+  readonly x: number;
+  readonly y: number;
+  readonly z: number;
+  readonly w: number;
+}
+
+/**
+ * The slides' algebraic notation `0.7071 j + 0.7071`, `−j`, `1`, `0` (slide 47): terms that print
+ * as 0 are left out, a coefficient 1 is not written, and the signs stand between the terms.
+ */
+export function formatQuaternion(q: QuaternionParts, style: NumberStyle = {}): string {
+  const minus = style.minus === 'ascii' ? '-' : MINUS;
+  let out = '';
+  const term = (v: number, unit: string): void => {
+    const magnitude = formatNumber(Math.abs(v), style);
+    if (Number(magnitude) === 0 && !/e/.test(magnitude)) return;
+    const body = unit === '' ? magnitude : magnitude === '1' ? unit : `${magnitude} ${unit}`;
+    const negative = v < 0;
+    if (out === '') out = negative ? `${minus}${body}` : body;
+    else out += negative ? ` ${minus} ${body}` : ` + ${body}`;
+  };
+  term(q.x, 'i');
+  term(q.y, 'j');
+  term(q.z, 'k');
+  term(q.w, '');
+  return out === '' ? '0' : out;
+}
+
+/** A point or direction `(x, y, z)`. */
+export function formatVector(v: { readonly x: number; readonly y: number; readonly z: number }, style: NumberStyle = {}): string {
+  return `(${formatNumber(v.x, style)}, ${formatNumber(v.y, style)}, ${formatNumber(v.z, style)})`;
+}

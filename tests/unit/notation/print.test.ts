@@ -1,0 +1,47 @@
+import fc from 'fast-check';
+import { describe, expect, test } from 'vitest';
+import { Quaternion } from '../../../src/math';
+import { formatNumber, formatQuaternion, formatVector, read } from '../../../src/notation';
+
+const component = fc.double({ min: -1e4, max: 1e4, noNaN: true, noDefaultInfinity: true });
+
+describe('the one printer of the notation', () => {
+  test('numbers: the true minus sign, no −0, trailing zeros only when fixed', () => {
+    expect(formatNumber(-0.5)).toBe('\u22120.5');
+    expect(formatNumber(-0.00001)).toBe('0');
+    expect(formatNumber(-0.00001, { digits: 3, fixed: true })).toBe('0.000');
+    expect(formatNumber(0.5, { digits: 3, fixed: true })).toBe('0.500');
+    expect(formatNumber(-1.23456, { digits: 2, minus: 'ascii' })).toBe('-1.23');
+    expect(formatNumber(1.5e-7, { exponent: { below: 1e-3, above: 1e5, digits: 2 } })).toBe('1.50e\u22127');
+    expect(formatNumber(0.1 + 0.2, { significant: 12 })).toBe('0.3');
+  });
+
+  test('quaternions in the slides\' notation, real part last', () => {
+    expect(formatQuaternion({ x: 0, y: Math.SQRT1_2, z: 0, w: Math.SQRT1_2 })).toBe('0.7071 j + 0.7071');
+    expect(formatQuaternion({ x: 0, y: 0, z: -1, w: 0 })).toBe('\u2212k');
+    expect(formatQuaternion({ x: 1, y: -2, z: 0, w: -0.5 })).toBe('i \u2212 2 j \u2212 0.5');
+    expect(formatQuaternion({ x: 0, y: 0, z: 0, w: 0 })).toBe('0');
+    expect(formatVector({ x: -1, y: 0, z: 0.25 })).toBe('(\u22121, 0, 0.25)');
+  });
+
+  test('what it prints, the reader reads back to the printed precision', () => {
+    fc.assert(
+      fc.property(component, component, component, component, (x, y, z, w) => {
+        const r = read(formatQuaternion({ x, y, z, w }));
+        expect(r.ok).toBe(true);
+        if (!r.ok) return;
+        for (const [got, want] of [[r.value.x, x], [r.value.y, y], [r.value.z, z], [r.value.w, w]]) expect(Math.abs(got - want)).toBeLessThanOrEqual(5e-5 + 1e-12 * Math.abs(want));
+      }),
+      { numRuns: 300 },
+    );
+  });
+
+  test('with the ASCII minus it prints what src/math\'s toString prints (for copy-paste)', () => {
+    fc.assert(
+      fc.property(component, component, component, component, (x, y, z, w) => {
+        expect(formatQuaternion({ x, y, z, w }, { minus: 'ascii' })).toBe(new Quaternion(x, y, z, w).toString());
+      }),
+      { numRuns: 300 },
+    );
+  });
+});
