@@ -6,9 +6,10 @@
  * Text fields ending in `Html` were rendered at build time from the file's Markdown + KaTeX and are
  * trusted (they come from the repository, never from a student).
  */
+import type { EulerSequence } from '../math';
 
 /** The kinds of answer an exercise part can ask for (exercises issue, "Answer kinds"). */
-export type AnswerKind = 'quaternion' | 'vector' | 'number' | 'choice' | 'explain' | 'orientation';
+export type AnswerKind = 'quaternion' | 'vector' | 'number' | 'choice' | 'explain' | 'orientation' | 'matrix' | 'euler' | 'axis-angle';
 
 /** Numeric tolerance: an answer is close if within `abs` OR within `rel` × |expected|. */
 export interface Tolerance {
@@ -32,6 +33,10 @@ interface PartBase {
   /** Shown before the field and in its accessible name (`Answer (a)`), if the exercise has several parts. */
   readonly label?: string;
   readonly misconceptions: readonly Misconception[];
+  /** Its share of the exercise's score (partial credit); 1 when the file does not say. */
+  readonly weight?: number;
+  /** The author's own help text under the field (plain text), instead of the kind's default. */
+  readonly help?: string;
 }
 
 /** A quaternion typed in quaternion algebra (`(1 + j)/sqrt(2)`) or as labelled components. */
@@ -98,7 +103,54 @@ export interface OrientationPart extends PartBase {
   readonly start?: string;
 }
 
-export type AnswerPart = QuaternionPart | VectorPart | NumberPart | ChoicePart | ExplainPart | OrientationPart;
+/** A 3×3 matrix typed as rows (`[[a, b, c], [d, e, f], [g, h, i]]`, or one row per line), entries in the answer language. */
+export interface MatrixPart extends PartBase {
+  readonly kind: 'matrix';
+  /** The expected matrix, written the same way. */
+  readonly expected: string;
+  /** `rotation`: the expected matrix is a rotation and the rotation rules (det, orthonormal) apply; `exact`: any matrix, entry by entry. */
+  readonly equivalence: 'exact' | 'rotation';
+  /** Per entry; default 1e-6 absolute. */
+  readonly tolerance: Tolerance;
+}
+
+/** The 24 SciPy Euler sequences: upper case intrinsic, lower case extrinsic. */
+export type EulerSequenceName = EulerSequence;
+
+/** Three Euler angles in a sequence the exercise names, graded as the same orientation. */
+export interface EulerPart extends PartBase {
+  readonly kind: 'euler';
+  readonly sequence: EulerSequenceName;
+  /** Three angles, comma-separated, in the order of the sequence's letters (`90°, 90°, 0°`). */
+  readonly expected: string;
+  /** How bare numbers are read (default degrees); `45°` always means degrees, `0.5 rad` radians. */
+  readonly unit: 'deg' | 'rad';
+  /** On the rotation's quaternion components (q and −q alike); default 1e-6 absolute. */
+  readonly tolerance: Tolerance;
+}
+
+/** An axis (any length, normalized for grading) and an angle, typed `(1, 1, 1), 120°`. */
+export interface AxisAnglePart extends PartBase {
+  readonly kind: 'axis-angle';
+  readonly expected: string;
+  /** How a bare angle is read (default degrees). */
+  readonly unit: 'deg' | 'rad';
+  /** True when the exercise asks for a unit axis: a longer or shorter axis is then wrong. */
+  readonly unitAxis: boolean;
+  /** On the rotation's quaternion components; default 1e-6 absolute. */
+  readonly tolerance: Tolerance;
+}
+
+export type AnswerPart =
+  | QuaternionPart
+  | VectorPart
+  | NumberPart
+  | ChoicePart
+  | ExplainPart
+  | OrientationPart
+  | MatrixPart
+  | EulerPart
+  | AxisAnglePart;
 
 /** What the student gave for one part. */
 export type StudentAnswer =
@@ -160,6 +212,8 @@ export interface ExerciseMeta {
 /** One variant of an exercise, ready to show: parameters drawn for `seed`, text rendered with them. */
 export interface ExerciseVariant {
   readonly seed: number;
+  /** The title with this variant's parameters filled in (`Turn 30°` from `Turn {{theta}}°`). */
+  readonly title?: string;
   readonly params: Params;
   readonly promptHtml: string;
   readonly hintsHtml: readonly string[];

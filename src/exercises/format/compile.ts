@@ -9,7 +9,7 @@ import { MathRenderError, renderMarkdown, renderMarkdownInline } from '../../../
 import { validatePart } from '../grading';
 import type { AnswerPart, Choice, Exercise, ExerciseVariant, Misconception, Params, Tolerance } from '../types';
 import { drawParams, interpolate, InterpolationError, paramValues, type ParamSpec } from './params';
-import { DEFAULT_VARIANTS, ID_PATTERN, validateFrontMatter, type FrontMatter, type RawPart } from './schema';
+import { DEFAULT_VARIANTS, ID_PATTERN, listText, validateFrontMatter, type FrontMatter, type RawPart } from './schema';
 import { SourceLayoutError, splitSource } from './source';
 
 /** One malformed exercise file; `messages` are the problems, each without the file name. */
@@ -65,7 +65,9 @@ export const CONVENTION_MARKDOWN =
   '(counter-clockwise seen from above). Quaternions are written $x\\,i + y\\,j + z\\,k + w$ (real part last).';
 
 /** Kinds graded automatically (an `explain` part is self-assessed). */
-const GRADABLE = new Set(['quaternion', 'vector', 'number', 'choice', 'orientation']);
+const GRADABLE = new Set(['quaternion', 'vector', 'number', 'choice', 'orientation', 'matrix', 'euler', 'axis-angle']);
+/** Kinds whose answer is several values, which YAML may give as an unquoted list. */
+const LIST_KINDS = new Set(['matrix', 'euler', 'axis-angle']);
 
 /**
  * Parses and validates one exercise file.
@@ -88,7 +90,8 @@ export function parseExerciseSource(text: string, file: string, expectedId: stri
     .split('\n')
     .map((line, i) => ({ line, n: i + layout.frontMatterLine }))
     .filter(({ line }) => {
-      const code = line.replace(/\s#.*$/, '');
+      // Quoted text is safe: blank it out, then drop a trailing comment.
+      const code = line.replace(/"(?:[^"\\]|\\.)*"|'(?:[^']|'')*'/g, '""').replace(/\s#.*$/, '');
       // `key: {{x}}`, `- {{x}}`, or an item of a flow list `[{{x}}, …]` (not `(-{{x}}, {{y}})`).
       return /(?::\s+|^\s*-\s+)\{\{/.test(code) || /\[\s*(?:[^\]"'\s][^\]"']*,\s*)?\{\{/.test(code);
     });
@@ -185,6 +188,7 @@ export function parseExerciseSource(text: string, file: string, expectedId: stri
       const parts = rawParts.map((raw, i) => buildPart(raw, partIds[i], fm.answer ? 'answer' : `parts[${i}]`, p, render, fill));
       variants.push({
         seed,
+        title: fill(fm.title, 'title', p),
         params: p,
         promptHtml: render(layout.prompt, 'the prompt', p, 'block') + conventionHtml,
         hintsHtml: layout.hints.map((hint, i) => render(hint, `hint ${i + 1}`, p, 'block')),
@@ -225,7 +229,8 @@ export function parseExerciseSource(text: string, file: string, expectedId: stri
 
   const exercise: Exercise = {
     id,
-    title: fm.title,
+    // A templated title (`Turn {{theta}}°`) is listed with the first variant's values.
+    title: variants[0]?.title ?? fm.title,
     slide: fm.slide,
     tags: fm.tags ?? [],
     difficulty: fm.difficulty,
@@ -297,7 +302,8 @@ function checkTestShapes(
       return picked;
     }
     if (Array.isArray(value)) {
-      problems.push(`${where}: a ${part.kind} answer is one piece of text, not a list`);
+      if (LIST_KINDS.has(part.kind)) return listText(value);
+      problems.push(`${where}: a ${part.kind} answer is one piece of text, not a list: put it in quotes ("${listText(value)}")`);
       return undefined;
     }
     return String(value);
@@ -331,7 +337,7 @@ function checkTestShapes(
   (fm.wrong ?? []).forEach((entry, n) => {
     const where = `wrong[${n}]`;
     const w: { answer: unknown; part?: string; feedback?: string; rule?: string } =
-      typeof entry === 'object' && !Array.isArray(entry) ? entry : { answer: entry };
+      typeof entry === 'object' && !Array.isArray(entry) ? (entry as { answer: unknown }) : { answer: entry };
     const partId = w.part ?? (gradable.length === 1 ? gradable[0][1] : undefined);
     if (partId === undefined) {
       problems.push(`${where}.part is required when there are several parts (which part this wrong answer is for)`);
@@ -367,6 +373,15 @@ export const DEFAULT_TOLERANCE: Tolerance = { abs: 1e-6 };
 export const DEFAULT_ORIENTATION_TOLERANCE_DEG = 5;
 
 function buildPart(raw: RawPart, id: string, where: string, p: Params, render: Render, fill: Fill): AnswerPart {
+  const part = buildKindPart(raw, id, where, p, render, fill);
+  // Fields every kind shares: the weight (partial credit) and the author's own help text.
+  const extra: { weight?: number; help?: string } = {};
+  if (raw.weight !== undefined) extra.weight = raw.weight;
+  if (raw.help !== undefined) extra.help = fill(raw.help, `${where}.help`, p);
+  return { ...part, ...extra };
+}
+
+function buildKindPart(raw: RawPart, id: string, where: string, p: Params, render: Render, fill: Fill): AnswerPart {
   const label = raw.label === undefined ? undefined : fill(raw.label, `${where}.label`, p);
   const misconceptions = (list: readonly { equals?: string; pattern?: string; feedback: string }[] | undefined): Misconception[] =>
     (list ?? []).map((m, k) => ({
@@ -437,6 +452,38 @@ function buildPart(raw: RawPart, id: string, where: string, p: Params, render: R
         expected: fill(raw.expected, `${where}.expected`, p),
         toleranceDeg: raw.tolerance ?? DEFAULT_ORIENTATION_TOLERANCE_DEG,
         start: raw.start === undefined ? undefined : fill(raw.start, `${where}.start`, p),
+      };
+    case 'matrix':
+      return {
+        kind: 'matrix',
+        id,
+        label,
+        misconceptions: misconceptions(raw.misconceptions),
+        expected: fill(raw.expected, `${where}.expected`, p),
+        equivalence: raw.equivalence ?? 'rotation',
+        tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
+      };
+    case 'euler':
+      return {
+        kind: 'euler',
+        id,
+        label,
+        misconceptions: misconceptions(raw.misconceptions),
+        sequence: raw.sequence,
+        expected: fill(raw.expected, `${where}.expected`, p),
+        unit: raw.unit ?? 'deg',
+        tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
+      };
+    case 'axis-angle':
+      return {
+        kind: 'axis-angle',
+        id,
+        label,
+        misconceptions: misconceptions(raw.misconceptions),
+        expected: fill(raw.expected, `${where}.expected`, p),
+        unit: raw.unit ?? 'deg',
+        unitAxis: raw['unit-axis'] ?? false,
+        tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
       };
   }
 }

@@ -5,9 +5,10 @@
  */
 import * as v from 'valibot';
 import { DEMO_NAMES } from '../../demos/names';
+import { EULER_SEQUENCES } from '../../math';
 
 /** The answer kinds, as written in `kind:`. */
-export const KINDS = ['quaternion', 'vector', 'number', 'choice', 'explain', 'orientation'] as const;
+export const KINDS = ['quaternion', 'vector', 'number', 'choice', 'explain', 'orientation', 'matrix', 'euler', 'axis-angle'] as const;
 /** The difficulties, as written in `difficulty:`. */
 export const DIFFICULTIES = ['easy', 'medium', 'hard'] as const;
 /** How many variants a randomized exercise has when the file does not say. */
@@ -57,6 +58,25 @@ const answerText = () =>
     v.minLength(1, 'must not be empty'),
   );
 
+/**
+ * A YAML list written without quotes (`[[0, 0, 1], [0, 1, 0], [-1, 0, 0]]`, `[90, 90, 0]`) as the
+ * text a student would type: the matrix, Euler and axis-angle kinds read it the same way.
+ */
+export function listText(value: unknown): string {
+  return Array.isArray(value) ? `[${value.map(listText).join(', ')}]` : String(value);
+}
+
+type Nested = string | number | readonly Nested[];
+const nested: v.GenericSchema<Nested> = v.union([v.string(), v.number(), v.array(v.lazy(() => nested))]);
+
+/** An answer of a kind that reads several values: text, or the same as an unquoted YAML list. */
+const valuesText = (example: string) =>
+  v.pipe(
+    v.union([v.string(), v.number(), v.array(nested)], (i) => `must be an answer like ${example}, got ${quote(i.input)}`),
+    v.transform((x) => listText(x).trim()),
+    v.minLength(1, 'must not be empty'),
+  );
+
 const tolerance = () =>
   v.union(
     [
@@ -69,10 +89,10 @@ const tolerance = () =>
 const variables = () =>
   list(v.pipe(text('a name'), v.regex(NAME_PATTERN, (i) => `must be a name like x or theta, got ${quote(i.input)}`)));
 
-const misconception = () =>
+const misconception = (equals: v.GenericSchema<unknown, string> = answerText()) =>
   v.pipe(
     fields({
-      equals: v.optional(answerText()),
+      equals: v.optional(equals),
       pattern: v.optional(
         v.pipe(
           text('a regular expression'),
@@ -100,8 +120,14 @@ const partBase = {
       v.check((l) => !l.includes('$'), 'is plain text (it also names the answer field for screen readers): write formulas with Unicode (α/2, q₀, √2) or put them in the prompt'),
     ),
   ),
+  // Partial credit: the part's share of the exercise's score.
+  weight: v.optional(v.pipe(num(), v.gtValue(0, 'must be more than 0 (the part\'s share of the score)'))),
+  // Plain text under the field, instead of the kind's own help.
+  help: v.optional(nonEmptyText('plain text')),
 };
 const misconceptions = { misconceptions: v.optional(list(misconception())) };
+const valueMisconceptions = (example: string) => ({ misconceptions: v.optional(list(misconception(valuesText(example)))) });
+const angleUnit = () => v.optional(pick(['deg', 'rad']));
 
 const quaternionPart = fields({
   kind: v.literal('quaternion'),
@@ -156,8 +182,40 @@ const orientationPart = fields({
   start: v.optional(answerText()),
 });
 
+const MATRIX_EXAMPLE = '"[[0, 0, 1], [0, 1, 0], [-1, 0, 0]]"';
+const matrixPart = fields({
+  kind: v.literal('matrix'),
+  ...partBase,
+  ...valueMisconceptions(MATRIX_EXAMPLE),
+  expected: valuesText(MATRIX_EXAMPLE),
+  equivalence: v.optional(pick(['exact', 'rotation'])),
+  tolerance: v.optional(tolerance()),
+});
+const EULER_EXAMPLE = '"90°, 0°, 45°"';
+const eulerPart = fields({
+  kind: v.literal('euler'),
+  ...partBase,
+  ...valueMisconceptions(EULER_EXAMPLE),
+  sequence: v.picklist(EULER_SEQUENCES, (i) =>
+    `must be one of the 24 Euler sequences: XYZ, XZY, YXZ, YZX, ZXY, ZYX, XYX, XZX, YXY, YZY, ZXZ, ZYZ (intrinsic, upper case) or the same in lower case (extrinsic), got ${quote(i.input)}`,
+  ),
+  expected: valuesText(EULER_EXAMPLE),
+  unit: angleUnit(),
+  tolerance: v.optional(tolerance()),
+});
+const AXIS_ANGLE_EXAMPLE = '"(1, 1, 1), 120°"';
+const axisAnglePart = fields({
+  kind: v.literal('axis-angle'),
+  ...partBase,
+  ...valueMisconceptions(AXIS_ANGLE_EXAMPLE),
+  expected: valuesText(AXIS_ANGLE_EXAMPLE),
+  unit: angleUnit(),
+  'unit-axis': v.optional(bool()),
+  tolerance: v.optional(tolerance()),
+});
+
 const part = () =>
-  v.variant('kind', [quaternionPart, vectorPart, numberPart, choicePart, explainPart, orientationPart], (i) =>
+  v.variant('kind', [quaternionPart, vectorPart, numberPart, choicePart, explainPart, orientationPart, matrixPart, eulerPart, axisAnglePart], (i) =>
     i.received === 'undefined' || i.expected === undefined
       ? `is required (${oneOf(KINDS)})`
       : `must be ${oneOf(KINDS)}, got ${quote((i.input as Record<string, unknown>)?.kind ?? i.input)}`,
@@ -178,7 +236,7 @@ const paramSpec = () =>
 
 const testAnswer = () =>
   v.union(
-    [v.string(), v.number(), list(v.union([v.string(), v.number()]))],
+    [v.string(), v.number(), v.array(nested)],
     (i) => `must be an answer (text, or a list of choice ids), got ${quote(i.input)}`,
   );
 const wrongTest = () =>
@@ -186,6 +244,8 @@ const wrongTest = () =>
     [
       v.string(),
       v.number(),
+      // An unquoted YAML list (a matrix, three angles): read as that answer's text, not as a set of fields.
+      v.array(nested),
       fields({
         answer: testAnswer(),
         part: v.optional(text('a part id')),
@@ -250,7 +310,14 @@ const KNOWN_FIELDS = [
   ...Object.keys(FrontMatterSchema.pipe[0].entries),
   'kind', 'label', 'misconceptions', 'expected', 'equivalence', 'tolerance', 'variables', 'unit', 'multiple', 'choices',
   'model', 'start', 'equals', 'pattern', 'feedback', 'correct', 'abs', 'rel', 'min', 'max', 'step', 'answer', 'part', 'rule',
+  'weight', 'help', 'sequence', 'unit-axis',
 ];
+
+/** The closest of `names` to `word` (at most 2 edits away), for "did you mean". */
+export function closestName(word: string, names: readonly string[]): string | undefined {
+  const best = names.map((f) => [f, distance(word, f)] as const).sort((a, b) => a[1] - b[1])[0];
+  return best && best[1] <= 2 ? best[0] : undefined;
+}
 
 /** Edit distance, for suggesting the field an author probably meant. */
 function distance(a: string, b: string): number {
@@ -289,8 +356,8 @@ export function formatIssues(issues: readonly v.BaseIssue<unknown>[], prefix: re
     let message = issue.message;
     if (issue.type === 'strict_object' && issue.expected === 'never') {
       const key = String(path[path.length - 1]);
-      const best = KNOWN_FIELDS.map((f) => [f, distance(key, f)] as const).sort((a, b) => a[1] - b[1])[0];
-      message = best && best[1] <= 2 ? `is not a known field (did you mean "${best[0]}"?)` : 'is not a known field';
+      const best = closestName(key, KNOWN_FIELDS);
+      message = best ? `is not a known field (did you mean "${best}"?)` : 'is not a known field';
     } else if (issue.received === 'undefined' && !/is required/.test(message)) {
       message = 'is required';
     }

@@ -151,6 +151,78 @@ Turn the model until it matches the ghost: a quarter turn to the left.
 ## Solution
 The target is $\\frac{\\sqrt2}{2}(1 + j)$, $90^\\circ$ about $+Y$.
 `,
+  matrix: `
+answer:
+  kind: matrix
+  # Rows, as on paper; quote it (or write it as a YAML list, [[0, 0, 1], …] without quotes).
+  expected: "[[0, 0, 1], [0, 1, 0], [-1, 0, 0]]"
+  equivalence: rotation    # rotation: also says "reflection", "not orthonormal"…; exact: any matrix
+  # help: Type the rows, one per line.    # your own help text under the field
+  misconceptions:
+    - equals: "[[1, 0, 0], [0, 0, -1], [0, 1, 0]]"
+      feedback: That turns about $X$ (a pitch). A turn to the left is about the up axis $+Y$.
+
+correct:
+  - "[[0, 0, 1], [0, 1, 0], [-1, 0, 0]]"
+  - "[cos(90°), 0, sin(90°); 0, 1, 0; -sin(90°), 0, cos(90°)]"
+wrong:
+  - answer: "[[0, 0, -1], [0, 1, 0], [1, 0, 0]]"
+    rule: transpose         # the built-in rule that must give the feedback
+  - answer: "[[1, 0, 0], [0, 0, -1], [0, 1, 0]]"
+    feedback: pitch
+---
+Give the rotation matrix of a quarter turn ($90^\\circ$) to the left.
+
+## Hint
+The columns of a rotation matrix are where the $X$, $Y$ and $Z$ axes go (slide 66).
+
+## Solution
+$+X$ goes to $-Z$, $+Y$ stays, $+Z$ goes to $+X$:
+$R = \\begin{bmatrix} 0 & 0 & 1 \\\\ 0 & 1 & 0 \\\\ -1 & 0 & 0 \\end{bmatrix}$.
+`,
+  euler: `
+answer:
+  kind: euler
+  sequence: XYZ            # one of the 24: XYZ … ZYZ intrinsic (upper case), xyz … zyz extrinsic
+  expected: 0°, 90°, 0°    # three angles in the order of the letters
+  # unit: rad              # how bare numbers are read (default deg)
+
+correct:
+  - 0°, 90°, 0°
+  - 0, 90, 0
+  - 180°, 90°, 180°        # the other branch: the same orientation
+wrong:
+  - answer: 0°, -90°, 0°
+    rule: handedness
+  - answer: 0, 1.5708, 0
+    rule: radians-for-degrees
+---
+Give the intrinsic $XYZ$ Euler angles of a quarter turn ($90^\\circ$) to the left.
+
+## Solution
+A turn to the left is $+90^\\circ$ about $Y$, the middle letter: $(0^\\circ, 90^\\circ, 0^\\circ)$.
+`,
+  'axis-angle': `
+answer:
+  kind: axis-angle
+  expected: (0, 1, 0), 90°  # an axis (any length) and an angle
+  # unit-axis: true         # if the axis must have length 1
+
+correct:
+  - (0, 1, 0), 90°
+  - (0, -1, 0), -90°        # the same rotation
+  - (0, 2, 0), 450°         # any length; 360° more is the same rotation
+wrong:
+  - answer: (0, 1, 0), 45°
+    rule: half-angle
+  - answer: (0, 1, 0), -90°
+    rule: opposite-sense
+---
+Give the axis and the angle of a quarter turn to the left.
+
+## Solution
+About the up axis $+Y = (0, 1, 0)$, by $+90^\\circ$.
+`,
 };
 
 /** "my-new-turn" → "My new turn". */

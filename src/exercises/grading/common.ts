@@ -4,7 +4,7 @@
  */
 import { parse, type Env, type Node, type Q } from '../expr';
 import type { FeedbackItem, GradeContext, Misconception, QuaternionPart, Tolerance, VectorPart, Verdict } from '../types';
-import { DEFAULT_TOLERANCE, instructorNames, instructorValues, samplePoints, valuesAt } from './sample';
+import { instructorNames, instructorValues, partTolerance, samplePoints, valuesAt } from './sample';
 
 /** The student's answer read at every point, or the `unreadable` verdict that says why not. */
 export type StudentRead = { ok: true; node: Node; values: Q[]; text: string } | { ok: false; verdict: Verdict };
@@ -52,6 +52,18 @@ export function exerciseMisconceptions(
   points: readonly Env[],
   same: (values: Q[]) => boolean,
 ): FeedbackItem[] {
+  return ownMisconceptions(misconceptions, text, (equals) => {
+    const r = instructorValues(equals, instructorNames(variables, ctx), points);
+    return r.ok && same(r.values);
+  });
+}
+
+/**
+ * The exercise's own misconceptions that fit an answer of a kind with its own reader (matrix, Euler
+ * angles, axis-angle), in file order: `pattern` on the input without white space, or `equals`
+ * judged by `equalsFits` (which reads the misconception's value the way the kind reads answers).
+ */
+export function ownMisconceptions(misconceptions: readonly Misconception[], text: string, equalsFits: (equals: string) => boolean): FeedbackItem[] {
   const compact = text.replace(/\s+/g, '');
   const out: FeedbackItem[] = [];
   for (const m of misconceptions) {
@@ -63,10 +75,7 @@ export function exerciseMisconceptions(
         fits = false;
       }
     }
-    if (!fits && m.equals !== undefined) {
-      const r = instructorValues(m.equals, instructorNames(variables, ctx), points);
-      fits = r.ok && same(r.values);
-    }
+    if (!fits && m.equals !== undefined) fits = equalsFits(m.equals);
     if (fits && !out.some((f) => f.html === m.feedbackHtml)) out.push({ rule: 'exercise', html: m.feedbackHtml });
   }
   return out;
@@ -105,7 +114,7 @@ export type SampledAnswer =
  * variant), with the part's tolerance or the default one; an unreadable answer gives its verdict.
  */
 export function sampleAnswer(part: QuaternionPart | VectorPart, text: string, ctx: GradeContext): SampledAnswer {
-  const tolerance = part.tolerance && (part.tolerance.abs !== undefined || part.tolerance.rel !== undefined) ? part.tolerance : DEFAULT_TOLERANCE;
+  const tolerance = partTolerance(part.tolerance);
   const points = samplePoints(part.variables, ctx, part.id);
   const expected = expectedValues(part.expected, part.variables, ctx, points, `${part.id}: the expected answer`);
   const student = readStudent(text, part.variables, points);

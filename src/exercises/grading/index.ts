@@ -5,8 +5,11 @@
  */
 import { parse, read } from '../expr';
 import type { AnswerPart, GradeContext, StudentAnswer, Verdict } from '../types';
+import { expectedAxisAngle, gradeAxisAngle, readAxisAngle } from './axis-angle';
 import { gradeChoice } from './choice';
 import { ExerciseError } from './common';
+import { expectedEuler, gradeEuler, readEuler } from './euler';
+import { expectedMatrix, gradeMatrix, readMatrix, toMat3 } from './matrix';
 import { gradeNumber } from './number';
 import { gradeOrientation } from './orientation';
 import { gradeQuaternion } from './quaternion';
@@ -14,6 +17,10 @@ import { instructorNames, samplePoints, valuesAt } from './sample';
 import { gradeVector } from './vector';
 
 export { ExerciseError } from './common';
+export { axisAngleRotation, readAxisAngle } from './axis-angle';
+export { eulerRotation, readEuler } from './euler';
+export { matrixLatex, readMatrix, rotationOfMatrix, toMat3, worstColumn, type Rows } from './matrix';
+export { degrees } from './pieces';
 export { describeRotation } from './rules';
 export { DEFAULT_TOLERANCE, SAMPLE_POINTS, mulberry32, samplePoints } from './sample';
 
@@ -52,6 +59,12 @@ export function gradeUnsafe(part: AnswerPart, answer: StudentAnswer, ctx: GradeC
       if (!r.ok) return { status: 'unreadable', message: r.error.message, position: r.error.position };
       return gradeOrientation(part, r.value, ctx);
     }
+    case 'matrix':
+      return gradeMatrix(part, textOf(answer), ctx);
+    case 'euler':
+      return gradeEuler(part, textOf(answer), ctx);
+    case 'axis-angle':
+      return gradeAxisAngle(part, textOf(answer), ctx);
   }
 }
 
@@ -91,6 +104,7 @@ export function gradeTestAnswer(part: AnswerPart, text: string, ctx: GradeContex
  * patterns must be valid regular expressions; choices need a right option. Empty when all is well.
  */
 export function validatePart(part: AnswerPart, ctx: GradeContext): string[] {
+  if (part.kind === 'matrix' || part.kind === 'euler' || part.kind === 'axis-angle') return validateReadPart(part, ctx);
   const problems: string[] = [];
   const variables = 'variables' in part ? part.variables : [];
   const names = instructorNames(variables, ctx);
@@ -109,6 +123,53 @@ export function validatePart(part: AnswerPart, ctx: GradeContext): string[] {
   }
   part.misconceptions.forEach((m, i) => {
     if (m.equals !== undefined) check(m.equals, `${part.id}: misconception ${i + 1} equals`);
+  });
+  problems.push(...misconceptionProblems(part, ctx, problems.length === 0));
+  if (part.kind === 'choice') {
+    const right = part.choices.filter((c) => c.correct).length;
+    if (right === 0) problems.push(`${part.id}: no choice is marked correct`);
+    if (!part.multiple && right > 1) problems.push(`${part.id}: a single choice has ${right} correct options (set multiple: true, or mark one)`);
+  }
+  return problems;
+}
+
+/** The checks of the kinds with their own reader (matrix, Euler angles, axis-angle). */
+function validateReadPart(part: Extract<AnswerPart, { kind: 'matrix' | 'euler' | 'axis-angle' }>, ctx: GradeContext): string[] {
+  const problems: string[] = [];
+  const names = instructorNames([], ctx);
+  const env = samplePoints([], ctx, part.id)[0];
+  const reader = (text: string) =>
+    part.kind === 'matrix' ? readMatrix(text, names, env) : part.kind === 'euler' ? readEuler(text, part.unit, names, env) : readAxisAngle(text, part.unit, names, env);
+  const check = (text: string, what: string) => {
+    const r = reader(text);
+    if (!r.ok) problems.push(`${what} "${text}" cannot be read: ${r.error.message}`);
+  };
+  check(part.expected, `${part.id}: expected`);
+  part.misconceptions.forEach((m, i) => m.equals !== undefined && check(m.equals, `${part.id}: misconception ${i + 1} equals`));
+  if (problems.length === 0) {
+    try {
+      if (part.kind === 'matrix') {
+        const m = toMat3(expectedMatrix(part, ctx));
+        if (part.equivalence === 'rotation' && !m.isRotation(1e-6))
+          problems.push(`${part.id}: expected is not a rotation matrix (determinant ${Number(m.determinant().toFixed(4))}, largest |MᵀM − I| entry ${Number(m.orthonormalityError().toPrecision(3))}); write equivalence: exact for a matrix that is not a rotation`);
+      } else if (part.kind === 'euler') expectedEuler(part, ctx);
+      else expectedAxisAngle(part, ctx);
+    } catch (error) {
+      if (!(error instanceof ExerciseError)) throw error;
+      problems.push(error.message);
+    }
+  }
+  problems.push(...misconceptionProblems(part, ctx, problems.length === 0));
+  return problems;
+}
+
+/**
+ * Misconceptions that can never show: a broken pattern, or an `equals` answer that is itself right
+ * (it grades correct, so the student never sees its feedback). Graded only when `gradable`.
+ */
+function misconceptionProblems(part: AnswerPart, ctx: GradeContext, gradable: boolean): string[] {
+  const problems: string[] = [];
+  part.misconceptions.forEach((m, i) => {
     if (m.pattern !== undefined) {
       try {
         new RegExp(m.pattern);
@@ -117,11 +178,16 @@ export function validatePart(part: AnswerPart, ctx: GradeContext): string[] {
       }
     }
     if (m.equals === undefined && m.pattern === undefined) problems.push(`${part.id}: misconception ${i + 1} needs equals or pattern`);
+    if (m.equals !== undefined && gradable) {
+      let verdict: Verdict | undefined;
+      try {
+        verdict = gradeUnsafe(part, answerFromString(part, m.equals), ctx);
+      } catch (error) {
+        if (!(error instanceof ExerciseError)) throw error;
+      }
+      if (verdict?.status === 'correct')
+        problems.push(`${part.id}: misconception ${i + 1} equals "${m.equals}", which is a right answer (it grades correct), so its feedback can never show: it must be a wrong answer`);
+    }
   });
-  if (part.kind === 'choice') {
-    const right = part.choices.filter((c) => c.correct).length;
-    if (right === 0) problems.push(`${part.id}: no choice is marked correct`);
-    if (!part.multiple && right > 1) problems.push(`${part.id}: a single choice has ${right} correct options (set multiple: true, or mark one)`);
-  }
   return problems;
 }

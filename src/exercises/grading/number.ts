@@ -6,14 +6,14 @@ import { usesDegrees } from '../expr';
 import type { FeedbackItem, GradeContext, NumberPart, Verdict } from '../types';
 import { expectedValues, exerciseMisconceptions, readStudent, unreadable } from './common';
 import { numberRules } from './rules';
-import { closeTo, DEFAULT_TOLERANCE, instructorNames, samplePoints } from './sample';
+import { closeTo, instructorNames, partTolerance, samplePoints } from './sample';
 import { parse } from '../expr';
 
 const RAD_TO_DEG = 180 / Math.PI;
 
 /** Grades a number typed as text. */
 export function gradeNumber(part: NumberPart, text: string, ctx: GradeContext): Verdict {
-  const tolerance = part.tolerance && (part.tolerance.abs !== undefined || part.tolerance.rel !== undefined) ? part.tolerance : DEFAULT_TOLERANCE;
+  const tolerance = partTolerance(part.tolerance);
   const points = samplePoints([], ctx, part.id);
   const [e] = expectedValues(part.expected, [], ctx, points, `${part.id}: the expected answer`);
   // The expected value is in the part's unit; written with ° it evaluates to radians, so convert back.

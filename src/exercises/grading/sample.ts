@@ -58,6 +58,11 @@ export function instructorValues(text: string, names: readonly string[], points:
   return { ok: true, node: parsed.node, values: values.values };
 }
 
+/** The part's tolerance, or the default when the file gives none. */
+export function partTolerance(tolerance: Tolerance | undefined): Tolerance {
+  return tolerance && (tolerance.abs !== undefined || tolerance.rel !== undefined) ? tolerance : DEFAULT_TOLERANCE;
+}
+
 /** True if `actual` is within the tolerance of `expected`: |a − e| ≤ abs OR |a − e| ≤ rel·|e|. */
 export function closeTo(actual: number, expected: number, tolerance: Tolerance): boolean {
   const abs = tolerance.abs ?? (tolerance.rel === undefined ? DEFAULT_TOLERANCE.abs : undefined);

@@ -113,7 +113,9 @@ function fieldName(part: AnswerPart, count: number, suffix = ''): string {
   return `Answer${joined}${suffix}`;
 }
 
-function formatHelp(part: AnswerPart): string {
+/** The help under a field: the author's own (`help:` in the file), else the kind's. */
+export function formatHelp(part: AnswerPart): string {
+  if (part.help) return part.help;
   switch (part.kind) {
     case 'quaternion': {
       const vars = part.variables.length ? ` You can use ${part.variables.join(', ')}.` : '';
@@ -129,6 +131,19 @@ function formatHelp(part: AnswerPart): string {
         : part.unit === 'rad'
           ? 'A number or an expression, in radians (pi/4); type 45° if you mean degrees.'
           : 'A number or an expression, e.g. cos(22.5°) or sqrt(2)/2.';
+    case 'matrix':
+      return 'A 3×3 matrix, row by row: [[a, b, c], [d, e, f], [g, h, i]], or one row per line. Entries may be expressions such as cos(30°) or sqrt(2)/2. The columns are where the X, Y and Z axes go. Ctrl+Enter checks.';
+    case 'euler': {
+      const seq = part.sequence;
+      const how = seq === seq.toUpperCase() ? 'intrinsic: each turn about the axes already turned' : 'extrinsic: each turn about the fixed world axes';
+      const bare = part.unit === 'deg' ? 'bare numbers are degrees (type rad after a number for radians)' : 'bare numbers are radians (type ° or deg for degrees)';
+      return `Three angles of the ${seq} sequence (${how}), in the order of its letters ${seq.split('').join(', ')}, separated by commas, e.g. 90°, 0°, 45°; ${bare}.`;
+    }
+    case 'axis-angle': {
+      const axis = part.unitAxis ? 'a unit axis (length 1)' : 'an axis (any length)';
+      const bare = part.unit === 'deg' ? 'a bare angle is in degrees' : 'a bare angle is in radians';
+      return `${axis[0].toUpperCase()}${axis.slice(1)} and an angle, separated by a comma: (1, 1, 1), 120°. The axis is (x, y, z) or x i + y j + z k; ${bare} (type ° or rad to say).`;
+    }
     default:
       return '';
   }
@@ -140,6 +155,9 @@ export function createPartUI(part: AnswerPart, count: number, env: PartEnv): Par
     case 'quaternion':
     case 'vector':
     case 'number':
+    case 'matrix':
+    case 'euler':
+    case 'axis-angle':
       return textPart(part, count, env);
     case 'choice':
       return choicePart(part, count, env);
@@ -153,8 +171,10 @@ export function createPartUI(part: AnswerPart, count: number, env: PartEnv): Par
 function textPart(part: AnswerPart, count: number, env: PartEnv): PartUI {
   const id = `${env.uid}-${part.id}`;
   const name = fieldName(part, count);
-  const input = h('input', {
-    type: 'text',
+  // A matrix is typed one row per line, so it gets a text area (Enter starts a new row, Ctrl+Enter checks).
+  const multiline = part.kind === 'matrix';
+  const input: HTMLElement & { value: string } = h(multiline ? 'textarea' : 'input', {
+    ...(multiline ? { rows: 3 } : { type: 'text' }),
     id,
     class: 'exercise-input',
     autocomplete: 'off',
@@ -255,7 +275,7 @@ function textPart(part: AnswerPart, count: number, env: PartEnv): PartUI {
     timer = setTimeout(update, PREVIEW_DELAY_MS);
   });
   input.addEventListener('keydown', (event) => {
-    if (event.key === 'Enter') {
+    if (event.key === 'Enter' && (!multiline || event.ctrlKey || event.metaKey)) {
       event.preventDefault();
       env.check();
     }

@@ -4,7 +4,7 @@
  * the rotation to draw beside the target. Unreadable input gives the message and the position.
  */
 import { formatShort, parse, quat as Qm, toLatex, usesDegrees, evaluate, type Q } from '../expr';
-import { describeRotation } from '../grading';
+import { axisAngleRotation, degrees, describeRotation, eulerRotation, matrixLatex, readAxisAngle, readEuler, readMatrix, rotationOfMatrix, toMat3, worstColumn } from '../grading';
 import type { AnswerPart, Params } from '../types';
 
 /** A friendly point for showing a symbolic value (the grader uses random points; this is only for display). */
@@ -31,9 +31,10 @@ export function labelledQuaternion(q: Q): string {
   return `x = ${n(q.x)}, y = ${n(q.y)}, z = ${n(q.z)}, w = ${n(q.w)}`;
 }
 
-/** The preview of `text` for a text-answer part (quaternion, vector, number). */
+/** The preview of `text` for a text-answer part (quaternion, vector, number, matrix, Euler angles, axis-angle). */
 export function previewModel(part: AnswerPart, text: string, params: Params = {}): PreviewModel {
   if (text.trim() === '') return { kind: 'empty' };
+  if (part.kind === 'matrix' || part.kind === 'euler' || part.kind === 'axis-angle') return readKindPreview(part, text);
   const variables = 'variables' in part ? part.variables : [];
   const parsed = parse(text, { variables });
   if (!parsed.ok) return { kind: 'error', message: parsed.error.message, position: parsed.error.position, text };
@@ -69,11 +70,58 @@ export function previewModel(part: AnswerPart, text: string, params: Params = {}
   }
 }
 
+/** The preview of the kinds with their own reader: the value as typed, in degrees, and its rotation. */
+function readKindPreview(part: Extract<AnswerPart, { kind: 'matrix' | 'euler' | 'axis-angle' }>, text: string): PreviewModel {
+  if (part.kind === 'matrix') {
+    const r = readMatrix(text);
+    if (!r.ok) return { kind: 'error', message: r.error.message, position: r.error.position, text };
+    const rows = r.value;
+    const valueText = rows.map((row) => `(${row.map(n).join(', ')})`).join(', ');
+    const rotation = rotationOfMatrix(rows, 1e-6);
+    if (rotation) return { kind: 'value', latex: matrixLatex(rows), valueText: `rows ${valueText}`, note: `det = 1, orthonormal · ${describeRotation(rotation)}`, rotation };
+    const worst = worstColumn(rows);
+    const det = toMat3(rows).determinant();
+    const why = worst ? `not a rotation: ${worst.text}` : det < 0 ? `det = ${n(det)}: a reflection, not a rotation` : 'not a rotation';
+    return { kind: 'value', latex: matrixLatex(rows), valueText: `rows ${valueText}`, note: why };
+  }
+  if (part.kind === 'euler') {
+    const r = readEuler(text, part.unit);
+    if (!r.ok) return { kind: 'error', message: r.error.message, position: r.error.position, text };
+    const rad = r.value.map((a) => a.rad);
+    const letters = part.sequence.split('');
+    const shown = rad.map((a, i) => `${letters[i]} ${degrees(a)}`);
+    const rotation = eulerRotation(rad, part.sequence);
+    const latex = rad.map((a, i) => `${letters[i]}\;${degrees(a).replace('°', '^\circ')}`).join(',\quad ');
+    return { kind: 'value', latex, valueText: `${shown.join(', ')} (${part.sequence === part.sequence.toUpperCase() ? 'intrinsic' : 'extrinsic'} ${part.sequence})`, note: describeRotation(rotation), rotation };
+  }
+  const r = readAxisAngle(text, part.unit);
+  if (!r.ok) return { kind: 'error', message: r.error.message, position: r.error.position, text };
+  const { axis, angle } = r.value;
+  const length = Math.hypot(axis.x, axis.y, axis.z);
+  const unit = { x: axis.x / length, y: axis.y / length, z: axis.z / length };
+  const rotation = axisAngleRotation(axis, angle.rad);
+  const latex = `${degrees(angle.rad).replace('°', '^\circ')}\ \text{about}\ (${n(unit.x)}, ${n(unit.y)}, ${n(unit.z)})`;
+  const lengthNote = Math.abs(length - 1) > 1e-9 ? ` (your axis has length ${n(length)}; normalized here)` : '';
+  return { kind: 'value', latex, valueText: `angle ${degrees(angle.rad)}, unit axis (${n(unit.x)}, ${n(unit.y)}, ${n(unit.z)})${lengthNote}`, note: describeRotation(rotation), rotation };
+}
+
 /** The target rotation of a part (its expected answer), for the 3D view; undefined if not a rotation. */
 export function targetRotation(part: AnswerPart, params: Params = {}): Q | undefined {
+  const names = Object.keys(params);
+  if (part.kind === 'matrix') {
+    const r = readMatrix(part.expected, names, params);
+    return r.ok && part.equivalence === 'rotation' ? rotationOfMatrix(r.value) : undefined;
+  }
+  if (part.kind === 'euler') {
+    const r = readEuler(part.expected, part.unit, names, params);
+    return r.ok ? eulerRotation(r.value.map((a) => a.rad), part.sequence) : undefined;
+  }
+  if (part.kind === 'axis-angle') {
+    const r = readAxisAngle(part.expected, part.unit, names, params);
+    return r.ok ? axisAngleRotation(r.value.axis, r.value.angle.rad) : undefined;
+  }
   if (part.kind !== 'quaternion' && part.kind !== 'orientation') return undefined;
   if (part.kind === 'quaternion' && (!part.unit || part.variables.length > 0)) return undefined;
-  const names = Object.keys(params);
   const parsed = parse(part.expected, { variables: names });
   if (!parsed.ok) return undefined;
   const value = evaluate(parsed.node, params);

@@ -75,7 +75,8 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
   };
 
   const headingTag = options.embedded ? 'h2' : 'h1';
-  const heading = h(headingTag, { class: 'exercise-title', id: `${uid}-title` }, options.embedded ? h('a', { href: `#/exercise/${exercise.id}` }, exercise.title) : exercise.title);
+  const title = variant.title ?? exercise.title;
+  const heading = h(headingTag, { class: 'exercise-title', id: `${uid}-title` }, options.embedded ? h('a', { href: `#/exercise/${exercise.id}` }, title) : title);
   const meta: (string | Node)[] = [];
   if (exercise.slide !== undefined) meta.push(h('a', { href: `#/slide/${exercise.slide}` }, `Slide ${exercise.slide}`));
   meta.push(exercise.difficulty);

@@ -52,7 +52,7 @@ describe('the exercise set', () => {
 
   test('uses every answer kind at least once', () => {
     const kinds = new Set(shipped.flatMap((e) => e.parsed!.exercise.variants[0].parts.map((p) => p.kind)));
-    expect([...kinds].sort()).toEqual(['choice', 'explain', 'number', 'orientation', 'quaternion', 'vector']);
+    expect([...kinds].sort()).toEqual(['axis-angle', 'choice', 'euler', 'explain', 'matrix', 'number', 'orientation', 'quaternion', 'vector']);
   });
 
   test('ids are unique', () => {

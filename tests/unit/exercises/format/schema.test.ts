@@ -10,7 +10,7 @@ const F = 'tests/fixtures/exercises/broken';
 /** Each broken fixture and the exact messages it must produce (one line per problem). */
 const EXPECTED: Record<string, string[]> = {
   'bad-equivalence': [`${F}/bad-equivalence.md: answer.equivalence must be "exact" or "rotation", got "rot"`],
-  'unknown-kind': [`${F}/unknown-kind.md: answer.kind must be one of "quaternion", "vector", "number", "choice", "explain" or "orientation", got "quat"`],
+  'unknown-kind': [`${F}/unknown-kind.md: answer.kind must be one of "quaternion", "vector", "number", "choice", "explain", "orientation", "matrix", "euler" or "axis-angle", got "quat"`],
   'typo-field': [`${F}/typo-field.md: answer.tolerence is not a known field (did you mean "tolerance"?)`],
   'no-solution': [`${F}/no-solution.md: the body needs a "## Solution" section: the worked solution shown once the answer is right`],
   'no-front-matter': [`${F}/no-front-matter.md: the file must start with a front matter block: a line "---", the YAML fields, and another "---"`],

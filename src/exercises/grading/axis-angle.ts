@@ -1,0 +1,125 @@
+/**
+ * The `axis-angle` answer kind: an axis (any length; normalized for grading unless the exercise asks
+ * for a unit axis) and an angle, typed `(1, 1, 1), 120°` (or `1, 1, 1, 120°`, or with the words
+ * `axis (1, 1, 1), angle 120°`). Graded as a rotation, so (−â, −α) and α + 360° are right too
+ * (slide 55: q = (sin(α/2) â, cos(α/2))).
+ */
+import { quat as Qm, type Env, type Q } from '../expr';
+import type { AxisAnglePart, FeedbackItem, GradeContext, Tolerance, Verdict } from '../types';
+import { ExerciseError, fmt, ownMisconceptions } from './common';
+import { sameRotation } from './euler';
+import { degrees, readAngle, readExpression, readReal, splitTopLevel, trimPiece, type PieceResult, type ReadAngle } from './pieces';
+import { describeRotation } from './rules';
+import { instructorNames, partTolerance, samplePoints } from './sample';
+
+/** An axis as typed (not normalized) and an angle. */
+export interface AxisAngle {
+  readonly axis: { readonly x: number; readonly y: number; readonly z: number };
+  readonly angle: ReadAngle;
+}
+
+const WORDS = /\b(?:axis|angle)\b\s*[:=]?/gi;
+
+/** Reads `(x, y, z), angle` (or `x, y, z, angle`, or a pure quaternion axis `i + j + k, 120°`). */
+export function readAxisAngle(text: string, unit: 'deg' | 'rad', names: readonly string[] = [], env: Env = {}): PieceResult<AxisAngle> {
+  if (text.trim() === '') return { ok: false, error: { message: 'the answer is empty: type an axis and an angle, e.g. (1, 1, 1), 120°', position: 1 } };
+  // The words "axis" and "angle" may label the parts; blank them out, keeping every position.
+  const blanked = text.replace(WORDS, (w) => ' '.repeat(w.length));
+  const pieces = splitTopLevel(trimPiece({ text: blanked, start: 0 }), ',;');
+  let axis: { x: number; y: number; z: number };
+  let anglePiece;
+  if (pieces.length === 4) {
+    const xyz: number[] = [];
+    for (const [i, p] of pieces.slice(0, 3).entries()) {
+      const v = readReal(p, names, env, `axis component ${'xyz'[i]}`);
+      if (!v.ok) return v;
+      xyz.push(v.value);
+    }
+    axis = { x: xyz[0], y: xyz[1], z: xyz[2] };
+    anglePiece = pieces[3];
+  } else if (pieces.length === 2) {
+    const v = readExpression(pieces[0], names, env, 'the axis');
+    if (!v.ok) return v;
+    if (Math.abs(v.value.value.w) > 1e-12) return { ok: false, error: { message: 'the axis must be a vector (x, y, z), but it has a real part', position: pieces[0].start + 1 } };
+    axis = { x: v.value.value.x, y: v.value.value.y, z: v.value.value.z };
+    anglePiece = pieces[1];
+  } else {
+    return { ok: false, error: { message: 'type an axis and an angle, separated by a comma: (1, 1, 1), 120°', position: (pieces[2] ?? pieces[0]).start + 1 } };
+  }
+  if (!(Math.hypot(axis.x, axis.y, axis.z) > 1e-12)) return { ok: false, error: { message: 'the axis is the zero vector, which has no direction', position: pieces[0].start + 1 } };
+  const angle = readAngle(anglePiece, unit, names, env, 'the angle');
+  if (!angle.ok) return angle;
+  return { ok: true, value: { axis, angle: angle.value } };
+}
+
+/** The rotation of an axis (normalized here) and an angle in radians. */
+export function axisAngleRotation(axis: { x: number; y: number; z: number }, angleRad: number): Q {
+  const n = Math.hypot(axis.x, axis.y, axis.z);
+  return Qm.fromAxisAngle({ x: axis.x / n, y: axis.y / n, z: axis.z / n }, angleRad);
+}
+
+const LOOSE: Tolerance = { abs: 1e-3 };
+
+/** The built-in rules for an axis and angle that do not give the expected rotation. */
+export function axisAngleRules(student: AxisAngle, expected: Q, tolerance: Tolerance): FeedbackItem[] {
+  const out: FeedbackItem[] = [];
+  const near = (q: Q) => sameRotation(q, expected, tolerance) || sameRotation(q, expected, LOOSE);
+  const { axis, angle } = student;
+  const { angle: expectedAngle } = Qm.toAxisAngle(expected);
+  // The other way round first: doubling or halving −α can land on α too, which would mislead.
+  if (near(axisAngleRotation(axis, -angle.rad)) && Math.abs(expectedAngle - Math.PI) > 1e-6) {
+    out.push({
+      rule: 'opposite-sense',
+      text: 'Right axis and size, but it turns the other way: flip the sign of the angle (or of the axis). A positive angle turns counter-clockwise seen from the tip of the axis.',
+    });
+  } else if (near(axisAngleRotation(axis, 2 * angle.rad)) && expectedAngle > 1e-6) {
+    out.push({
+      rule: 'half-angle',
+      text: `That is half the angle: ${degrees(angle.rad)} instead of ${degrees(2 * angle.rad)}. A quaternion holds half the angle, (sin(α/2) â, cos(α/2)), so the rotation angle is 2·acos(w) (slide 55).`,
+    });
+  } else if (near(axisAngleRotation(axis, angle.rad / 2)) && expectedAngle > 1e-6) {
+    out.push({ rule: 'full-angle', text: 'That is twice the angle: the rotation angle α is twice the half angle α/2 that the quaternion holds (slide 55).' });
+  }
+  const s = axisAngleRotation(axis, angle.rad);
+  if (out.length === 0 && !sameRotation(s, expected, tolerance) && sameRotation(s, expected, { abs: 5e-3, rel: 5e-3 })) {
+    out.push({ rule: 'rounded', text: 'Very close, but not within the tolerance: type exact values, e.g. 1/sqrt(3) instead of 0.577, or acos(1/3) rad.' });
+  }
+  return out;
+}
+
+/** The expected rotation of a part for one variant (a broken expected is the exercise's error). */
+export function expectedAxisAngle(part: AxisAnglePart, ctx: GradeContext): { value: AxisAngle; rotation: Q } {
+  const env = samplePoints([], ctx, part.id)[0];
+  const r = readAxisAngle(part.expected, part.unit, instructorNames([], ctx), env);
+  if (!r.ok) throw new ExerciseError(`${part.id}: the expected axis and angle "${part.expected}" cannot be read: ${r.error.message}`);
+  return { value: r.value, rotation: axisAngleRotation(r.value.axis, r.value.angle.rad) };
+}
+
+/** Grades an axis and an angle typed as text. */
+export function gradeAxisAngle(part: AxisAnglePart, text: string, ctx: GradeContext): Verdict {
+  const expected = expectedAxisAngle(part, ctx);
+  const tolerance = partTolerance(part.tolerance);
+  const read = readAxisAngle(text, part.unit);
+  if (!read.ok) return { status: 'unreadable', message: read.error.message, position: read.error.position };
+  const s = axisAngleRotation(read.value.axis, read.value.angle.rad);
+  const length = Math.hypot(read.value.axis.x, read.value.axis.y, read.value.axis.z);
+  const unitOk = !part.unitAxis || Math.abs(length - 1) <= Math.max(tolerance.abs ?? 0, 1e-9);
+  if (sameRotation(s, expected.rotation, tolerance) && unitOk) return { status: 'correct', feedback: [] };
+  const feedback: FeedbackItem[] = [];
+  if (sameRotation(s, expected.rotation, tolerance) || sameRotation(s, expected.rotation, LOOSE)) {
+    if (!unitOk)
+      feedback.push({
+        rule: 'not-unit-axis',
+        text: `Right direction and angle, but this exercise asks for a unit axis and yours has length ${fmt(length)}: divide it by its length.`,
+      });
+  }
+  feedback.unshift(
+    ...ownMisconceptions(part.misconceptions, text, (equals) => {
+      const r = readAxisAngle(equals, part.unit, instructorNames([], ctx), ctx.params);
+      return r.ok && sameRotation(s, axisAngleRotation(r.value.axis, r.value.angle.rad), tolerance);
+    }),
+  );
+  for (const item of axisAngleRules(read.value, expected.rotation, tolerance)) if (!feedback.some((f) => f.rule === item.rule)) feedback.push(item);
+  if (feedback.length === 0) feedback.push({ rule: 'describe', text: `Your axis and angle give ${describeRotation(s)}, which is not the asked rotation.` });
+  return { status: 'incorrect', feedback };
+}

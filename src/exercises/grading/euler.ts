@@ -1,0 +1,149 @@
+/**
+ * The `euler` answer kind: three angles in the sequence the exercise names (the 24 SciPy
+ * sequences: `XYZ` intrinsic, `xyz` extrinsic), typed `90°, 90°, 0°` (bare numbers in the part's
+ * unit, degrees unless it says `rad`). Graded as the same orientation, so both solution branches
+ * and, at gimbal lock, the whole family of equivalent triples are right (slide 62).
+ */
+import { isProperEuler, Quaternion, type EulerSequence } from '../../math';
+import { quat as Qm, type Env, type Q } from '../expr';
+import type { EulerPart, FeedbackItem, GradeContext, Tolerance, Verdict } from '../types';
+import { ExerciseError, fmt, ownMisconceptions } from './common';
+import { degrees, insideBrackets, readAngle, splitTopLevel, trimPiece, type PieceResult, type ReadAngle } from './pieces';
+import { describeRotation } from './rules';
+import { closeQ, instructorNames, partTolerance, samplePoints } from './sample';
+
+/** Three angles as typed (radians, with how each was written). */
+export type EulerTriple = readonly [ReadAngle, ReadAngle, ReadAngle];
+
+/** Reads three angles separated by commas (or spaces), optionally in brackets. */
+export function readEuler(text: string, unit: 'deg' | 'rad', names: readonly string[] = [], env: Env = {}): PieceResult<EulerTriple> {
+  if (text.trim() === '') return { ok: false, error: { message: 'the answer is empty: type three angles, e.g. 90°, 0°, 45°', position: 1 } };
+  const whole = trimPiece({ text, start: 0 });
+  const body = insideBrackets(whole) ?? whole;
+  let pieces = splitTopLevel(body, ',;');
+  if (pieces.length === 1) pieces = splitTopLevel(body, ' \t').filter((p) => p.text !== '');
+  if (pieces.length !== 3) {
+    return { ok: false, error: { message: `an orientation in Euler angles is three angles, this has ${pieces.length}: separate them with commas, e.g. 90°, 0°, 45°`, position: (pieces[3] ?? body).start + 1 } };
+  }
+  const angles: ReadAngle[] = [];
+  for (const [i, piece] of pieces.entries()) {
+    const a = readAngle(piece, unit, names, env, `angle ${i + 1}`);
+    if (!a.ok) return a;
+    angles.push(a.value);
+  }
+  return { ok: true, value: angles as unknown as EulerTriple };
+}
+
+/** The rotation of three angles (radians) in `seq`. */
+export function eulerRotation(angles: readonly number[], seq: EulerSequence): Q {
+  const q = Quaternion.fromEuler(angles, seq);
+  return { x: q.x, y: q.y, z: q.z, w: q.w };
+}
+
+/** True when a and b are the same rotation within the tolerance (q and −q alike). */
+export function sameRotation(a: Q, b: Q, tolerance: Tolerance): boolean {
+  return closeQ(a, b, tolerance) || closeQ(Qm.neg(a), b, tolerance);
+}
+
+const swapCase = (seq: EulerSequence): EulerSequence =>
+  (seq === seq.toUpperCase() ? seq.toLowerCase() : seq.toUpperCase()) as EulerSequence;
+
+const PERMUTATIONS = [
+  [0, 2, 1],
+  [1, 0, 2],
+  [1, 2, 0],
+  [2, 0, 1],
+  [2, 1, 0],
+] as const;
+
+const LOOSE: Tolerance = { abs: 1e-3 };
+
+/** The built-in rules for Euler angles that do not give the expected orientation. */
+export function eulerRules(student: EulerTriple, expected: Q, seq: EulerSequence, unit: 'deg' | 'rad', tolerance: Tolerance): FeedbackItem[] {
+  const out: FeedbackItem[] = [];
+  const rad = student.map((a) => a.rad);
+  const near = (q: Q) => sameRotation(q, expected, tolerance) || sameRotation(q, expected, LOOSE);
+  const intrinsic = seq === seq.toUpperCase();
+  const other = swapCase(seq);
+  if (near(eulerRotation(rad, other))) {
+    out.push({
+      rule: 'extrinsic-for-intrinsic',
+      text: intrinsic
+        ? `These angles give the orientation in the extrinsic sequence ${other} (each turn about the fixed world axes). This exercise asks for the intrinsic ${seq}: each turn is about the axes already turned by the previous ones.`
+        : `These angles give the orientation in the intrinsic sequence ${other} (each turn about the already-turned axes). This exercise asks for the extrinsic ${seq}: each turn is about the fixed world axes.`,
+    });
+  }
+  const order = PERMUTATIONS.find((p) => near(eulerRotation(p.map((i) => rad[i]), seq)));
+  if (order) {
+    out.push({
+      rule: 'angle-order',
+      text: `The right angles in the wrong order: the angles go in the order of the letters of ${seq}, first the angle about ${seq[0].toUpperCase()}, then ${seq[1].toUpperCase()}, then ${seq[2].toUpperCase()}.`,
+    });
+  }
+  if (student.some((a) => a.typed === 'bare')) {
+    const other = unit === 'deg' ? (n: number) => n : (n: number) => (n * Math.PI) / 180;
+    const reread = student.map((a) => (a.typed === 'bare' ? other(a.number) : a.rad));
+    if (near(eulerRotation(reread, seq))) {
+      out.push(
+        unit === 'deg'
+          ? { rule: 'radians-for-degrees', text: `Those numbers look like radians (${student.map((a) => fmt(a.number)).join(', ')} rad), but a bare number here is read in degrees. Type the unit, e.g. 1.5708 rad, or give degrees: 90°.` }
+          : { rule: 'degrees-for-radians', text: `Those numbers look like degrees, but a bare number here is read in radians. Type the unit, e.g. 90°, or give radians: pi/2.` },
+      );
+    }
+  }
+  if (near(eulerRotation(rad.map((a) => -a), seq))) {
+    out.push({
+      rule: 'handedness',
+      text: 'Every angle has the wrong sign, as in a left-handed frame: here the axes are right-handed, so a positive angle turns counter-clockwise seen from the tip of its axis (about +Y: to the left).',
+    });
+  }
+  const s = eulerRotation(rad, seq);
+  if (out.length === 0 && !sameRotation(s, expected, tolerance) && sameRotation(s, expected, { abs: 5e-3, rel: 5e-3 })) {
+    out.push({ rule: 'rounded', text: 'Very close, but not within the tolerance: give the angles exactly, e.g. 35.26° is too coarse, write atan(1/sqrt(2)) rad or more digits.' });
+  }
+  return out;
+}
+
+/** The expected orientation of a part for one variant (a broken expected is the exercise's error). */
+export function expectedEuler(part: EulerPart, ctx: GradeContext): { angles: EulerTriple; rotation: Q } {
+  const env = samplePoints([], ctx, part.id)[0];
+  const r = readEuler(part.expected, part.unit, instructorNames([], ctx), env);
+  if (!r.ok) throw new ExerciseError(`${part.id}: the expected angles "${part.expected}" cannot be read: ${r.error.message}`);
+  return { angles: r.value, rotation: eulerRotation(r.value.map((a) => a.rad), part.sequence) };
+}
+
+/** True when the middle angle is at its singular value: only a sum or difference of the others counts. */
+function atGimbalLock(angles: readonly number[], seq: EulerSequence): boolean {
+  // Tait–Bryan locks at ±90° (cos = 0), proper Euler at 0° and 180° (sin = 0).
+  return isProperEuler(seq) ? Math.abs(Math.sin(angles[1])) < 1e-9 : Math.abs(Math.cos(angles[1])) < 1e-9;
+}
+
+/** Grades three Euler angles typed as text. */
+export function gradeEuler(part: EulerPart, text: string, ctx: GradeContext): Verdict {
+  const expected = expectedEuler(part, ctx);
+  const tolerance = partTolerance(part.tolerance);
+  const read = readEuler(text, part.unit);
+  if (!read.ok) return { status: 'unreadable', message: read.error.message, position: read.error.position };
+  const rad = read.value.map((a) => a.rad);
+  const s = eulerRotation(rad, part.sequence);
+  if (sameRotation(s, expected.rotation, tolerance)) {
+    const sameTriple = rad.every((a, i) => Math.abs(Math.sin((a - expected.angles[i].rad) / 2)) < 1e-9);
+    const feedback: FeedbackItem[] = [];
+    if (!sameTriple && atGimbalLock(rad, part.sequence)) {
+      feedback.push({
+        rule: 'gimbal-lock',
+        text: `Right. The middle angle is at gimbal lock (${degrees(rad[1])}), where the first and third axes line up, so many triples give this orientation: only the sum (or the difference) of the first and third angles is fixed (slide 62).`,
+      });
+    } else if (!sameTriple) {
+      feedback.push({ rule: 'other-branch', text: `Right: a different triple from the reference (${expected.angles.map((a) => degrees(a.rad)).join(', ')}) that gives the same orientation.` });
+    }
+    return { status: 'correct', feedback };
+  }
+  const feedback = ownMisconceptions(part.misconceptions, text, (equals) => {
+    const r = readEuler(equals, part.unit, instructorNames([], ctx), ctx.params);
+    return r.ok && sameRotation(s, eulerRotation(r.value.map((a) => a.rad), part.sequence), tolerance);
+  });
+  for (const item of eulerRules(read.value, expected.rotation, part.sequence, part.unit, tolerance)) if (!feedback.some((f) => f.rule === item.rule)) feedback.push(item);
+  if (feedback.length === 0) feedback.push({ rule: 'describe', text: `Your angles give ${describeRotation(s)}, which is not the asked orientation.` });
+  return { status: 'incorrect', feedback };
+}
