@@ -8,9 +8,6 @@
  */
 import type { EulerSequence } from '../math';
 
-/** The kinds of answer an exercise part can ask for (exercises issue, "Answer kinds"). */
-export type AnswerKind = 'quaternion' | 'vector' | 'number' | 'choice' | 'explain' | 'orientation' | 'matrix' | 'euler' | 'axis-angle';
-
 /** Numeric tolerance: an answer is close if within `abs` OR within `rel` × |expected|. */
 export interface Tolerance {
   readonly abs?: number;

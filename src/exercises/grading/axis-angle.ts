@@ -4,7 +4,7 @@
  * `axis (1, 1, 1), angle 120°`). Graded as a rotation, so (−â, −α) and α + 360° are right too
  * (slide 55: q = (sin(α/2) â, cos(α/2))).
  */
-import { quat as Qm, type Env, type Q } from '../expr';
+import { quat as Qm, type Env, type Q } from '../../notation';
 import type { AxisAnglePart, FeedbackItem, GradeContext, Tolerance, Verdict } from '../types';
 import { ExerciseError, fmt, ownMisconceptions } from './common';
 import { sameRotation } from './euler';

@@ -5,7 +5,7 @@
  * and, at gimbal lock, the whole family of equivalent triples are right (slide 62).
  */
 import { isProperEuler, Quaternion, type EulerSequence } from '../../math';
-import { quat as Qm, type Env, type Q } from '../expr';
+import { quat as Qm, type Env, type Q } from '../../notation';
 import type { EulerPart, FeedbackItem, GradeContext, Tolerance, Verdict } from '../types';
 import { ExerciseError, fmt, ownMisconceptions } from './common';
 import { degrees, insideBrackets, readAngle, splitTopLevel, trimPiece, type PieceResult, type ReadAngle } from './pieces';

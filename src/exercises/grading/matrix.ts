@@ -5,7 +5,7 @@
  * matrix not a rotation (slides 60–62, 66: the columns are the images of the X, Y, Z axes).
  */
 import { Mat3, Quaternion } from '../../math';
-import type { Env, Q } from '../expr';
+import type { Env, Q } from '../../notation';
 import type { FeedbackItem, GradeContext, MatrixPart, Tolerance, Verdict } from '../types';
 import { ExerciseError, fmt, ownMisconceptions } from './common';
 import { insideBrackets, readReal, splitTopLevel, type Piece, type PieceResult } from './pieces';
