@@ -1,4 +1,4 @@
-import type { ChoicePart, GradeContext, NumberPart, OrientationPart, QuaternionPart, VectorPart, Verdict } from '../../../../src/exercises/types';
+import type { AxisAnglePart, ChoicePart, EulerPart, EulerSequenceName, GradeContext, MatrixPart, NumberPart, OrientationPart, QuaternionPart, VectorPart, Verdict } from '../../../../src/exercises/types';
 
 export const CTX: GradeContext = { params: {}, seed: 1 };
 
@@ -57,3 +57,35 @@ export const orientationPart = (expected: string, toleranceDeg = 5): Orientation
 export function rules(v: Verdict): string[] {
   return v.status === 'correct' || v.status === 'incorrect' ? v.feedback.map((f) => f.rule) : [];
 }
+
+export const matrixPart = (expected: string, extra: Partial<MatrixPart> = {}): MatrixPart => ({
+  id: 'answer',
+  kind: 'matrix',
+  expected,
+  equivalence: 'rotation',
+  tolerance: {},
+  misconceptions: [],
+  ...extra,
+});
+
+export const eulerPart = (sequence: EulerSequenceName, expected: string, extra: Partial<EulerPart> = {}): EulerPart => ({
+  id: 'answer',
+  kind: 'euler',
+  sequence,
+  expected,
+  unit: 'deg',
+  tolerance: {},
+  misconceptions: [],
+  ...extra,
+});
+
+export const axisAnglePart = (expected: string, extra: Partial<AxisAnglePart> = {}): AxisAnglePart => ({
+  id: 'answer',
+  kind: 'axis-angle',
+  expected,
+  unit: 'deg',
+  unitAxis: false,
+  tolerance: {},
+  misconceptions: [],
+  ...extra,
+});
