@@ -3,6 +3,7 @@
  * an aircraft with an obvious nose and top, axis arrows with X/Y/Z letters in red/green/blue,
  * and a light rig. The caller adds them to a scene; `disposeObject` (stage.ts) frees them.
  */
+import type { LabelInfo } from './labels';
 import {
   AmbientLight,
   BoxGeometry,
@@ -65,9 +66,11 @@ export function createLabel(text: string, color: string, size = 0.32): Sprite {
   const ctx = canvas.getContext('2d');
   const font = 'bold 88px system-ui, sans-serif';
   let width = 128;
+  let textWidth = 88 * 0.6 * text.length;
   if (ctx) {
     ctx.font = font;
-    width = Math.max(128, Math.ceil(ctx.measureText(text).width + 32));
+    textWidth = ctx.measureText(text).width;
+    width = Math.max(128, Math.ceil(textWidth + 32));
   }
   canvas.width = width;
   canvas.height = 128;
@@ -87,6 +90,9 @@ export function createLabel(text: string, color: string, size = 0.32): Sprite {
   const sprite = new Sprite(new SpriteMaterial({ map: texture, depthTest: false, transparent: true }));
   sprite.scale.set((size * width) / 128, size, 1);
   sprite.renderOrder = 10;
+  // For the stage's collision pass (labels.ts): the glyphs' box inside the sprite, outline included.
+  const label: LabelInfo = { text, widthFraction: Math.min(1, (textWidth + 12) / width), heightFraction: 0.68 };
+  sprite.userData.label = label;
   return sprite;
 }
 

@@ -57,7 +57,21 @@ export interface Plot {
 }
 
 const WIDTH = 320;
-const PAD = { left: 34, right: 10, top: 8, bottom: 26 };
+const PAD = { left: 40, right: 12, top: 8, bottom: 28 };
+
+/**
+ * The SVG scales with its box, and its text with it; this tells the CSS how many CSS px one SVG unit
+ * is (`--plot-unit`), so tick labels are sized in screen pixels (plot.css) and stay readable on a phone.
+ */
+function keepTextSizeOnScreen(root: SVGSVGElement, height: number): void {
+  if (typeof ResizeObserver === 'undefined') return;
+  new ResizeObserver(() => {
+    const box = root.getBoundingClientRect();
+    // preserveAspectRatio "meet": the drawing is scaled by the smaller of the two ratios.
+    const unit = Math.min(box.width / WIDTH, box.height / height);
+    if (unit > 0) root.style.setProperty('--plot-unit', unit.toFixed(3));
+  }).observe(root);
+}
 
 /** Creates a plot (an HTML `figure` with an SVG and a legend). */
 export function createPlot(options: PlotOptions): Plot {
@@ -107,6 +121,7 @@ export function createPlot(options: PlotOptions): Plot {
   );
   const element = h('figure', { class: 'plot' }, h('figcaption', { class: 'plot-title' }, options.title), legend);
   element.insertBefore(root, legend);
+  keepTextSizeOnScreen(root, height);
 
   let lastMarker: { x: number; ys: readonly (number | null)[] } = { x: options.xMin, ys: [] };
   const plot: Plot = {

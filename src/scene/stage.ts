@@ -17,6 +17,7 @@
  *
  * three.js only draws: orientations come from `src/math` quaternions (see `setQuaternion`).
  */
+import { placeLabels } from './labels';
 import {
   Color,
   Mesh,
@@ -258,6 +259,7 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
       view.camera.updateProjectionMatrix();
       renderer.setViewport(left, bottom, rect.width, rect.height);
       renderer.setScissor(left, bottom, rect.width, rect.height);
+      placeLabels(view.scene, view.camera, view.element, rect.width, rect.height);
       renderer.render(view.scene, view.camera);
     }
     stats.frames++;

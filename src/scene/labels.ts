@@ -1,0 +1,127 @@
+/**
+ * Label placement in the 3D views. Labels are sprites (createLabel in model.ts) anchored at a 3D
+ * point; before each frame the stage projects them to the screen and runs a simple collision pass:
+ * a label that would cover an earlier label, a panel caption, or leave its view is moved a little in
+ * screen space (through the sprite's anchor, `Sprite.center`), never in 3D. The placed rectangles are
+ * written on the view element (`data-label-rects`) so tests can check that no two labels overlap.
+ */
+import { Vector3, type PerspectiveCamera, type Scene, type Sprite } from 'three';
+
+/** What createLabel stores in `sprite.userData.label`: the text and the glyphs' share of the sprite. */
+export interface LabelInfo {
+  readonly text: string;
+  /** Width and height of the drawn text as fractions of the sprite (the texture has a margin). */
+  readonly widthFraction: number;
+  readonly heightFraction: number;
+}
+
+/** A rectangle in CSS px, relative to the view's top-left corner. */
+export interface Rect {
+  x: number;
+  y: number;
+  w: number;
+  h: number;
+}
+
+/** A placed label: its text and where its glyphs are drawn. */
+export interface PlacedLabel extends Rect {
+  readonly text: string;
+}
+
+/** True if two rectangles overlap by more than `slack` px in both directions. */
+export function overlaps(a: Rect, b: Rect, slack = 0.5): boolean {
+  return a.x + a.w - slack > b.x && b.x + b.w - slack > a.x && a.y + a.h - slack > b.y && b.y + b.h - slack > a.y;
+}
+
+/** Candidate moves, in units of the label's own size: stay, then small steps in each direction. */
+const MOVES: readonly (readonly [number, number])[] = [
+  [0, 0], [0, -1], [0, 1], [1, 0], [-1, 0], [1, -1], [-1, -1], [1, 1], [-1, 1], [0, -2], [0, 2], [2, 0], [-2, 0],
+];
+
+/**
+ * Places rectangles one after the other (earlier ones win): each takes the first candidate move that
+ * overlaps nothing placed before and no obstacle, after being pushed inside `bounds`. Returns the
+ * offsets (px) chosen for each input; a rectangle with no free spot keeps its first, in-bounds spot.
+ */
+export function placeRects(rects: readonly Rect[], obstacles: readonly Rect[], bounds: { w: number; h: number }): { dx: number; dy: number }[] {
+  const placed: Rect[] = [];
+  return rects.map((r) => {
+    const inside = (x: number, y: number) => ({
+      x: Math.min(Math.max(x, 0), Math.max(0, bounds.w - r.w)),
+      y: Math.min(Math.max(y, 0), Math.max(0, bounds.h - r.h)),
+    });
+    let best = inside(r.x, r.y);
+    for (const [mx, my] of MOVES) {
+      const spot = inside(r.x + mx * r.w * 0.6, r.y + my * r.h * 0.9);
+      const box = { ...spot, w: r.w, h: r.h };
+      if (!placed.some((p) => overlaps(p, box)) && !obstacles.some((o) => overlaps(o, box))) {
+        best = spot;
+        break;
+      }
+    }
+    placed.push({ ...best, w: r.w, h: r.h });
+    return { dx: best.x - r.x, dy: best.y - r.y };
+  });
+}
+
+const scratch = new Vector3();
+const camSpace = new Vector3();
+
+/** The labels of a scene that are drawn now (visible up to the root, not faded out). */
+function visibleLabels(scene: Scene): Sprite[] {
+  const found: Sprite[] = [];
+  scene.traverseVisible((object) => {
+    const sprite = object as Sprite;
+    if (sprite.isSprite && sprite.userData.label && ((sprite.material.opacity ?? 1) > 0.05)) found.push(sprite);
+  });
+  return found;
+}
+
+/**
+ * Runs the collision pass for one view of `width`×`height` CSS px, avoiding the view's captions, and
+ * records the result on `element.dataset.labelRects`.
+ */
+export function placeLabels(scene: Scene, camera: PerspectiveCamera, element: HTMLElement, width: number, height: number): void {
+  const labels = visibleLabels(scene);
+  if (labels.length === 0) {
+    if (element.dataset.labelRects) delete element.dataset.labelRects;
+    return;
+  }
+  scene.updateMatrixWorld();
+  camera.updateMatrixWorld();
+  const tanHalf = Math.tan((camera.fov * Math.PI) / 360);
+  const rects: (Rect & { sprite: Sprite; spriteW: number; spriteH: number })[] = [];
+  for (const sprite of labels) {
+    sprite.getWorldPosition(scratch);
+    camSpace.copy(scratch).applyMatrix4(camera.matrixWorldInverse);
+    const depth = -camSpace.z;
+    if (depth <= camera.near) continue;
+    scratch.project(camera);
+    const info = sprite.userData.label as LabelInfo;
+    const pxPerUnit = height / (2 * depth * tanHalf);
+    const spriteW = sprite.scale.x * pxPerUnit;
+    const spriteH = sprite.scale.y * pxPerUnit;
+    const w = spriteW * info.widthFraction;
+    const h = spriteH * info.heightFraction;
+    const cx = ((scratch.x + 1) / 2) * width;
+    const cy = ((1 - scratch.y) / 2) * height;
+    rects.push({ sprite, spriteW, spriteH, x: cx - w / 2, y: cy - h / 2, w, h });
+  }
+  const viewBox = element.getBoundingClientRect();
+  const captions = [...element.querySelectorAll<HTMLElement>('.demo-view-caption')]
+    .filter((c) => c.checkVisibility?.() ?? true)
+    .map((c) => {
+      const r = c.getBoundingClientRect();
+      return { x: r.left - viewBox.left, y: r.top - viewBox.top, w: r.width, h: r.height };
+    });
+  const moves = placeRects(rects, captions, { w: width, h: height });
+  const placed: PlacedLabel[] = rects.map((r, i) => {
+    const { dx, dy } = moves[i]!;
+    // Moving the anchor by a fraction of the sprite moves the drawing the other way on screen.
+    r.sprite.center.set(0.5 - dx / r.spriteW, 0.5 + dy / r.spriteH);
+    return { text: (r.sprite.userData.label as LabelInfo).text, x: round(r.x + dx), y: round(r.y + dy), w: round(r.w), h: round(r.h) };
+  });
+  element.dataset.labelRects = JSON.stringify(placed);
+}
+
+const round = (v: number) => Math.round(v * 10) / 10;

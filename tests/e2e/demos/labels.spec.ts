@@ -1,0 +1,88 @@
+/**
+ * Labels in the 3D views never overlap each other or the views' captions (from their screen
+ * rectangles, as the stage's collision pass places them: `data-label-rects` on each view), on a
+ * desktop and on a 375-px phone, for every demo and for slide 54's composition.
+ */
+import type { Page } from '@playwright/test';
+import { DEMO_NAMES } from '../../../src/demos/names';
+import { test, expect, openRoute } from '../fixtures';
+
+interface Box {
+  text: string;
+  x: number;
+  y: number;
+  w: number;
+  h: number;
+}
+
+/** Every visible label and caption of every 3D view on the page, in viewport coordinates. */
+async function labelBoxes(page: Page): Promise<Box[][]> {
+  return page.evaluate(() => [
+    // The complex plane is an SVG: its point labels are text elements.
+    ...[...document.querySelectorAll<SVGSVGElement>('.demo svg:not(.plot-svg)')].map((drawing) =>
+      [...drawing.querySelectorAll<SVGTextElement>('text.cp-label')]
+        .filter((t) => t.checkVisibility() && t.textContent?.trim())
+        .map((t) => {
+          const r = t.getBoundingClientRect();
+          return { text: t.textContent ?? '', x: r.left, y: r.top, w: r.width, h: r.height };
+        }),
+    ),
+    ...[...document.querySelectorAll<HTMLElement>('.demo-view')].map((view) => {
+      const v = view.getBoundingClientRect();
+      const labels = (JSON.parse(view.dataset.labelRects ?? '[]') as Box[]).map((b) => ({ ...b, x: b.x + v.left, y: b.y + v.top }));
+      const captions = [...view.querySelectorAll<HTMLElement>('.demo-view-caption')]
+        .filter((c) => c.checkVisibility())
+        .map((c) => {
+          const r = c.getBoundingClientRect();
+          return { text: `caption "${c.textContent}"`, x: r.left, y: r.top, w: r.width, h: r.height };
+        });
+      return [...labels, ...captions];
+    }),
+  ]);
+}
+
+function collisions(views: Box[][]): string[] {
+  const hits: string[] = [];
+  const apart = (a: Box, b: Box) => a.x + a.w <= b.x + 1 || b.x + b.w <= a.x + 1 || a.y + a.h <= b.y + 1 || b.y + b.h <= a.y + 1;
+  for (const boxes of views) {
+    for (let i = 0; i < boxes.length; i++) {
+      for (let j = 0; j < i; j++) if (!apart(boxes[i]!, boxes[j]!)) hits.push(`"${boxes[i]!.text}" overlaps "${boxes[j]!.text}"`);
+    }
+  }
+  return hits;
+}
+
+/** Waits until the demo's views have drawn (and so placed their labels). */
+async function settled(page: Page): Promise<void> {
+  await expect(page.locator('.demo').first()).toBeVisible();
+  await page.waitForFunction(() => [...document.querySelectorAll<HTMLElement>('.demo-figure')].every((f) => Number(f.dataset.frames ?? 0) > 0));
+  await page.waitForTimeout(300);
+}
+
+for (const [label, viewport] of [
+  ['desktop', { width: 1280, height: 800 }],
+  ['phone', { width: 375, height: 812 }],
+] as const) {
+  test.describe(label, () => {
+    test.use({ viewport });
+
+    for (const name of DEMO_NAMES) {
+      test(`${name}: no two visible labels overlap, nor a label and a caption`, async ({ page }) => {
+        await openRoute(page, `#/demo/${name}`);
+        await settled(page);
+        const views = await labelBoxes(page);
+        expect(views.flat().length, 'the demo has labels or captions to check').toBeGreaterThan(0);
+        expect(collisions(views)).toEqual([]);
+      });
+    }
+
+    test('slide 54 (rotate-point composing two rotations): no labels overlap', async ({ page }) => {
+      await openRoute(page, '#/slide/54');
+      await page.locator('rotation-demo').scrollIntoViewIfNeeded();
+      await settled(page);
+      const views = await labelBoxes(page);
+      expect(views.flat().filter((b) => !b.text.startsWith('caption')).length, 'the composition has labels').toBeGreaterThan(2);
+      expect(collisions(views)).toEqual([]);
+    });
+  });
+}
