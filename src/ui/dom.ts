@@ -33,3 +33,11 @@ export function setTrustedHtml(el: Element, html: string): void {
   // The one sanctioned HTML sink: content rendered at build time from files in the repository.
   el.innerHTML = html; // trusted-html
 }
+
+/**
+ * Sets an element's text only when it differs: rewriting the same text still replaces the text node
+ * and makes the browser lay the page out again, which adds up in handlers that run per pointer move.
+ */
+export function setText(el: Element, text: string): void {
+  if (el.textContent !== text) el.textContent = text;
+}

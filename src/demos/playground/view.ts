@@ -12,7 +12,7 @@
  * `history.replaceState` (no history entry per keystroke); inside a slide the URL is left alone.
  */
 import { EULER_SEQUENCES, Quaternion, isProperEuler, type EulerSequence } from '../../math';
-import { h } from '../../ui/dom';
+import { h, setText } from '../../ui/dom';
 import {
   ENGINE_IDS,
   ENGINE_NAMES,
@@ -139,15 +139,17 @@ export const mount: MountDemo = (host, options) => {
   root.append(h('h2', { class: 'pg-heading' }, 'One rotation, every way of writing it'), fieldGrid);
 
   function messageFor(field: FieldUi, text: string, kind: 'error' | 'note' | ''): void {
-    field.message.textContent = text;
-    field.message.className = `pg-message${kind ? ` pg-message--${kind}` : ''}`;
-    field.message.hidden = text === '';
+    // Written only when it changes: this runs for every field on every drag move.
+    setText(field.message, text);
+    const className = `pg-message${kind ? ` pg-message--${kind}` : ''}`;
+    if (field.message.className !== className) field.message.className = className;
+    if (field.message.hidden !== (text === '')) field.message.hidden = text === '';
   }
 
   function markInvalid(field: FieldUi, invalid: readonly number[]): void {
     field.inputs.forEach((input, i) => {
       if (invalid.includes(i)) input.setAttribute('aria-invalid', 'true');
-      else input.removeAttribute('aria-invalid');
+      else if (input.hasAttribute('aria-invalid')) input.removeAttribute('aria-invalid');
     });
     field.root.classList.toggle('pg-field--invalid', invalid.length > 0);
   }
@@ -495,8 +497,8 @@ export const mount: MountDemo = (host, options) => {
     }
     renderGimbal(source);
     const rv = state.q.toRotationVector();
-    if (rotvecNote) rotvecNote.textContent = `Length |v| = θ = ${formatNumber(rv.length(), state.digits)} rad = ${formatNumber(rv.length() / DEG, 2)}°; direction = the axis.`;
-    if (eulerDescription) eulerDescription.textContent = describeSequence(state.seq);
+    if (rotvecNote) setText(rotvecNote, `Length |v| = θ = ${formatNumber(rv.length(), state.digits)} rad = ${formatNumber(rv.length() / DEG, 2)}°; direction = the axis.`);
+    if (eulerDescription) setText(eulerDescription, describeSequence(state.seq));
     view?.show(state.q);
     if (heavyTimer !== undefined) clearTimeout(heavyTimer);
     if (dragging) heavyTimer = setTimeout(renderHeavy, 150);
@@ -523,13 +525,16 @@ export const mount: MountDemo = (host, options) => {
         lines.push(`You typed (${typed}°): also a member of the family.`);
       }
     }
-    gimbalNote.textContent = lines.join(' ');
-    gimbalNote.hidden = lines.length === 0;
+    setText(gimbalNote, lines.join(' '));
+    if (gimbalNote.hidden !== (lines.length === 0)) gimbalNote.hidden = lines.length === 0;
     if (rpyNote) {
-      rpyNote.textContent = rpyFamily
-        ? `Gimbal lock (pitch ${formatNumber(rpyFamily.chosen[1], 2)}°): yaw and roll turn about the same line, so only yaw ${rpyFamily.fixed === 'sum' ? '+' : '−'} roll = ${formatNumber(rpyFamily.valueDeg, 2)}° is fixed; roll 0 was chosen.`
-        : '';
-      rpyNote.hidden = !rpyFamily;
+      setText(
+        rpyNote,
+        rpyFamily
+          ? `Gimbal lock (pitch ${formatNumber(rpyFamily.chosen[1], 2)}°): yaw and roll turn about the same line, so only yaw ${rpyFamily.fixed === 'sum' ? '+' : '−'} roll = ${formatNumber(rpyFamily.valueDeg, 2)}° is fixed; roll 0 was chosen.`
+          : '',
+      );
+      if (rpyNote.hidden !== !rpyFamily) rpyNote.hidden = !rpyFamily;
     }
     fieldById('euler').root.classList.toggle('pg-field--locked', family !== null);
     fieldById('rpy').root.classList.toggle('pg-field--locked', rpyFamily !== null);
