@@ -6,8 +6,8 @@ import slideIndex from 'virtual:slides-index';
 import { DEMO_NAMES, DEMO_TITLES } from '../demos/names';
 import { h } from '../ui/dom';
 import { renderNotFound } from './not-found';
-import { parseRoute, type Route } from './router';
-import type { AppContext, MountView, PageRoute, ViewHandle } from '../ui/view';
+import { parseRoute } from './router';
+import type { AppContext, MountView, PageRoute, Route, ViewHandle } from '../ui/view';
 
 /** The lecture's title, shown in the header and in every document title. */
 export const SITE_TITLE = 'Representations of 3D rotations';
@@ -110,6 +110,13 @@ function renderHeader(): HTMLElement {
   });
   document.addEventListener('click', (event) => {
     if (!menu.contains(event.target as Node)) menu.open = false;
+  });
+  // Escape closes it, as any popup; focus goes back to its button if it was inside the menu.
+  document.addEventListener('keydown', (event) => {
+    if (event.key !== 'Escape' || !menu.open) return;
+    menu.open = false;
+    event.preventDefault();
+    if (menu.contains(document.activeElement)) menu.querySelector('summary')?.focus();
   });
   const first = slideIndex[0]?.n ?? 40;
   return h(
