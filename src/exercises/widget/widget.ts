@@ -11,6 +11,7 @@ import { gradePart } from '../grading';
 import { NOT_SAVED_MESSAGE, progressStore, type ProgressResult, type ProgressStore } from '../progress';
 import type { AnswerPart, CustomGrader, Exercise, ExerciseVariant, GradeContext, StudentAnswer, Verdict } from '../types';
 import { createPartUI, type PartEnv, type PartUI } from './parts';
+import { announceAttempt, answerText } from '../attempt-event';
 
 /** Options of `mountExerciseWidget`. */
 export interface WidgetOptions {
@@ -239,6 +240,22 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
     }
     const allCorrect = graded.every((r) => r.verdict.status === 'correct');
     const progress = store.recordAttempt(exercise.id, allCorrect);
+    announceAttempt(root, {
+      exerciseId: exercise.id,
+      title: exercise.title,
+      seed: variant.seed,
+      parts: results.map((r) => ({
+        id: r.ui.part.id,
+        kind: r.ui.part.kind,
+        label: r.ui.part.label,
+        response: answerText(r.ui.read()),
+        result: r.verdict.status === 'correct' ? 'correct' : r.verdict.status === 'incorrect' ? 'incorrect' : 'neutral',
+      })),
+      correct: allCorrect,
+      attempts: progress.progress.attempts,
+      solved: progress.progress.solved,
+      at: progress.progress.updatedAt ?? Date.now(),
+    });
     const children: Node[] = [];
     if (graded.length === 1) {
       children.push(h('p', { class: 'exercise-verdict' }, h('strong', {}, allCorrect ? 'Correct.' : 'Not yet.'), allCorrect ? ' Well done.' : ''));

@@ -1,0 +1,67 @@
+/**
+ * The event a widget sends after each graded attempt, so that code outside the exercise engine can
+ * follow the student's work without the widget knowing about it: the answer memory (for the progress
+ * export) and the LMS reporter (src/lms) listen on the document.
+ */
+import type { AnswerKind, StudentAnswer } from './types';
+
+/** The event's name; it bubbles from the widget's root element. */
+export const ATTEMPT_EVENT = 'exercise-attempt';
+
+/** One part of a graded attempt. */
+export interface AttemptPart {
+  readonly id: string;
+  readonly kind: AnswerKind;
+  /** The part's label, if the exercise has several parts. */
+  readonly label?: string;
+  /** The student's answer as text (see `answerText`). */
+  readonly response: string;
+  /** `neutral`: an explanation the student judges themselves. */
+  readonly result: 'correct' | 'incorrect' | 'neutral';
+}
+
+/** What one graded attempt was. */
+export interface AttemptDetail {
+  readonly exerciseId: string;
+  readonly title: string;
+  readonly seed: number;
+  readonly parts: readonly AttemptPart[];
+  /** Every graded part right. */
+  readonly correct: boolean;
+  /** Attempts so far, this one included, and whether the exercise is solved (it stays solved). */
+  readonly attempts: number;
+  readonly solved: boolean;
+  /** When (ms since 1970). */
+  readonly at: number;
+}
+
+const round = (n: number) => String(Math.round(n * 1e4) / 1e4);
+
+/**
+ * An answer as one line of text: typed text as typed, choices as their ids joined by commas, a
+ * rotation as its quaternion `x i + y j + z k + w` (four decimals, the order the site uses).
+ */
+export function answerText(answer: StudentAnswer): string {
+  switch (answer.kind) {
+    case 'text':
+      return answer.text.trim();
+    case 'choices':
+      return answer.selected.join(',');
+    case 'rotation': {
+      const { x, y, z, w } = answer.q;
+      return `${round(x)} i + ${round(y)} j + ${round(z)} k + ${round(w)}`;
+    }
+  }
+}
+
+/** Sends `detail` from `target` (bubbling, so a listener on the document hears every widget). */
+export function announceAttempt(target: EventTarget, detail: AttemptDetail): void {
+  target.dispatchEvent(new CustomEvent<AttemptDetail>(ATTEMPT_EVENT, { detail, bubbles: true }));
+}
+
+/** Calls `listener` for every graded attempt under `target`; returns the function that stops it. */
+export function onAttempt(target: EventTarget, listener: (detail: AttemptDetail) => void): () => void {
+  const handler = (event: Event) => listener((event as CustomEvent<AttemptDetail>).detail);
+  target.addEventListener(ATTEMPT_EVENT, handler);
+  return () => target.removeEventListener(ATTEMPT_EVENT, handler);
+}

@@ -1,0 +1,99 @@
+/**
+ * The SCORM 1.2 package, for real: made from the built site (as `npm run package:scorm` does), its
+ * manifest validated against the SCORM 1.2 schemas with xmllint, unzipped, and launched in a frame
+ * of a page that runs scorm-again (an LMS run-time). A scripted student answers; the test reads what
+ * the LMS received: score, completion, and one interaction per answer with response and result.
+ */
+import { copyFileSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { dirname, join, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { unzipSync } from 'fflate';
+import type { Page } from '@playwright/test';
+import { discoverExercises } from '../../src/exercises/format/discover';
+import { packageFiles, validateManifest, zipPackage } from '../../scripts/scorm/package';
+// @ts-expect-error plain ES module without types
+import { startStaticServer } from '../../scripts/static-server.mjs';
+import { test, expect } from './fixtures';
+
+const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
+const DIST = resolve(process.env.E2E_DIST ?? join(ROOT, 'dist'));
+let work = '';
+let host: { url: string; close: () => Promise<void> } | undefined;
+let zipFiles: string[] = [];
+
+test.describe.configure({ mode: 'serial' });
+
+test.beforeAll(async () => {
+  work = mkdtempSync(join(tmpdir(), 'scorm-e2e-'));
+  const zip = zipPackage(packageFiles(DIST, { identifier: 'rotations-lecture', version: 'test', title: 'Representations of 3D rotations', itemTitle: 'Lecture and exercises' }));
+  const unzipped = unzipSync(zip);
+  zipFiles = Object.keys(unzipped);
+  for (const [path, data] of Object.entries(unzipped)) {
+    mkdirSync(dirname(join(work, 'package', path)), { recursive: true });
+    writeFileSync(join(work, 'package', path), data);
+  }
+  for (const f of ['lms.html', 'lms.js']) copyFileSync(join(ROOT, 'tests/fixtures/lms', f), join(work, f));
+  copyFileSync(join(ROOT, 'node_modules/scorm-again/dist/scorm12.min.js'), join(work, 'scorm12.min.js'));
+  host = await startStaticServer({ dir: work });
+});
+
+test.afterAll(async () => {
+  await host?.close();
+  if (work) rmSync(work, { recursive: true, force: true });
+});
+
+type Sets = [string, string][];
+const lmsLog = (page: Page) => page.evaluate(() => (window as unknown as { lmsLog: { initialized: number; commits: number; finished: number; sets: Sets } }).lmsLog);
+const lmsData = (page: Page) => page.evaluate(() => (window as unknown as { API: { getFlattenedCMI(): Record<string, string> } }).API.getFlattenedCMI());
+
+test('the zip has imsmanifest.xml and the schemas at its root, and the manifest validates against the SCORM 1.2 schemas', () => {
+  for (const f of ['imsmanifest.xml', 'imscp_rootv1p1p2.xsd', 'adlcp_rootv1p2.xsd', 'imsmd_rootv1p2p1.xsd', 'ims_xml.xsd', 'index.html', 'sw.js']) expect(zipFiles).toContain(f);
+  expect(validateManifest(join(work, 'package', 'imsmanifest.xml'))).toMatch(/imsmanifest\.xml validates$/);
+  // A manifest with a wrong SCO type is refused: the validator really checks.
+  const bad = join(work, 'bad-manifest.xml');
+  writeFileSync(bad, readFileSync(join(work, 'package', 'imsmanifest.xml'), 'utf8').replace('adlcp:scormtype="sco"', 'adlcp:scormtype="lesson"'));
+  expect(() => validateManifest(bad)).toThrow(/does not validate/);
+});
+
+test('in an LMS frame, a student answering an exercise reaches the LMS: score, completion, interactions', async ({ page }) => {
+  await page.goto(`${host!.url}lms.html?launch=${encodeURIComponent('package/index.html#/exercise/left-90')}`);
+  const frame = page.frameLocator('iframe');
+  await expect(frame.getByRole('heading', { level: 1 })).toBeVisible();
+  await expect.poll(async () => (await lmsLog(page)).initialized).toBe(1);
+  await expect.poll(async () => (await lmsData(page))['cmi.core.lesson_status']).toBe('incomplete');
+  expect((await lmsData(page))['cmi.core.score.raw']).toBe('0');
+
+  // A wrong answer first (turns right instead of left), then the right one.
+  const field = frame.getByRole('textbox', { name: /^Answer/ });
+  await field.fill('(1 - j)/sqrt(2)');
+  await frame.getByRole('button', { name: 'Check' }).click();
+  await expect(frame.locator('.exercise-status')).toHaveText(/^Not yet/);
+  await field.fill('cos(45°) + sin(45°) j');
+  await frame.getByRole('button', { name: 'Check' }).click();
+  await expect(frame.locator('.exercise-status')).toHaveText(/^Correct/);
+
+  await expect.poll(async () => (await lmsData(page))['cmi.interactions.1.result']).toBe('correct');
+  const data = await lmsData(page);
+  expect(data['cmi.interactions.0.id']).toBe('left-90.answer');
+  expect(data['cmi.interactions.0.type']).toBe('fill-in');
+  expect(data['cmi.interactions.0.student_response']).toBe('(1 - j)/sqrt(2)');
+  expect(data['cmi.interactions.0.result']).toBe('wrong');
+  expect(data['cmi.interactions.1.id']).toBe('left-90.answer');
+  expect(data['cmi.interactions.1.student_response']).toBe('cos(45°) + sin(45°) j');
+  expect(data['cmi.interactions.1.time']).toMatch(/^\d\d:\d\d:\d\d$/);
+  // One exercise of the set solved: the score is its share, in percent; not complete yet.
+  const total = discoverExercises().filter((e) => !e.error).length;
+  expect(data['cmi.core.score.raw']).toBe(String(Math.round(100 / total)));
+  expect(data['cmi.core.score.min']).toBe('0');
+  expect(data['cmi.core.score.max']).toBe('100');
+  expect(data['cmi.core.lesson_status']).toBe('incomplete');
+  const log = await lmsLog(page);
+  // Committed after each attempt, so the gradebook is current even if the window is closed abruptly.
+  expect(log.commits).toBeGreaterThanOrEqual(3);
+
+  // Leaving the page ends the session (LMSFinish), with exit "suspend" while the set is not complete.
+  await page.evaluate(() => (document.querySelector('iframe') as HTMLIFrameElement).remove());
+  await expect.poll(async () => (await lmsLog(page)).finished).toBe(1);
+  expect((await lmsData(page))['cmi.core.exit']).toBe('suspend');
+});
