@@ -5,7 +5,7 @@
  */
 import { describe, expect, test } from 'vitest';
 import { readSlideIndex } from '../../../build/lecture-plugin';
-import { discoverExercises, exerciseDirs } from '../../../src/exercises/format/discover';
+import { discoverExercises, exerciseDirs } from '../../../build/exercises/discover';
 
 /**
  * The slides that teach something to practise (complex numbers, the quaternion algebra, rotations,

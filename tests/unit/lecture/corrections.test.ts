@@ -6,7 +6,7 @@
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import { readSlideSources } from '../../../build/lecture-plugin';
-import { lockAnglesDeg } from '../../../src/demos/gimbal-lock-state';
+import { lockAnglesDeg } from '../../../src/demos/gimbal-lock/state';
 import { DEMO_DESCRIPTIONS } from '../../../src/lecture/demo-descriptions';
 import { Quaternion, Vec3, degToRad, lerp, nlerp, slerp, type Vec3Like } from '../../../src/math';
 
