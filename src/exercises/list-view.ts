@@ -11,6 +11,7 @@ import { h, setTrustedHtml } from '../ui/dom';
 import type { AppContext, MountView, PageRoute, Query } from '../ui/view';
 import type { AnswerPart, Exercise, ExerciseVariant } from './types';
 import { readProgress, type Progress } from './progress';
+import { formatScore } from './score';
 import './list-view.css';
 
 /** Progress of one exercise as the list shows it (attempts, solved). */
@@ -67,6 +68,9 @@ const KIND_NAMES: Readonly<Record<string, string>> = {
   choice: 'choice',
   explain: 'explanation',
   orientation: 'turn the model',
+  matrix: 'matrix',
+  euler: 'Euler angles',
+  'axis-angle': 'axis and angle',
 };
 
 /** The list page and the print sheet. */
@@ -207,7 +211,7 @@ function renderItem(e: ExerciseInfo): HTMLElement {
   const status = p?.solved
     ? h('span', { class: 'progress solved' }, '✓ Solved', p.attempts ? ` · ${p.attempts} ${p.attempts === 1 ? 'attempt' : 'attempts'}` : '')
     : p && p.attempts > 0
-      ? h('span', { class: 'progress tried' }, `Not solved yet · ${p.attempts} ${p.attempts === 1 ? 'attempt' : 'attempts'}`)
+      ? h('span', { class: 'progress tried' }, `Not solved yet · ${p.attempts} ${p.attempts === 1 ? 'attempt' : 'attempts'}${p.best ? ` · best score ${formatScore(p.best)}` : ''}`)
       : h('span', { class: 'progress new' }, 'Not started');
   const meta = [
     e.difficulty,

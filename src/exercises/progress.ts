@@ -14,6 +14,8 @@ export interface Progress {
   readonly solved: boolean;
   /** When the last attempt was made (ms since 1970), if ever. */
   readonly updatedAt?: number;
+  /** The best score so far, 0 to 1 (partial credit: the weighted share of right parts); absent in older data. */
+  readonly best?: number;
 }
 
 /** The result of a read or write: the progress, and whether storage worked. */
@@ -63,9 +65,12 @@ export class ProgressStore {
   }
 
   /** Counts one graded attempt; `correct` marks the exercise solved (it stays solved). */
-  recordAttempt(id: string, correct: boolean, now = Date.now()): ProgressResult {
+  recordAttempt(id: string, correct: boolean, now = Date.now(), score: number = correct ? 1 : 0): ProgressResult {
     const before = this.get(id).progress;
-    const progress: Progress = { attempts: before.attempts + 1, solved: before.solved || correct, updatedAt: now };
+    const solved = before.solved || correct;
+    const best = Math.max(before.best ?? 0, clampScore(score));
+    // Only a partial score is kept: solved means 100 %, and nothing right means no score (older data had none).
+    const progress: Progress = solved || best === 0 ? { attempts: before.attempts + 1, solved, updatedAt: now } : { attempts: before.attempts + 1, solved, updatedAt: now, best };
     return this.write(id, progress);
   }
 
@@ -115,7 +120,15 @@ function parseProgress(raw: string): Progress | undefined {
   if (typeof v.attempts !== 'number' || !Number.isInteger(v.attempts) || v.attempts < 0 || v.attempts > 1e9) return undefined;
   if (typeof v.solved !== 'boolean') return undefined;
   const updatedAt = typeof v.updatedAt === 'number' && Number.isFinite(v.updatedAt) ? v.updatedAt : undefined;
-  return updatedAt === undefined ? { attempts: v.attempts, solved: v.solved } : { attempts: v.attempts, solved: v.solved, updatedAt };
+  const progress: { attempts: number; solved: boolean; updatedAt?: number; best?: number } = { attempts: v.attempts, solved: v.solved };
+  if (updatedAt !== undefined) progress.updatedAt = updatedAt;
+  // A best score is optional (data saved before partial credit has none); a bad one is dropped, not fatal.
+  if (typeof v.best === 'number' && v.best > 0 && v.best < 1) progress.best = v.best;
+  return progress;
+}
+
+function clampScore(score: number): number {
+  return Number.isFinite(score) ? Math.min(1, Math.max(0, score)) : 0;
 }
 
 function defaultStorage(): Storage | null {

@@ -9,6 +9,7 @@ import '../exercises.css';
 import { h, setTrustedHtml } from '../../ui/dom';
 import { gradePart } from '../grading';
 import { NOT_SAVED_MESSAGE, progressStore, type ProgressResult, type ProgressStore } from '../progress';
+import { exerciseScore, formatScore } from '../score';
 import type { AnswerPart, CustomGrader, Exercise, ExerciseVariant, GradeContext, StudentAnswer, Verdict } from '../types';
 import { createPartUI, type PartEnv, type PartUI } from './parts';
 
@@ -129,8 +130,8 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
   // ---- progress
   let solvedNow = false;
   const showProgress = (r: ProgressResult) => {
-    const { attempts, solved } = r.progress;
-    attemptsText.textContent = `Attempts: ${attempts} · ${solved ? 'Solved' : 'Not solved yet'}`;
+    const { attempts, solved, best } = r.progress;
+    attemptsText.textContent = `Attempts: ${attempts} · ${solved ? 'Solved' : 'Not solved yet'}${!solved && best ? ` · best score ${formatScore(best)}` : ''}`;
     root.dataset.solved = String(solved);
     storageNote.hidden = r.saved;
     storageNote.textContent = r.saved ? '' : `${NOT_SAVED_MESSAGE} (${r.problem ?? 'unknown problem'})`;
@@ -239,7 +240,9 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
       return;
     }
     const allCorrect = graded.every((r) => r.verdict.status === 'correct');
-    const progress = store.recordAttempt(exercise.id, allCorrect);
+    const score = exerciseScore(graded.map((r) => ({ part: r.ui.part, verdict: r.verdict }))) ?? 0;
+    status.dataset.score = String(score);
+    const progress = store.recordAttempt(exercise.id, allCorrect, Date.now(), score);
     const children: Node[] = [];
     if (graded.length === 1) {
       children.push(h('p', { class: 'exercise-verdict' }, h('strong', {}, allCorrect ? 'Correct.' : 'Not yet.'), allCorrect ? ' Well done.' : ''));
@@ -247,7 +250,12 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
     } else {
       const right = graded.filter((r) => r.verdict.status === 'correct').length;
       children.push(
-        h('p', { class: 'exercise-verdict' }, h('strong', {}, allCorrect ? 'Correct.' : 'Not yet.'), allCorrect ? ' Every part is right.' : ` ${right} of ${graded.length} parts are right.`),
+        h(
+          'p',
+          { class: 'exercise-verdict' },
+          h('strong', {}, allCorrect ? 'Correct.' : 'Not yet.'),
+          allCorrect ? ' Every part is right.' : ` ${right} of ${graded.length} parts are right: score ${formatScore(score)}.`,
+        ),
       );
       for (const r of graded) {
         const ok = r.verdict.status === 'correct';

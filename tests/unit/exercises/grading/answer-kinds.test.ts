@@ -10,7 +10,7 @@ import type { AnswerPart, Verdict } from '../../../../src/exercises/types';
 import { axisAnglePart, CTX, eulerPart, matrixPart, rules } from './helpers';
 
 const grade = (part: AnswerPart, text: string): Verdict => gradePart(part, { kind: 'text', text }, CTX);
-const rowsText = (rows: readonly (readonly number[])[]) => `[${rows.map((r) => `[${r.join(', ')}]`).join(', ')}]`;
+const rowsText = (rows: readonly (readonly (number | string)[])[]) => `[${rows.map((r) => `[${r.join(', ')}]`).join(', ')}]`;
 
 describe('matrix answers', () => {
   // A quarter turn to the left: columns (0, 0, −1), (0, 1, 0), (1, 0, 0).
