@@ -15,6 +15,19 @@ export function seedOf(route: PageRoute): number | undefined {
   return Number(raw);
 }
 
+/**
+ * What to say when `?seed=` names no variant (out of range, 0, or not a number): the note, and the
+ * seed actually shown. Undefined when the seed is absent or names a variant.
+ */
+export function seedNote(raw: string | undefined, seeds: readonly number[]): { text: string; seed: number } | undefined {
+  if (raw === undefined || seeds.length === 0) return undefined;
+  const seed = /^\d{1,9}$/.test(raw) ? Number(raw) : undefined;
+  if (seed !== undefined && seeds.includes(seed)) return undefined;
+  const count = seeds.length === 1 ? 'there is 1 variant' : `there are ${seeds.length} variants`;
+  const asked = seed === undefined ? `"${raw.length > 20 ? raw.slice(0, 19) + '…' : raw}" is not a variant number` : `there is no variant ${seed}`;
+  return { text: `The address asks for seed ${raw === '' ? '(empty)' : raw}, but ${asked}: ${count}; showing variant 1.`, seed: seeds[0] };
+}
+
 export const mountView: MountView = async (host, route, app) => {
   const id = route.kind === 'exercise' ? route.id : '';
   const info = exercises.find((e) => e.id === id);
@@ -44,6 +57,13 @@ export const mountView: MountView = async (host, route, app) => {
   }
   const { mountExerciseWidget } = await import('./widget/widget');
   const widget = mountExerciseWidget(host, loaded.exercise, { seed: seedOf(route), embedded: false, grader: loaded.grader });
+  const note = seedNote(route.query.seed, loaded.exercise.variants.map((v: { seed: number }) => v.seed));
+  if (note) {
+    widget.root.querySelector('.exercise-header')?.append(h('p', { class: 'exercise-seed-note', role: 'note' }, note.text));
+    // Rewrite the address to the variant shown, without a new history entry or a reload of the view.
+    const query = new URLSearchParams({ ...route.query, seed: String(note.seed) });
+    history.replaceState(history.state, '', `#/exercise/${id}?${query.toString()}`);
+  }
   return {
     dispose: () => widget.dispose(),
   };
