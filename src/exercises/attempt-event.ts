@@ -3,7 +3,10 @@
  * follow the student's work without the widget knowing about it: the answer memory (for the progress
  * export) and the LMS reporter (src/lms) listen on the document.
  */
-import type { AnswerKind, StudentAnswer } from './types';
+import type { AnswerPart, StudentAnswer } from './types';
+
+/** The answer kind of a part. */
+export type AnswerKind = AnswerPart['kind'];
 
 /** The event's name; it bubbles from the widget's root element. */
 export const ATTEMPT_EVENT = 'exercise-attempt';
