@@ -51,8 +51,12 @@ export function placeRects(rects: readonly Rect[], obstacles: readonly Rect[], b
       y: Math.min(Math.max(y, 0), Math.max(0, bounds.h - r.h)),
     });
     let best = inside(r.x, r.y);
-    for (const [mx, my] of MOVES) {
-      const spot = inside(r.x + mx * r.w * 0.6, r.y + my * r.h * 0.9);
+    const spots = MOVES.map(([mx, my]) => inside(r.x + mx * r.w * 0.6, r.y + my * r.h * 0.9));
+    // Then just beside each thing in the way (a caption is wide: small steps may not clear it).
+    for (const o of [...obstacles, ...placed]) {
+      spots.push(inside(r.x, o.y + o.h + 1), inside(r.x, o.y - r.h - 1), inside(o.x + o.w + 1, r.y), inside(o.x - r.w - 1, r.y));
+    }
+    for (const spot of spots) {
       const box = { ...spot, w: r.w, h: r.h };
       if (!placed.some((p) => overlaps(p, box)) && !obstacles.some((o) => overlaps(o, box))) {
         best = spot;

@@ -45,13 +45,19 @@ export function createLayout(host: HTMLElement, options: LayoutOptions): DemoLay
   const views = captions.map((caption) =>
     h('div', { class: 'demo-view' }, caption ? h('span', { class: 'demo-view-caption', 'aria-hidden': 'true' }, caption) : null),
   );
-  // In a slide the description is for screen readers only (the slide's text says what to look at);
-  // on the demo's own page everyone sees it.
-  const description = h('p', { class: options.embedded ? 'demo-description visually-hidden' : 'demo-description', id: `${id}-description` });
+  // The long text description is for screen readers (the figure's aria-describedby) and for print;
+  // on screen a "Describe" button shows it to anyone who wants the picture in words.
+  const description = h('p', { class: 'demo-description is-collapsed', id: `${id}-description` });
+  const describeButton = h('button', { type: 'button', class: 'demo-describe', 'aria-expanded': 'false', 'aria-controls': `${id}-description` }, 'Describe');
+  describeButton.addEventListener('click', () => {
+    const open = describeButton.getAttribute('aria-expanded') !== 'true';
+    describeButton.setAttribute('aria-expanded', String(open));
+    description.classList.toggle('is-collapsed', !open);
+  });
   const figure = h('div', { class: 'demo-figure', 'data-views': views.length, 'aria-describedby': `${id}-description` }, ...views);
   const readouts = h('div', { class: 'demo-readouts' });
   const controls = h('div', { class: 'demo-controls' });
-  const panel = h('div', { class: 'demo-panel' }, readouts, controls, description);
+  const panel = h('div', { class: 'demo-panel' }, readouts, controls, h('div', { class: 'demo-describe-row' }, describeButton), description);
   const root = h(
     'section',
     { class: `demo ${options.embedded ? 'demo--embedded' : 'demo--page'}`, 'aria-label': options.label },

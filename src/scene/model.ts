@@ -3,6 +3,7 @@
  * an aircraft with an obvious nose and top, axis arrows with X/Y/Z letters in red/green/blue,
  * and a light rig. The caller adds them to a scene; `disposeObject` (stage.ts) frees them.
  */
+import { AXIS_COLOR } from '../ui/palette';
 import type { LabelInfo } from './labels';
 import {
   AmbientLight,
@@ -23,7 +24,7 @@ import {
 import { Quaternion, Vec3, type Vec3Like } from '../math';
 
 /** Axis colours (DESIGN.md / issue 5: X red, Y green, Z blue), as in the page's --x/--y/--z. */
-export const AXIS_COLORS = { x: 0xc62828, y: 0x2e7d32, z: 0x1565c0 } as const;
+export const AXIS_COLORS = { x: AXIS_COLOR.x.hex, y: AXIS_COLOR.y.hex, z: AXIS_COLOR.z.hex } as const;
 
 /**
  * An aircraft whose nose points along +Z and whose top (the tail fin) points along +Y, wings along X
@@ -138,7 +139,7 @@ export function createArrow(length: number, color: number, radius = 0.025): Grou
   return group;
 }
 
-const CSS_COLORS = { x: '#c62828', y: '#2e7d32', z: '#1565c0' } as const;
+const CSS_COLORS = { x: AXIS_COLOR.x.css, y: AXIS_COLOR.y.css, z: AXIS_COLOR.z.css } as const;
 
 /**
  * World axes: red X, green Y, blue Z arrows of `length`, each with its letter at the tip, so the

@@ -134,3 +134,16 @@ export function parseComplexState(input: Readonly<Record<string, string>>): { st
   if (input.conj !== undefined) conjugate = input.conj === '1' || input.conj === 'true' || input.conj === '';
   return { state: { z, angleDeg, magnitude, conjugate }, problems };
 }
+
+/** "1 multiplication", "3 multiplications": a count with its noun, singular for one. */
+export function plural(count: number, noun: string): string {
+  return `${count} ${noun}${count === 1 ? '' : 's'}`;
+}
+
+const SUPERSCRIPT_DIGITS = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+
+/** `base` to the power `n` as read on the slides: "z·c" for 1, "z·c²", "z·c¹²" (superscript digits). */
+export function powerText(base: string, n: number): string {
+  if (n === 1) return base;
+  return base + String(n).replace(/\d/g, (d) => SUPERSCRIPT_DIGITS[Number(d)]!);
+}

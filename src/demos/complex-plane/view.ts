@@ -15,6 +15,8 @@ import {
   MAG_MIN,
   multiplier,
   parseComplexState,
+  plural,
+  powerText,
   productFacts,
   stepsForFullTurn,
   wrapDeg,
@@ -373,12 +375,12 @@ export const mount: MountDemo = (host, options) => {
     status.textContent = f.pureRotation
       ? `|c| = 1: multiplying by c is a pure rotation by ${deg(f.argCDeg)}.`
       : `|c| = ${formatNumber(f.c.abs(), 2)}: multiplying by c rotates by ${deg(f.argCDeg)} and scales by ${formatNumber(f.c.abs(), 2)}.`;
-    walkNote.textContent = trail.length > 1 ? `Walked ${trail.length - 1} step${trail.length > 2 ? 's' : ''}: z·c^${trail.length - 1}.` : '';
+    walkNote.textContent = trail.length > 1 ? `Walked ${plural(trail.length - 1, 'step')}: ${powerText('z·c', trail.length - 1)}.` : '';
     layout.describe(
       `The complex plane: z = ${complexText(f.z, 2)} (blue) at ${deg(f.argZDeg)}, c = ${complexText(f.c, 2)} (purple) at ${deg(f.argCDeg)}, ` +
         `and their product z·c = ${complexText(f.product, 2)} (orange) at ${deg(f.argProductDeg)}, ${f.pureRotation ? 'on the same circle as z' : `${formatNumber(f.c.abs(), 2)} times as far out as z`}. ` +
         (state.conjugate ? `The conjugate z̄ = ${complexText(conj, 2)} (grey) is z mirrored across the real axis. ` : '') +
-        (trail.length > 1 ? `A dotted trail shows ${trail.length - 1} multiplications by c. ` : '') +
+        (trail.length > 1 ? `A dotted trail shows ${plural(trail.length - 1, 'multiplication')} by c. ` : '') +
         'The dashed circle is the unit circle.',
     );
   }

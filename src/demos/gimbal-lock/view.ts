@@ -12,6 +12,7 @@
  * State keys (deep link `#/demo/gimbal-lock?seq=ZXZ&a=10&b=0&c=20`, or element attributes):
  * `seq` (an intrinsic sequence such as XYZ, YXZ, ZYX, ZXZ), `a`, `b`, `c` (degrees).
  */
+import { AXIS_COLOR } from '../../ui/palette';
 import { CylinderGeometry, Group, Mesh, MeshStandardMaterial, SphereGeometry, TorusGeometry } from 'three';
 import { degToRad, isProperEuler, Quaternion, type IntrinsicEulerSequence } from '../../math';
 import { h } from '../../ui/dom';
@@ -37,7 +38,7 @@ import type { MountDemo } from '../types';
 
 const RING_RADII = [2.1, 1.78, 1.46] as const;
 const CAMERA_POSITION: [number, number, number] = [5.6, 3.9, 6.6];
-const LETTER_COLOR = { X: '#c62828', Y: '#2e7d32', Z: '#1565c0' } as const;
+const LETTER_COLOR = { X: AXIS_COLOR.x.css, Y: AXIS_COLOR.y.css, Z: AXIS_COLOR.z.css } as const;
 const AXIS_INDEX = { X: 0, Y: 1, Z: 2 } as const;
 type Letter = keyof typeof AXIS_INDEX;
 const LETTERS: readonly Letter[] = ['X', 'Y', 'Z'];
@@ -265,9 +266,10 @@ export const mount: MountDemo = (host, options) => {
     const lock = lockStatus(state);
     const locked = lock.level === 'locked';
     for (const [i, ring] of rings.entries()) {
+      // The two aligned rings glow in their own colour: the lock shows without breaking RGB = XYZ.
       const glow = locked && i < 2;
-      ring.material.emissive.setHex(glow ? 0xf97316 : 0x000000);
-      ring.material.emissiveIntensity = glow ? 0.3 : 0;
+      ring.material.emissive.copy(ring.material.color);
+      ring.material.emissiveIntensity = glow ? 0.45 : 0;
     }
     badge.hidden = !locked;
     const [la, , lc] = [state.seq[0], state.seq[1], state.seq[2]];

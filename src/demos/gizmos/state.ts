@@ -7,6 +7,7 @@
  *
  * @module
  */
+import { AXIS_COLOR } from '../../ui/palette';
 import { Mat3, Quaternion, Vec3, degToRad, radToDeg, type EulerSequence, type QuaternionLike, type Vec3Like } from '../../math';
 
 /** The three gizmos of slides 69–71. */
@@ -29,11 +30,7 @@ export type AxisName = 'x' | 'y' | 'z';
 export const AXES: readonly AxisName[] = ['x', 'y', 'z'];
 
 /** The axis colours (Red = X, Green = Y, Blue = Z), as CSS hex and three.js numbers. */
-export const AXIS_COLORS: Readonly<Record<AxisName, { css: string; hex: number }>> = {
-  x: { css: '#c62828', hex: 0xc62828 },
-  y: { css: '#2e7d32', hex: 0x2e7d32 },
-  z: { css: '#1565c0', hex: 0x1565c0 },
-};
+export const AXIS_COLORS: Readonly<Record<AxisName, { css: string; hex: number }>> = AXIS_COLOR;
 
 /** The world or the model's own axes: the gizmo's "space" (three.js TransformControls `space`). */
 export type Space = 'world' | 'local';

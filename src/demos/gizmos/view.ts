@@ -42,6 +42,7 @@ import {
 import { h } from '../../ui/dom';
 import type { MountDemo } from '../types';
 import '../../scene/plot.css';
+import './style.css';
 
 /** TransformControls' handle size (1 = three.js default); a bit larger is easier to hit on a phone. */
 const GIZMO_SIZE = 1.1;
@@ -106,7 +107,10 @@ export const mount: MountDemo = (host, { embedded, state }) => {
   const modeButtons = new Map<GizmoMode, HTMLButtonElement>();
   for (const m of ['translate', 'rotate', 'scale'] as GizmoMode[]) {
     const info = MODE_INFO[m];
-    modeButtons.set(m, button(`${info.label} (${info.key.toUpperCase()})`, () => setMode(m), { 'aria-keyshortcuts': info.key.toUpperCase() }));
+    const modeButton = button(`${info.label} (${info.key.toUpperCase()})`, () => setMode(m), { 'aria-keyshortcuts': info.key.toUpperCase() });
+    // The key is a keyboard hint: a touch screen shows the mode's name only.
+    modeButton.replaceChildren(info.label, h('span', { class: 'hint-pointer' }, ` (${info.key.toUpperCase()})`));
+    modeButtons.set(m, modeButton);
   }
   const spaceToggle = checkbox('Gizmo on the model’s own axes (local) (Q)', space === 'local', (v) => {
     space = v ? 'local' : 'world';
@@ -182,14 +186,20 @@ export const mount: MountDemo = (host, { embedded, state }) => {
     });
   }
 
-  layout.readouts.append(
-    h('div', { class: 'demo-b-main-controls' }, h('div', { class: 'demo-buttons', role: 'group', 'aria-label': 'Gizmo' }, ...modeButtons.values())),
+  // The rotation's readouts are hidden while translating: moving the model does not change q.
+  const rotationReadouts = h(
+    'div',
+    { class: 'gz-rotation-readouts' },
     qReadout.element,
     normReadout.element,
     h('div', { class: 'demo-b-main-controls' }, eulerSelect.element),
     eulerReadout.element,
     lockNote,
     axisAngleReadout.element,
+  );
+  layout.readouts.append(
+    h('div', { class: 'demo-b-main-controls' }, h('div', { class: 'demo-buttons', role: 'group', 'aria-label': 'Gizmo' }, ...modeButtons.values())),
+    rotationReadouts,
     positionReadout.element,
     scaleReadout.element,
     matrix,
@@ -238,6 +248,7 @@ export const mount: MountDemo = (host, { embedded, state }) => {
     gizmo.setMode(mode);
     gizmo.setSpace(space);
     for (const [m, b] of modeButtons) b.setAttribute('aria-pressed', String(m === mode));
+    rotationReadouts.hidden = mode === 'translate';
     spaceToggle.input.checked = space === 'local';
   }
 

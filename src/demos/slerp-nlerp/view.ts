@@ -12,6 +12,7 @@
  * Deep-link state (all optional): `preset` = quarter | wide | negative | tilted, `t` (0…1),
  * `shortest` = 0 | 1.
  */
+import { METHOD_COLOR } from '../../ui/palette';
 import {
   BufferAttribute,
   BufferGeometry,
@@ -67,7 +68,7 @@ const REDUCED_STEP = 0.1;
 const REDUCED_STEP_MS = 450;
 /** The key sliders use yaw, pitch, roll (intrinsic Y, X, Z: the aircraft's heading, climb and bank). */
 const KEY_SEQUENCE: EulerSequence = 'YXZ';
-const METHOD_COLORS: Readonly<Record<Method, number>> = { lerp: 0x0f766e, nlerp: 0xb45309, slerp: 0x7c3aed };
+const METHOD_COLORS: Readonly<Record<Method, number>> = { lerp: METHOD_COLOR.lerp.hex, nlerp: METHOD_COLOR.nlerp.hex, slerp: METHOD_COLOR.slerp.hex };
 
 interface MethodView {
   readonly method: Method;

@@ -55,7 +55,8 @@ function collisions(views: Box[][]): string[] {
 /** Waits until the demo's views have drawn (and so placed their labels). */
 async function settled(page: Page): Promise<void> {
   await expect(page.locator('.demo').first()).toBeVisible();
-  await page.waitForFunction(() => [...document.querySelectorAll<HTMLElement>('.demo-figure')].every((f) => Number(f.dataset.frames ?? 0) > 0));
+  // A WebGL figure has drawn at least once (and so placed its labels); the SVG complex plane draws at once.
+  await page.waitForFunction(() => [...document.querySelectorAll<HTMLElement>('.demo-figure:has(canvas)')].every((f) => Number(f.dataset.frames ?? 0) > 0));
   await page.waitForTimeout(300);
 }
 
@@ -79,6 +80,7 @@ for (const [label, viewport] of [
     test('slide 54 (rotate-point composing two rotations): no labels overlap', async ({ page }) => {
       await openRoute(page, '#/slide/54');
       await page.locator('rotation-demo').scrollIntoViewIfNeeded();
+      await expect(page.locator('rotation-demo')).toHaveAttribute('data-state', 'mounted', { timeout: 30_000 });
       await settled(page);
       const views = await labelBoxes(page);
       expect(views.flat().filter((b) => !b.text.startsWith('caption')).length, 'the composition has labels').toBeGreaterThan(2);
