@@ -3,7 +3,7 @@
  * follow the student's work without the widget knowing about it: the answer memory (for the progress
  * export) and the LMS reporter (src/lms) listen on the document.
  */
-import type { AnswerKind, StudentAnswer } from './types';
+import type { AnswerPart, StudentAnswer } from './types';
 
 /** The event's name; it bubbles from the widget's root element. */
 export const ATTEMPT_EVENT = 'exercise-attempt';
@@ -11,7 +11,7 @@ export const ATTEMPT_EVENT = 'exercise-attempt';
 /** One part of a graded attempt. */
 export interface AttemptPart {
   readonly id: string;
-  readonly kind: AnswerKind;
+  readonly kind: AnswerPart['kind'];
   /** The part's label, if the exercise has several parts. */
   readonly label?: string;
   /** The student's answer as text (see `answerText`). */

@@ -10,7 +10,7 @@ import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { unzipSync } from 'fflate';
 import type { Page } from '@playwright/test';
-import { discoverExercises } from '../../src/exercises/format/discover';
+import { discoverExercises } from '../../build/exercises/discover';
 import { packageFiles, validateManifest, zipPackage } from '../../scripts/scorm/package';
 // @ts-expect-error plain ES module without types
 import { startStaticServer } from '../../scripts/static-server.mjs';
