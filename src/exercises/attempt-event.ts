@@ -5,16 +5,13 @@
  */
 import type { AnswerPart, StudentAnswer } from './types';
 
-/** The answer kind of a part. */
-export type AnswerKind = AnswerPart['kind'];
-
 /** The event's name; it bubbles from the widget's root element. */
 export const ATTEMPT_EVENT = 'exercise-attempt';
 
 /** One part of a graded attempt. */
 export interface AttemptPart {
   readonly id: string;
-  readonly kind: AnswerKind;
+  readonly kind: AnswerPart['kind'];
   /** The part's label, if the exercise has several parts. */
   readonly label?: string;
   /** The student's answer as text (see `answerText`). */
