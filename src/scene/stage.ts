@@ -31,7 +31,6 @@ import {
 } from 'three';
 import type { QuaternionLike } from '../math';
 import { h } from '../ui/dom';
-import { texturesOf, warmUp } from './warm-up';
 import './demo.css';
 
 /** Highest device pixel ratio the stage renders at: sharper costs fill rate for little gain (issue 5). */
@@ -236,17 +235,6 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
     frameRequest = animations.size > 0 ? requestAnimationFrame(draw) : 0;
     if (animations.size === 0) lastTime = 0;
     if (!renderer || contextLost) return;
-    if (!warmed) {
-      // Until the shaders are compiled and linked (in slices, see warm-up.ts), show the background
-      // colour only; this is not counted as a frame.
-      startWarmUp();
-      resize();
-      renderer.setScissor(0, 0, root.clientWidth, root.clientHeight);
-      renderer.setViewport(0, 0, root.clientWidth, root.clientHeight);
-      renderer.setClearColor(options.background ?? 0xf4f5f7, 1);
-      renderer.clear();
-      return;
-    }
     // The demo may have been built before its element was in the page (the <rotation-demo> element
     // mounts off-screen, then swaps it in): size the drawing buffer here rather than trusting that the
     // ResizeObserver ran first.
@@ -285,25 +273,10 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
     frameRequest = requestAnimationFrame(draw);
   }
 
-  // The first frame would compile every shader at once (a long task); warm up in slices first.
-  let warmed = false;
-  let warming = false;
-  function startWarmUp(): void {
-    if (warming || warmed || !renderer || !gl) return;
-    warming = true;
-    warmUp(renderer, gl, views, () => disposed || contextLost)
-      .catch(() => undefined) // the first render then compiles what is left, as without a warm-up
-      .finally(() => {
-        warming = false;
-        warmed = true;
-        requestRender();
-      });
-  }
-
   let resizeObserver: ResizeObserver | null = null;
   if (renderer && typeof ResizeObserver === 'function') {
-    // The frame sizes the drawing buffer (draw → resize): resizing here too would reallocate it once
-    // per layout change while a demo builds its page, and each reallocation is slow.
+    // The next frame sizes the drawing buffer (draw → resize): resizing here too would reallocate it
+    // on every layout change while a demo builds its page, and each reallocation is slow.
     resizeObserver = new ResizeObserver(() => requestRender());
     resizeObserver.observe(root);
   }
@@ -313,6 +286,7 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
     });
     root.dataset.reducedMotion = String(reduceQuery.matches);
   }
+  resize();
 
   const stage: Stage = {
     root,
@@ -382,7 +356,14 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
 /** How many textures of the views' scenes are on the GPU now. */
 function uploadedTextures(renderer: WebGLRenderer, views: readonly StageView[]): number {
   const seen = new Set<Texture>();
-  for (const view of views) for (const texture of texturesOf(view.scene)) seen.add(texture);
+  for (const view of views) {
+    view.scene.traverse((object) => {
+      const material = (object as Partial<Mesh>).material as Material | Material[] | undefined;
+      for (const m of Array.isArray(material) ? material : material ? [material] : []) {
+        for (const value of Object.values(m)) if (value && (value as Texture).isTexture) seen.add(value as Texture);
+      }
+    });
+  }
   let uploaded = 0;
   for (const texture of seen) if ((renderer.properties.get(texture) as { __webglTexture?: unknown }).__webglTexture) uploaded++;
   return uploaded;
