@@ -6,10 +6,10 @@
  */
 import { parseDocument } from 'yaml';
 import { MathRenderError, renderMarkdown, renderMarkdownInline } from '../markdown';
-import { validatePart } from '../../src/exercises/grading';
+import { RULE_NAMES, validatePart } from '../../src/exercises/grading';
 import type { AnswerPart, Choice, Exercise, ExerciseVariant, Misconception, Params, Tolerance } from '../../src/exercises/types';
 import { drawParams, interpolate, InterpolationError, paramValues, type ParamSpec } from './params';
-import { DEFAULT_VARIANTS, ID_PATTERN, listText, validateFrontMatter, type FrontMatter, type RawPart } from './schema';
+import { closestName, DEFAULT_VARIANTS, ID_PATTERN, listText, validateFrontMatter, type FrontMatter, type RawPart } from './schema';
 import { SourceLayoutError, splitSource } from './source';
 
 /** One malformed exercise file; `messages` are the problems, each without the file name. */
@@ -347,6 +347,10 @@ function checkTestShapes(
     if (k < 0 || !GRADABLE.has(parts[k].kind)) {
       problems.push(`${where}.part "${partId}" is not a gradable part (the parts are ${gradable.map(([, i]) => i).join(', ')})`);
       return;
+    }
+    if (w.rule !== undefined && !RULE_NAMES.includes(w.rule)) {
+      const best = closestName(w.rule, RULE_NAMES);
+      problems.push(`${where}.rule "${w.rule}" is not a rule name${best ? ` (did you mean "${best}"?)` : ''}: the rules are listed in exercises/README.md`);
     }
     const value = asValue(parts[k], w.answer, where);
     if (value !== undefined) wrong.push({ part: partId, answer: value, feedback: w.feedback, rule: w.rule, where });

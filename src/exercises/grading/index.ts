@@ -21,7 +21,7 @@ export { axisAngleRotation, readAxisAngle } from './axis-angle';
 export { eulerRotation, readEuler } from './euler';
 export { matrixLatex, readMatrix, rotationOfMatrix, toMat3, worstColumn, type Rows } from './matrix';
 export { degrees } from './pieces';
-export { describeRotation } from './rules';
+export { describeRotation, RULE_NAMES } from './rules';
 export { DEFAULT_TOLERANCE, SAMPLE_POINTS, mulberry32, samplePoints } from './sample';
 
 /**

@@ -14,6 +14,17 @@ import type { FeedbackItem, Tolerance } from '../types';
 import { fmt, fmtQ } from './common';
 import { allClose, closeQ, closeTo, valuesAt } from './sample';
 
+/** Every rule name a feedback item can carry (what `rule:` of a wrong test answer may name). */
+export const RULE_NAMES: readonly string[] = [
+  'identity', 'not-unit', 'full-angle', 'half-angle', 'sign', 'w-first', 'degrees-for-radians', 'radians-for-degrees',
+  'product-not-sandwich', 'sandwich-reversed', 'unrotated', 'not-a-point', 'length', 'rounded', 'negated', 'negated-exact',
+  'orientation-off', 'describe', 'choice', 'choice-count', 'exercise',
+  // matrix, euler and axis-angle answers
+  'transpose', 'opposite-angle', 'rows-for-columns', 'reflection', 'not-orthonormal',
+  'extrinsic-for-intrinsic', 'angle-order', 'handedness', 'gimbal-lock', 'other-branch',
+  'opposite-sense', 'not-unit-axis',
+];
+
 const DEG = 180 / Math.PI;
 
 /** Student's values, expected values, and how they were compared, at every sample point. */
