@@ -116,8 +116,8 @@ describe('the authoring guide exercises/README.md', () => {
   const examples = [...guide.matchAll(/```markdown\n(---\n[\s\S]*?)```/g)].map((m) => m[1]);
 
   test('has a complete example for every answer kind', () => {
-    const kinds = examples.map((text) => /^\s*kind: (\w+)/m.exec(text)?.[1]);
-    expect(new Set(kinds)).toEqual(new Set(['quaternion', 'vector', 'number', 'choice', 'orientation']));
+    const kinds = examples.map((text) => /^\s*kind: ([\w-]+)/m.exec(text)?.[1]);
+    expect(new Set(kinds)).toEqual(new Set(['quaternion', 'vector', 'number', 'choice', 'orientation', 'matrix', 'euler', 'axis-angle']));
     expect(examples.some((text) => text.includes('kind: explain'))).toBe(true);
   });
 
