@@ -1,0 +1,63 @@
+/**
+ * The matrix, Euler-angle and axis-angle answers as a student types them: the preview, the verdict
+ * and the feedback that names the mistake; and a `?seed=` that names no variant.
+ */
+import type { Locator, Page } from '@playwright/test';
+import { test, expect, openRoute } from './fixtures';
+
+const status = (page: Page): Locator => page.locator('.exercise-status[role="status"]');
+
+async function check(page: Page, id: string, text: string): Promise<void> {
+  await openRoute(page, `#/exercise/${id}`);
+  const field = page.getByRole('textbox', { name: /^Answer/ });
+  await field.fill(text);
+  await page.getByRole('button', { name: 'Check' }).click();
+}
+
+test.beforeEach(async ({ page }) => {
+  await page.addInitScript(() => localStorage.clear());
+});
+
+test('matrix: the transpose is named as the inverse; the right rows are correct', async ({ page }) => {
+  await check(page, 'matrix-left-90', '0 0 -1\n0 1 0\n1 0 0');
+  await expect(status(page)).toContainText('Not yet.');
+  await expect(status(page)).toContainText('the transpose is the inverse');
+  await expect(page.locator('.exercise-preview')).toContainText('a rotation by 90° about −Y');
+  await page.getByRole('textbox', { name: /^Answer/ }).fill('[[0, 0, 1], [0, 1, 0], [-1, 0, 0]]');
+  await page.getByRole('button', { name: 'Check' }).click();
+  await expect(status(page)).toHaveText(/^Correct\./);
+  await page.screenshot({ path: '/tmp/answer-kinds-matrix.png', fullPage: false });
+});
+
+test('euler: angles in the wrong order say so; another gimbal-lock triple is right, with a note', async ({ page }) => {
+  await check(page, 'euler-xyz-of-quaternion', '90, 90, 0');
+  await expect(status(page)).toContainText('the wrong order');
+  await expect(page.locator('.exercise-preview')).toContainText('X 90°, Y 90°, Z 0°');
+  // (90°, 90°, 0°) itself is one of the family; no variant's reference triple starts with 90°.
+  await check(page, 'euler-other-triple?seed=2', '90°, 90°, 0°');
+  await expect(status(page)).toHaveText(/^Correct\./);
+  await expect(status(page)).toContainText('gimbal lock');
+});
+
+test('axis-angle: half the angle is named; (−â, −α) is the same rotation', async ({ page }) => {
+  await check(page, 'axis-angle-half-sum', '(1, 1, 1)/sqrt(3), 60°');
+  await expect(status(page)).toContainText('That is half the angle');
+  await page.getByRole('textbox', { name: /^Answer/ }).fill('(-1, -1, -1)/sqrt(3), -120°');
+  await page.getByRole('button', { name: 'Check' }).click();
+  await expect(status(page)).toHaveText(/^Correct\./);
+});
+
+test('a seed that names no variant shows a note and rewrites the address', async ({ page }) => {
+  await openRoute(page, '#/exercise/matrix-of-quaternion?seed=50');
+  await expect(page.getByRole('note')).toContainText('there are 6 variants; showing variant 1');
+  await expect.poll(() => page.evaluate(() => location.hash)).toBe('#/exercise/matrix-of-quaternion?seed=1');
+});
+
+test('a phone shows the matrix field and its preview within the screen', async ({ page }) => {
+  await page.setViewportSize({ width: 375, height: 812 });
+  await check(page, 'matrix-left-90', '0 0 1\n0 1 0\n-1 0 0');
+  await expect(status(page)).toHaveText(/^Correct\./);
+  const box = await page.getByRole('textbox', { name: /^Answer/ }).boundingBox();
+  expect(box!.x + box!.width).toBeLessThanOrEqual(375);
+  await page.screenshot({ path: '/tmp/answer-kinds-phone.png', fullPage: false });
+});
