@@ -12,6 +12,15 @@ export default defineConfig({
     outDir: 'dist',
     assetsInlineLimit: 0,
     chunkSizeWarningLimit: 800,
+    rolldownOptions: {
+      // Each demo's chunk is named after its folder (src/demos/<name>/view.ts → <name>-<hash>.js), not "view".
+      output: {
+        chunkFileNames: (chunk) => {
+          const demo = /[\\/]src[\\/]demos[\\/]([^\\/]+)[\\/]view\.ts$/.exec(chunk.facadeModuleId ?? '');
+          return demo ? `assets/${demo[1]}-[hash].js` : 'assets/[name]-[hash].js';
+        },
+      },
+    },
   },
   server: { port: 5173, strictPort: false },
   preview: { port: 4173, strictPort: false },

@@ -16,7 +16,9 @@ import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Plugin } from 'vite';
 import { parse as parseYaml } from 'yaml';
-import { DEMO_NAMES } from '../src/demos/names';
+import { demoFolderNames } from './demo-folders';
+
+const DEMO_NAMES = demoFolderNames();
 import { renderMarkdown, renderMarkdownInline } from './markdown';
 
 // import.meta.url, not __dirname: this file is also loaded as an ES module (Playwright specs import it).

@@ -4,7 +4,7 @@
 //  - each demo: navigation → first rendered frame; median script time per frame while a control moves;
 //    frames rendered during 2 s of idling (render on demand: should be 0)
 import { spawn } from 'node:child_process';
-import { readFileSync } from 'node:fs';
+import { existsSync, readdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { chromium } from '@playwright/test';
 import { findChromium, CHROMIUM_ARGS } from './browser.mjs';
@@ -105,9 +105,12 @@ async function main() {
       console.log(`  slide ${slide}: heading in DOM ${fmt(median(text))}, math ${fmt(median(math))}, first contentful paint ${fmt(median(fcp))}   (goal < 500 ms)`);
     }
 
-    // The demo names, read from their one list (plain Node cannot import the TypeScript module).
-    const namesSource = readFileSync(new URL('../src/demos/names.ts', import.meta.url), 'utf8');
-    const DEMO_NAMES = [...namesSource.slice(namesSource.indexOf('DEMO_NAMES'), namesSource.indexOf('] as const')).matchAll(/'([a-z-]+)'/g)].map((m) => m[1]);
+    // The demo names: the folders of src/demos that hold a meta.ts (plain Node cannot import the TypeScript module).
+    const demosDir = new URL('../src/demos/', import.meta.url);
+    const DEMO_NAMES = readdirSync(demosDir, { withFileTypes: true })
+      .filter((entry) => entry.isDirectory() && existsSync(new URL(`${entry.name}/meta.ts`, demosDir)))
+      .map((entry) => entry.name)
+      .sort((x, y) => x.localeCompare(y));
     console.log('\nDemos');
     console.log('  demo             first frame   script/frame (median, control moving)   frames in 2 s idle');
     for (const name of DEMO_NAMES) {

@@ -9,9 +9,10 @@
  * Every attribute other than `name` (and `class`, `id`, `style`) becomes `DemoOptions.state`, e.g.
  * `<rotation-demo name="gimbal-lock" seq="ZXZ" b="0">` (see src/demos/README.md for each demo's keys).
  */
-import { DEMO_TITLES, isDemoName, type DemoName } from './names';
+import { DEMO_TITLES, demoMeta, isDemoName, type DemoName } from './names';
 import { loadDemo } from './registry';
 import type { DemoHandle } from './types';
+import { watchVisibility } from '../scene/visibility';
 import './element.css';
 
 /** Attributes that are HTML's own, never demo state. */
@@ -45,11 +46,16 @@ function rememberHeight(name: DemoName, width: number, height: number): void {
   }
 }
 
-/** How far outside the viewport a demo is already mounted, so it is ready when scrolled to. */
-const ROOT_MARGIN = '200px 0px';
+/** The placeholder heights of the demo's meta.ts, as custom properties that element.css picks per width. */
+function setPlaceholderHeights(element: HTMLElement, name: DemoName): void {
+  const { wide, medium, narrow } = demoMeta(name).placeholder;
+  element.style.setProperty('--demo-height-wide', `${wide}rem`);
+  element.style.setProperty('--demo-height-medium', `${medium}rem`);
+  element.style.setProperty('--demo-height-narrow', `${narrow}rem`);
+}
 
 class RotationDemoElement extends HTMLElement {
-  #observer: IntersectionObserver | null = null;
+  #unwatch: (() => void) | null = null;
   #handle: DemoHandle | null = null;
   #host: HTMLElement | null = null;
   #generation = 0;
@@ -62,25 +68,21 @@ class RotationDemoElement extends HTMLElement {
       return;
     }
     this.dataset.state = 'placeholder';
+    setPlaceholderHeights(this, name);
     this.#showPlaceholder(name);
-    if (typeof IntersectionObserver !== 'function') {
-      void this.#mount(name);
-      return;
-    }
-    this.#observer = new IntersectionObserver(
-      (entries) => {
-        const visible = entries.some((e) => e.isIntersecting);
-        if (visible && !this.#handle && !this.#host) void this.#mount(name);
-        else if (!visible && (this.#handle || this.#host)) this.#unmount(name);
+    this.#unwatch = watchVisibility(this, {
+      show: () => {
+        if (!this.#handle && !this.#host) void this.#mount(name);
       },
-      { rootMargin: ROOT_MARGIN },
-    );
-    this.#observer.observe(this);
+      hide: () => {
+        if (this.#handle || this.#host) this.#unmount(name);
+      },
+    });
   }
 
   disconnectedCallback(): void {
-    this.#observer?.disconnect();
-    this.#observer = null;
+    this.#unwatch?.();
+    this.#unwatch = null;
     this.#generation++;
     this.#handle?.dispose();
     this.#handle = null;

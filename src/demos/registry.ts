@@ -1,24 +1,18 @@
 /**
- * The one list of demos (like three.js's examples/files.json): name → lazily loaded module.
- * Loading a module is what downloads three.js, so nothing imports a demo module directly.
+ * The lazily loaded demo modules, one per folder (`src/demos/<name>/view.ts`). Loading a module is
+ * what downloads three.js, so nothing imports a demo's view directly.
  */
 import type { DemoName } from './names';
 import type { MountDemo } from './types';
 
 type DemoModule = { mount: MountDemo };
 
-export const DEMO_MODULES: Readonly<Record<DemoName, () => Promise<DemoModule>>> = {
-  'complex-plane': () => import('./complex-plane/view'),
-  'rotate-point': () => import('./rotate-point/view'),
-  'gimbal-lock': () => import('./gimbal-lock/view'),
-  'double-cover': () => import('./double-cover/view'),
-  'slerp-nlerp': () => import('./slerp-nlerp/view'),
-  gizmos: () => import('./gizmos/view'),
-  playground: () => import('./playground/view'),
-};
+const viewModules = import.meta.glob<DemoModule>('./*/view.ts');
 
 /** Loads a demo's module (downloading three.js the first time) and returns its `mount`. */
 export async function loadDemo(name: DemoName): Promise<MountDemo> {
-  const module = await DEMO_MODULES[name]();
+  const load = viewModules[`./${name}/view.ts`];
+  if (!load) throw new Error(`The demo "${name}" has no view.ts in its folder`);
+  const module = await load();
   return module.mount;
 }

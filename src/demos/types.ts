@@ -21,3 +21,17 @@ export interface DemoHandle {
 
 /** What each demo module exports as `mount`. */
 export type MountDemo = (host: HTMLElement, options: DemoOptions) => DemoHandle | Promise<DemoHandle>;
+
+/** A read deep link: the state to show, and what could not be read (one short phrase each). */
+export interface ParsedState<S> {
+  readonly state: S;
+  readonly problems: readonly string[];
+}
+
+/** What a demo's pure `state.ts` offers the contract: the defaults and the deep-link reader. */
+export interface DemoStateModule<S> {
+  /** The state with no deep link. */
+  defaults(): S;
+  /** Reads a deep link (`#/demo/<name>?…` query or element attributes); never throws. */
+  parse(query: Readonly<Record<string, string>>): ParsedState<S>;
+}

@@ -5,12 +5,13 @@
  * leaves the page. Optional `seed="N"` picks a variant.
  */
 import exercises from 'virtual:exercises-index';
+import { watchVisibility } from '../scene/visibility';
 
 type Widget = { dispose(): void };
 
 class RotationExerciseElement extends HTMLElement {
   private widget: Widget | null = null;
-  private observer: IntersectionObserver | null = null;
+  private unwatch: (() => void) | null = null;
   private generation = 0;
 
   connectedCallback(): void {
@@ -24,27 +25,21 @@ class RotationExerciseElement extends HTMLElement {
     p.append(link);
     this.replaceChildren(p);
     if (!info) return;
-    if (typeof IntersectionObserver === 'undefined') {
-      void this.load(id);
-      return;
-    }
-    this.observer = new IntersectionObserver(
-      (entries) => {
-        if (entries.some((e) => e.isIntersecting)) {
-          this.observer?.disconnect();
-          this.observer = null;
-          void this.load(id);
-        }
+    // Loaded once, the first time it comes near; it then stays until the element leaves the page.
+    let loaded = false;
+    this.unwatch = watchVisibility(this, {
+      show: () => {
+        if (loaded) return;
+        loaded = true;
+        void this.load(id);
       },
-      { rootMargin: '200px' },
-    );
-    this.observer.observe(this);
+    });
   }
 
   disconnectedCallback(): void {
     this.generation++;
-    this.observer?.disconnect();
-    this.observer = null;
+    this.unwatch?.();
+    this.unwatch = null;
     this.widget?.dispose();
     this.widget = null;
   }

@@ -4,7 +4,9 @@
  */
 import AxeBuilder from '@axe-core/playwright';
 import type { Page } from '@playwright/test';
-import { DEMO_NAMES } from '../../src/demos/names';
+import { demoFolderNames } from '../../build/demo-folders';
+
+const DEMO_NAMES = demoFolderNames();
 import { test, expect, openRoute } from './fixtures';
 
 async function audit(page: Page, label: string, onlyRules?: string[]): Promise<void> {

@@ -4,7 +4,9 @@
  */
 import { gzipSync } from 'node:zlib';
 import type { Page } from '@playwright/test';
-import { DEMO_NAMES } from '../../src/demos/names';
+import { demoFolderNames } from '../../build/demo-folders';
+
+const DEMO_NAMES = demoFolderNames();
 import { test, expect, openRoute } from './fixtures';
 
 const KB = 1024;

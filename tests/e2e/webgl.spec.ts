@@ -10,7 +10,9 @@ import { fileURLToPath } from 'node:url';
 import { chromium, type Page } from '@playwright/test';
 import { test, expect, openRoute } from './fixtures';
 import { demoStats, pixelStats, waitForVisibleDemos } from './demo-pixels';
-import { DEMO_NAMES } from '../../src/demos/names';
+import { demoFolderNames } from '../../build/demo-folders';
+
+const DEMO_NAMES = demoFolderNames();
 // @ts-expect-error plain ES module without types, shared with playwright.config.ts
 import { findChromium, CHROMIUM_ARGS } from '../../scripts/browser.mjs';
 

@@ -4,6 +4,7 @@
  * whose magnitude is |z|·|c|. With |c| = 1 the product is a pure rotation; the conjugate z̄ mirrors
  * z across the real axis; multiplying again and again walks z around the circle.
  */
+import type { DemoStateModule } from '../types';
 import { Complex, degToRad, radToDeg, wrapAngle } from '../../math';
 
 /** Limits of the sliders: z's coordinates and c's magnitude. */
@@ -134,3 +135,6 @@ export function parseComplexState(input: Readonly<Record<string, string>>): { st
   if (input.conj !== undefined) conjugate = input.conj === '1' || input.conj === 'true' || input.conj === '';
   return { state: { z, angleDeg, magnitude, conjugate }, problems };
 }
+
+/** The deep-link contract of the demo: defaults and reader. */
+export const complexPlaneState: DemoStateModule<ComplexPlaneState> = { defaults: defaultComplexState, parse: parseComplexState };

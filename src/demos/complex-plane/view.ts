@@ -14,7 +14,7 @@ import {
   MAG_MAX,
   MAG_MIN,
   multiplier,
-  parseComplexState,
+  complexPlaneState,
   productFacts,
   stepsForFullTurn,
   wrapDeg,
@@ -22,9 +22,10 @@ import {
   type ComplexPlaneState,
 } from './state';
 import { button, checkbox, formatNumber, slider } from '../../scene/controls';
-import { createLayout } from '../../scene/layout';
 import { lineReadout } from '../../scene/readouts';
-import type { MountDemo } from '../types';
+import { animationFrames, prefersReducedMotion } from '../../scene/timeline';
+import { defineDemo } from '../contract';
+import { meta } from './meta';
 import './style.css';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
@@ -63,21 +64,30 @@ function arcPath(r: number, angleDeg: number): string {
   return `M ${r} 0 A ${r} ${r} 0 ${large} ${sweep} ${x} ${y}`;
 }
 
-export const mount: MountDemo = (host, options) => {
-  const parsed = parseComplexState(options.state);
-  const initial = parsed.state;
+/** One multiplication z ← z·c in progress, drawn partway along the arc. */
+interface Move {
+  readonly from: Complex;
+  t: number;
+  readonly durationMs: number;
+  /** Multiplications left, this one included. */
+  readonly remaining: number;
+}
+
+export const { mount } = defineDemo({
+  meta,
+  state: complexPlaneState,
+  layout: { classes: ['demo-complex'] },
+  build(ctx) {
+  const initial = ctx.state;
+  const layout = ctx.layout;
   let state: ComplexPlaneState = initial;
   let trail: Complex[] = [];
-  let animation = 0;
-  const reducedMotion = typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
-  const cleanups: (() => void)[] = [];
+  let move: Move | null = null;
+  let stopRepeat: (() => void) | null = null;
   const listen = (target: EventTarget, type: string, handler: (e: Event) => void): void => {
     target.addEventListener(type, handler);
-    cleanups.push(() => target.removeEventListener(type, handler));
+    ctx.onDispose(() => target.removeEventListener(type, handler));
   };
-
-  const layout = createLayout(host, { label: 'Complex plane demo: multiplying rotates', embedded: options.embedded });
-  layout.root.classList.add('demo-complex');
   const figureView = layout.views[0]!;
 
   // --- The plane. Geometry lives in a group flipped so y points up; text is placed unflipped.
@@ -160,12 +170,9 @@ export const mount: MountDemo = (host, options) => {
   const unitButton = button('Make |c| = 1', () => (stop(), setState({ magnitude: 1 })));
   const repeatButton = button('Multiply again: z ← z·c', () => {
     stop();
-    stepOnce(false);
+    stepOnce();
   });
-  const walkButton = button('Walk the circle', () => {
-    stop();
-    walkCircle();
-  });
+  const walkButton = button('Walk the circle', () => {});
   const resetButton = button('Reset', () => {
     stop();
     trail = [];
@@ -214,8 +221,7 @@ export const mount: MountDemo = (host, options) => {
   layout.panel.prepend(status);
   layout.panel.append(walkNote);
   // On slide 43 the slide itself ends with this question; the demo's own page asks it.
-  if (!options.embedded) layout.panel.append(question);
-  if (parsed.problems.length) layout.panel.append(h('p', { class: 'demo-note', role: 'note' }, `Ignored in the link: ${parsed.problems.join('; ')}.`));
+  if (!ctx.embedded) layout.panel.append(question);
 
   // --- Dragging and keys.
   const toPlane = (event: PointerEvent): Complex | null => {
@@ -276,57 +282,63 @@ export const mount: MountDemo = (host, options) => {
     setState({ angleDeg: Math.round(wrapDeg(angleDeg)), magnitude: Math.min(MAG_MAX, Math.max(MAG_MIN, Math.round(magnitude * 20) / 20)) });
   });
 
-  // --- Repeat and walk.
-  function stop(): void {
-    if (animation) cancelAnimationFrame(animation);
-    animation = 0;
-    walkButton.removeAttribute('aria-pressed');
-  }
-  /** One multiplication z ← z·c; animated along the arc unless reduced motion is asked for. */
-  function stepOnce(chain: boolean, remaining = 0): void {
-    const from = state.z;
-    const c = multiplier(state);
-    const to = from.mul(c);
+  // --- Repeat and walk: z ← z·c, animated along the arc unless reduced motion is asked for.
+  /** Starts one multiplication; false (with a note) when the product would leave the picture. */
+  function beginStep(remaining: number, durationMs: number): boolean {
+    const to = state.z.mul(multiplier(state));
     if (to.abs() > WALK_LIMIT) {
       walkNote.textContent = `z·c would leave the picture (|z·c| = ${formatNumber(to.abs(), 2)}). Press Reset, or make |c| = 1.`;
-      stop();
-      return;
+      return false;
     }
-    if (trail.length === 0) trail = [from];
-    const finish = (): void => {
-      trail = [...trail, to];
-      state = { ...state, z: to };
-      syncControls();
-      render();
-      if (chain && remaining > 1) stepOnce(true, remaining - 1);
-      else stop();
-    };
-    if (reducedMotion) {
-      finish();
-      return;
-    }
-    const durationMs = chain ? 320 : 450;
-    let start = 0;
-    const frame = (now: number): void => {
-      start ||= now;
-      const t = Math.min(1, (now - start) / durationMs);
+    if (trail.length === 0) trail = [state.z];
+    move = { from: state.z, t: 0, durationMs, remaining };
+    return true;
+  }
+  /** Advances the multiplication in progress; at its end starts the next one. False when all are done. */
+  function advance(dtMs: number, reduced: boolean): boolean {
+    if (!move) return false;
+    move.t = reduced ? 1 : Math.min(1, move.t + dtMs / move.durationMs);
+    const c = multiplier(state);
+    if (move.t < 1) {
       // Partway: z·c^t, the point turning by t·θ and scaling by |c|^t (it follows the curve, not a chord).
-      const partial = from.mul(Complex.fromPolar(Math.pow(state.magnitude, t), (t * state.angleDeg * Math.PI) / 180));
-      render(partial);
-      if (t < 1) animation = requestAnimationFrame(frame);
-      else {
-        animation = 0;
-        finish();
-      }
-    };
-    animation = requestAnimationFrame(frame);
+      render(move.from.mul(Complex.fromPolar(Math.pow(state.magnitude, move.t), (move.t * state.angleDeg * Math.PI) / 180)));
+      return true;
+    }
+    const { remaining, durationMs } = move;
+    const to = move.from.mul(c);
+    move = null;
+    trail = [...trail, to];
+    state = { ...state, z: to };
+    syncControls();
+    render();
+    return remaining > 1 && beginStep(remaining - 1, durationMs);
   }
-  function walkCircle(): void {
-    const steps = stepsForFullTurn(multiplier(state));
-    walkButton.setAttribute('aria-pressed', 'true');
-    trail = [state.z];
-    stepOnce(true, steps);
+  const walk = ctx.timeline({
+    button: walkButton,
+    labels: { play: 'Walk the circle', pause: 'Pause the walk' },
+    onStart() {
+      stopRepeat?.();
+      stopRepeat = null;
+      trail = [state.z];
+      beginStep(stepsForFullTurn(multiplier(state)), 320);
+    },
+    step: advance,
+    onStop() {
+      if (move) render();
+      move = null;
+    },
+  });
+  function stop(): void {
+    walk.stop();
+    stopRepeat?.();
+    stopRepeat = null;
+    if (move) render();
+    move = null;
   }
+  function stepOnce(): void {
+    if (beginStep(1, 450)) stopRepeat = animationFrames((dt) => advance(dt, prefersReducedMotion()));
+  }
+  ctx.onDispose(stop);
 
   // --- Drawing and numbers.
   function render(zShown: Complex = state.z): void {
@@ -374,7 +386,7 @@ export const mount: MountDemo = (host, options) => {
       ? `|c| = 1: multiplying by c is a pure rotation by ${deg(f.argCDeg)}.`
       : `|c| = ${formatNumber(f.c.abs(), 2)}: multiplying by c rotates by ${deg(f.argCDeg)} and scales by ${formatNumber(f.c.abs(), 2)}.`;
     walkNote.textContent = trail.length > 1 ? `Walked ${trail.length - 1} step${trail.length > 2 ? 's' : ''}: z·c^${trail.length - 1}.` : '';
-    layout.describe(
+    ctx.describe(
       `The complex plane: z = ${complexText(f.z, 2)} (blue) at ${deg(f.argZDeg)}, c = ${complexText(f.c, 2)} (purple) at ${deg(f.argCDeg)}, ` +
         `and their product z·c = ${complexText(f.product, 2)} (orange) at ${deg(f.argProductDeg)}, ${f.pureRotation ? 'on the same circle as z' : `${formatNumber(f.c.abs(), 2)} times as far out as z`}. ` +
         (state.conjugate ? `The conjugate z̄ = ${complexText(conj, 2)} (grey) is z mirrored across the real axis. ` : '') +
@@ -384,11 +396,5 @@ export const mount: MountDemo = (host, options) => {
   }
 
   render();
-  return {
-    dispose() {
-      stop();
-      for (const cleanup of cleanups.splice(0)) cleanup();
-      layout.remove();
-    },
-  };
-};
+  },
+});

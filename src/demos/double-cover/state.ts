@@ -23,6 +23,8 @@
  * @module
  */
 import { Quaternion, Vec3, degToRad, radToDeg, type QuaternionLike, type Vec3Like } from '../../math';
+import { readChoice, readNumberIn } from '../link-values';
+import type { DemoStateModule, ParsedState } from '../types';
 
 /** The largest angle the slider reaches: two full turns, where q comes back to q₀. */
 export const MAX_ALPHA_DEG = 720;
@@ -42,6 +44,38 @@ export type AxisPreset = keyof typeof AXIS_PRESETS;
 export function isAxisPreset(name: string): name is AxisPreset {
   return Object.prototype.hasOwnProperty.call(AXIS_PRESETS, name);
 }
+
+/** What a deep link can set: the turn α, the axis, the −q copy and the belt's swing. */
+export interface DoubleCoverState {
+  /** The turn α in degrees, 0…720. */
+  readonly alphaDeg: number;
+  readonly axis: AxisPreset;
+  /** Show the second aircraft turned by −q. */
+  readonly showCopy: boolean;
+  /** How far the belt is swung round the model, 0…1. */
+  readonly untangle: number;
+}
+
+/** No turn, about +Y, no copy, the belt not swung. */
+export function defaultDoubleCoverState(): DoubleCoverState {
+  return { alphaDeg: 0, axis: 'y', showCopy: false, untangle: 0 };
+}
+
+/** Reads `alpha` (0…720), `axis` (y | x | z | diagonal), `copy` = 1, `untangle` (0…100 %). */
+export function parseDoubleCoverState(query: Readonly<Record<string, string>>): ParsedState<DoubleCoverState> {
+  const problems: string[] = [];
+  const defaults = defaultDoubleCoverState();
+  const state: DoubleCoverState = {
+    alphaDeg: readNumberIn(query, 'alpha', 0, MAX_ALPHA_DEG, problems) ?? defaults.alphaDeg,
+    axis: readChoice(query, 'axis', Object.keys(AXIS_PRESETS) as AxisPreset[], problems) ?? defaults.axis,
+    showCopy: query.copy === undefined ? defaults.showCopy : query.copy === '1' || query.copy === 'true',
+    untangle: (readNumberIn(query, 'untangle', 0, 100, problems) ?? defaults.untangle * 100) / 100,
+  };
+  return { state, problems };
+}
+
+/** The deep-link contract of the demo: defaults and reader. */
+export const doubleCoverState: DemoStateModule<DoubleCoverState> = { defaults: defaultDoubleCoverState, parse: parseDoubleCoverState };
 
 /**
  * q(α) = (sin(α/2) â, cos(α/2)) (slide 55) for the turn by `alphaRad` about the unit `axis`, without

@@ -25,7 +25,6 @@ import {
 } from 'three';
 import { Quaternion, Vec3, degToRad, type Vec3Like } from '../../math';
 import { createStage, placeCamera, setQuaternion } from '../../scene/stage';
-import { createLayout } from '../../scene/layout';
 import { button, checkbox, select, slider, formatNumber } from '../../scene/controls';
 import { lineReadout, quaternionReadout } from '../../scene/readouts';
 import { createAircraft, createArrow, createLabel, createLights } from '../../scene/model';
@@ -37,14 +36,15 @@ import {
   beltTurningDeg,
   componentCurves,
   coverReadout,
-  isAxisPreset,
+  doubleCoverState,
   perpendicular,
   type AxisPreset,
 } from './state';
 import { createPlot } from '../../scene/plot';
 import { h } from '../../ui/dom';
-import type { MountDemo } from '../types';
 import '../../scene/plot.css';
+import { defineDemo } from '../contract';
+import { meta } from './meta';
 
 /** Belt cross-sections: enough for a smooth twist of 720°. */
 const BELT_SEGMENTS = 64;
@@ -60,414 +60,383 @@ const REDUCED_STEP_MS = 500;
 /** Playing pauses this long at 360°, where q = −q₀. */
 const HOLD_AT_360_MS = 1500;
 
-/** Reads a number from the deep-link state, or null with a note when it is present but unreadable. */
-function readNumber(state: Readonly<Record<string, string>>, key: string, min: number, max: number, notes: string[]): number | null {
-  const raw = state[key];
-  if (raw === undefined) return null;
-  const v = Number(raw);
-  if (raw.trim() === '' || !Number.isFinite(v) || v < min || v > max) {
-    notes.push(`The link's ${key}=${raw} was ignored (expected a number from ${min} to ${max}).`);
-    return null;
-  }
-  return v;
-}
+export const { mount } = defineDemo({
+  meta,
+  state: doubleCoverState,
+  layout: { viewCaptions: ['Model, belt and fixed plate'], classes: ['demo-double-cover'] },
+  build(ctx) {
+    let { alphaDeg, untangle, showCopy } = ctx.state;
+    let axisName: AxisPreset = ctx.state.axis;
+    let viewDeg = 0;
+    const layout = ctx.layout;
+    const stage = ctx.createStage({ label: 'An aircraft turning about an axis, tied by a belt to a fixed plate' });
+    const view = stage.addView(layout.views[0], { fov: 38 });
+    const scene = view.scene;
+    scene.add(...createLights());
 
-export const mount: MountDemo = (host, { embedded, state }) => {
-  const notes: string[] = [];
-  let alphaDeg = readNumber(state, 'alpha', 0, MAX_ALPHA_DEG, notes) ?? 0;
-  let axisName: AxisPreset = 'y';
-  if (state.axis !== undefined) {
-    if (isAxisPreset(state.axis)) axisName = state.axis;
-    else notes.push(`The link's axis=${state.axis} was ignored (expected y, x, z or diagonal).`);
-  }
-  let showCopy = state.copy === '1' || state.copy === 'true';
-  let untangle = (readNumber(state, 'untangle', 0, 100, notes) ?? 0) / 100;
-  let viewDeg = 0;
+    // --- the scene ------------------------------------------------------------------------------
+    const model = createAircraft();
+    const copy = createAircraft();
+    const labelQ = createLabel('q', '#1b1d21', 0.45);
+    const labelMinusQ = createLabel('−q', '#9a3412', 0.45);
+    scene.add(model, copy, labelQ, labelMinusQ);
 
-  const layout = createLayout(host, { label: 'Double cover demo: q and −q', embedded, viewCaptions: ['Model, belt and fixed plate'] });
-  layout.root.classList.add('demo-b');
-  const stage = createStage(layout.figure, { label: 'An aircraft turning about an axis, tied by a belt to a fixed plate' });
-  const view = stage.addView(layout.views[0], { fov: 38 });
-  const scene = view.scene;
-  scene.add(...createLights());
+    const axisArrow = createArrow(1.5, 0x6b7280, 0.02);
+    const axisLabel = createLabel('â', '#4a5060', 0.4);
+    scene.add(axisArrow, axisLabel);
 
-  // --- the scene ------------------------------------------------------------------------------
-  const model = createAircraft();
-  const copy = createAircraft();
-  const labelQ = createLabel('q', '#1b1d21', 0.45);
-  const labelMinusQ = createLabel('−q', '#9a3412', 0.45);
-  scene.add(model, copy, labelQ, labelMinusQ);
+    const plate = new Mesh(new BoxGeometry(1.3, 0.08, 1.3), new MeshStandardMaterial({ color: 0x94a3b8, roughness: 0.8 }));
+    scene.add(plate);
 
-  const axisArrow = createArrow(1.5, 0x6b7280, 0.02);
-  const axisLabel = createLabel('â', '#4a5060', 0.4);
-  scene.add(axisArrow, axisLabel);
-
-  const plate = new Mesh(new BoxGeometry(1.3, 0.08, 1.3), new MeshStandardMaterial({ color: 0x94a3b8, roughness: 0.8 }));
-  scene.add(plate);
-
-  // The belt: one strip geometry, drawn twice so its two faces have different colours and the twist
-  // reads at a glance (front orange, back blue), plus a dark line along one edge.
-  const beltGeometry = new BufferGeometry();
-  const beltPositions = new Float32Array((BELT_SEGMENTS + 1) * 2 * 3);
-  beltGeometry.setAttribute('position', new BufferAttribute(beltPositions, 3));
-  const indices: number[] = [];
-  for (let i = 0; i < BELT_SEGMENTS; i++) {
-    const a = 2 * i, b = 2 * i + 1, c = 2 * i + 2, d = 2 * i + 3;
-    indices.push(a, c, b, b, c, d);
-  }
-  beltGeometry.setIndex(indices);
-  const beltFront = new Mesh(beltGeometry, new MeshStandardMaterial({ color: 0xf59e0b, roughness: 0.7, side: FrontSide }));
-  const beltBack = new Mesh(beltGeometry, new MeshStandardMaterial({ color: 0x2563eb, roughness: 0.7, side: BackSide }));
-  const edgeGeometry = new BufferGeometry();
-  const edgePositions = new Float32Array((BELT_SEGMENTS + 1) * 3);
-  edgeGeometry.setAttribute('position', new BufferAttribute(edgePositions, 3));
-  const edge = new Line(edgeGeometry, new LineBasicMaterial({ color: 0x111827 }));
-  const belt = new Group();
-  belt.add(beltFront, beltBack, edge);
-  scene.add(belt);
-  // A short stub marks where the belt is fixed to the model (it turns with it).
-  const stub = new Mesh(new CylinderGeometry(0.05, 0.05, 0.3, 10), new MeshStandardMaterial({ color: 0x111827 }));
-  scene.add(stub);
-
-  // --- panel: readouts -------------------------------------------------------------------------
-  const status = h('p', { class: 'demo-b-status', 'aria-live': 'polite', 'data-testid': 'cover-status' });
-  const qReadout = quaternionReadout('q');
-  const minusReadout = quaternionReadout('−q');
-  const halfReadout = lineReadout('α/2');
-  const beltReadout = lineReadout('Belt');
-  const plot = createPlot({
-    title: 'Components of q against α',
-    xLabel: 'α',
-    xMin: 0,
-    xMax: MAX_ALPHA_DEG,
-    yMin: -1,
-    yMax: 1,
-    xTicks: [0, 180, 360, 540, 720],
-    yTicks: [-1, -0.5, 0, 0.5, 1],
-    formatX: (v) => `${v}°`,
-    formatY: (v) => formatNumber(v, 1),
-    series: [
-      { name: 'x', kind: 'x' },
-      { name: 'y', kind: 'y' },
-      { name: 'z', kind: 'z' },
-      { name: 'w', kind: 'w' },
-    ],
-    height: 140,
-  });
-  plot.setNotes([
-    { x: 360, y: 1.08, text: '−q₀' },
-    { x: 712, y: 1.08, text: 'q₀' },
-  ]);
-  layout.readouts.append(status);
-  const readoutsRest = [qReadout.element, minusReadout.element, halfReadout.element, beltReadout.element, plot.element];
-
-  // --- panel: controls -------------------------------------------------------------------------
-  let stopPlay: (() => void) | null = null;
-  let stopSwing: (() => void) | null = null;
-  const alphaSlider = slider({
-    label: 'Turn α',
-    min: 0,
-    max: MAX_ALPHA_DEG,
-    step: 1,
-    value: alphaDeg,
-    onInput: (v) => {
-      stopAnimations();
-      alphaDeg = v;
-      update();
-    },
-  });
-  const playButton = button('Play 0° → 720°', () => (stopPlay ? stopAnimations() : play()));
-  const jumpButtons = [0, 360, 720].map((v) =>
-    button(`${v}°`, () => {
-      stopAnimations();
-      alphaDeg = v;
-      update();
-    }, { 'aria-label': `Go to α = ${v}°` }),
-  );
-  const axisSelect = select<AxisPreset>(
-    'Axis â',
-    (Object.keys(AXIS_PRESETS) as AxisPreset[]).map((k) => ({ value: k, label: AXIS_PRESETS[k].label })),
-    axisName,
-    (v) => {
-      axisName = v;
-      placeView();
-      rebuildCurves();
-      update();
-    },
-  );
-  const copyToggle = checkbox('Show a copy turned by −q', showCopy, (v) => {
-    showCopy = v;
-    placeView();
-    update();
-  });
-  const untangleSlider = slider({
-    label: 'Swing the belt (ends held)',
-    min: 0,
-    max: 100,
-    step: 1,
-    value: Math.round(untangle * 100),
-    unit: '%',
-    unitWords: 'per cent',
-    onInput: (v) => {
-      stopAnimations();
-      untangle = v / 100;
-      update();
-    },
-  });
-  const swingButton = button('Try to untangle', () => swing());
-  // What the belt shows, in words next to its controls (the full description may be for screen readers only).
-  const beltNote = h('p', { class: 'demo-note', 'aria-live': 'polite' });
-  const viewSlider = slider({
-    label: 'View from',
-    min: -180,
-    max: 180,
-    step: 5,
-    value: 0,
-    onInput: (v) => {
-      viewDeg = v;
-      placeView();
-      stage.requestRender();
-    },
-  });
-  // The turn slider and play sit right under the status line (next to the picture on a phone).
-  layout.readouts.append(
-    h('div', { class: 'demo-b-main-controls' }, alphaSlider.element, h('div', { class: 'demo-buttons' }, playButton, ...jumpButtons)),
-    ...readoutsRest,
-  );
-  layout.controls.append(
-    axisSelect.element,
-    copyToggle.element,
-    untangleSlider.element,
-    h('div', { class: 'demo-buttons' }, swingButton),
-    beltNote,
-    viewSlider.element,
-  );
-
-  // --- drawing ---------------------------------------------------------------------------------
-  const axis = (): Vec3 => AXIS_PRESETS[axisName].axis;
-  const yUp = new Vec3(0, 1, 0);
-  const toV3 = (v: Vec3Like): Vector3 => new Vector3(v.x, v.y, v.z);
-
-  /** Where the −q copy sits: beside the model, at right angles to the axis and towards the camera's right. */
-  function copyOffset(): Vec3 {
-    const a = axis();
-    const right = yUp.cross(cameraDirection()); // the screen's right, as the camera sees it
-    let side = right.sub(a.scale(right.dot(a)));
-    if (side.length() < 0.3) side = perpendicular(a);
-    return side.normalize().scale(2.6);
-  }
-
-  /** The direction from the scene's centre to the camera: roughly across the axis, so the belt is seen from the side. */
-  function cameraDirection(): Vec3 {
-    const a = axis();
-    const base = Quaternion.fromAxisAngle(yUp, degToRad(viewDeg)).rotate(new Vec3(0.6, 0.55, 0.7).normalize());
-    const across = base.sub(a.scale(0.55 * base.dot(a)));
-    return across.normalize();
-  }
-
-  /** The camera's up direction on screen (world units), from src/math. */
-  function screenUp(): Vec3 {
-    const d = cameraDirection();
-    const right = yUp.cross(d).normalize();
-    return d.cross(right).normalize();
-  }
-
-  function placeView(): void {
-    const a = axis();
-    // Frame a sphere holding the plate, the belt, the model and its axis arrow (and the copy), so
-    // that it fits the view's height and width whatever the layout makes of them.
-    const centre = a.scale(-0.55).add(showCopy ? copyOffset().scale(0.5) : Vec3.zero());
-    const radius = showCopy ? 3.5 : 2.45;
-    const el = layout.views[0]!;
-    const aspect = el.clientWidth > 0 && el.clientHeight > 0 ? el.clientWidth / el.clientHeight : 1.2;
-    const vertical = degToRad(view.camera.fov);
-    const horizontal = 2 * Math.atan(Math.tan(vertical / 2) * aspect);
-    const distance = radius / Math.sin(Math.min(vertical, horizontal) / 2);
-    const eye = centre.add(cameraDirection().scale(distance));
-    placeCamera(view.camera, [eye.x, eye.y, eye.z], [centre.x, centre.y, centre.z]);
-    // Axis arrow, plate and labels follow the axis (placed from src/math: the minimal rotation Y → â).
-    const toAxis = Quaternion.fromUnitVectors(yUp, a);
-    setQuaternion(axisArrow, toAxis);
-    axisArrow.position.copy(toV3(a.scale(0.2)));
-    axisLabel.position.copy(toV3(a.scale(1.95)));
-    setQuaternion(plate, toAxis);
-    plate.position.copy(toV3(a.scale(-WALL - 0.04)));
-  }
-
-  let curves = componentCurves(axis());
-  function rebuildCurves(): void {
-    curves = componentCurves(axis());
-    plot.setSeries(0, curves.map((s) => [s.alphaDeg, s.x]));
-    plot.setSeries(1, curves.map((s) => [s.alphaDeg, s.y]));
-    plot.setSeries(2, curves.map((s) => [s.alphaDeg, s.z]));
-    plot.setSeries(3, curves.map((s) => [s.alphaDeg, s.w]));
-  }
-
-  function drawBelt(alphaRad: number): number {
-    const a = axis();
-    const path = beltPath(a, alphaRad, untangle, BELT_SEGMENTS);
-    const start = a.scale(-WALL), end = a.scale(-ATTACH);
-    const centre = beltCentreLine(path, a, start, end);
-    const width = perpendicular(a);
-    for (let i = 0; i <= BELT_SEGMENTS; i++) {
-      const w = path[i].rotate(width).scale(BELT_HALF_WIDTH);
-      const c = centre[i];
-      beltPositions.set([c.x - w.x, c.y - w.y, c.z - w.z, c.x + w.x, c.y + w.y, c.z + w.z], 6 * i);
-      edgePositions.set([c.x + w.x * 1.02, c.y + w.y * 1.02, c.z + w.z * 1.02], 3 * i);
+    // The belt: one strip geometry, drawn twice so its two faces have different colours and the twist
+    // reads at a glance (front orange, back blue), plus a dark line along one edge.
+    const beltGeometry = new BufferGeometry();
+    const beltPositions = new Float32Array((BELT_SEGMENTS + 1) * 2 * 3);
+    beltGeometry.setAttribute('position', new BufferAttribute(beltPositions, 3));
+    const indices: number[] = [];
+    for (let i = 0; i < BELT_SEGMENTS; i++) {
+      const a = 2 * i, b = 2 * i + 1, c = 2 * i + 2, d = 2 * i + 3;
+      indices.push(a, c, b, b, c, d);
     }
-    beltGeometry.attributes.position!.needsUpdate = true;
-    edgeGeometry.attributes.position!.needsUpdate = true;
-    beltGeometry.computeVertexNormals();
-    beltGeometry.computeBoundingSphere();
-    edgeGeometry.computeBoundingSphere();
-    return beltTurningDeg(path);
-  }
+    beltGeometry.setIndex(indices);
+    const beltFront = new Mesh(beltGeometry, new MeshStandardMaterial({ color: 0xf59e0b, roughness: 0.7, side: FrontSide }));
+    const beltBack = new Mesh(beltGeometry, new MeshStandardMaterial({ color: 0x2563eb, roughness: 0.7, side: BackSide }));
+    const edgeGeometry = new BufferGeometry();
+    const edgePositions = new Float32Array((BELT_SEGMENTS + 1) * 3);
+    edgeGeometry.setAttribute('position', new BufferAttribute(edgePositions, 3));
+    const edge = new Line(edgeGeometry, new LineBasicMaterial({ color: 0x111827 }));
+    const belt = new Group();
+    belt.add(beltFront, beltBack, edge);
+    scene.add(belt);
+    // A short stub marks where the belt is fixed to the model (it turns with it).
+    const stub = new Mesh(new CylinderGeometry(0.05, 0.05, 0.3, 10), new MeshStandardMaterial({ color: 0x111827 }));
+    scene.add(stub);
 
-  function update(): void {
-    alphaSlider.set(alphaDeg);
-    untangleSlider.set(Math.round(untangle * 100));
-    const a = axis();
-    const r = coverReadout(a, alphaDeg);
-    const q = r.q;
-    const minus = q.neg();
-    // three.js only draws: both copies get their orientation from the src/math quaternions.
-    setQuaternion(model, q);
-    setQuaternion(copy, minus);
-    copy.visible = showCopy;
-    labelMinusQ.visible = showCopy;
-    labelQ.visible = showCopy;
-    const offset = copyOffset();
-    copy.position.copy(toV3(offset));
-    // Labels under each copy, clear of the axis arrow and the belt's plate.
-    const below = screenUp().scale(-1.05).add(offset.normalize().scale(-0.55));
-    labelQ.position.copy(toV3(below));
-    labelMinusQ.position.copy(toV3(offset.add(below)));
-    setQuaternion(stub, q.mul(Quaternion.fromUnitVectors(yUp, a)));
-    stub.position.copy(toV3(a.scale(-ATTACH)));
-    const turning = drawBelt(degToRad(alphaDeg));
+    // --- panel: readouts -------------------------------------------------------------------------
+    const status = h('p', { class: 'demo-sign-status', 'aria-live': 'polite', 'data-testid': 'cover-status' });
+    const qReadout = quaternionReadout('q');
+    const minusReadout = quaternionReadout('−q');
+    const halfReadout = lineReadout('α/2');
+    const beltReadout = lineReadout('Belt');
+    const plot = createPlot({
+      title: 'Components of q against α',
+      xLabel: 'α',
+      xMin: 0,
+      xMax: MAX_ALPHA_DEG,
+      yMin: -1,
+      yMax: 1,
+      xTicks: [0, 180, 360, 540, 720],
+      yTicks: [-1, -0.5, 0, 0.5, 1],
+      formatX: (v) => `${v}°`,
+      formatY: (v) => formatNumber(v, 1),
+      series: [
+        { name: 'x', kind: 'x' },
+        { name: 'y', kind: 'y' },
+        { name: 'z', kind: 'z' },
+        { name: 'w', kind: 'w' },
+      ],
+      height: 140,
+    });
+    plot.setNotes([
+      { x: 360, y: 1.08, text: '−q₀' },
+      { x: 712, y: 1.08, text: 'q₀' },
+    ]);
+    layout.readouts.append(status);
+    const readoutsRest = [qReadout.element, minusReadout.element, halfReadout.element, beltReadout.element, plot.element];
 
-    status.textContent = r.status;
-    status.dataset.sign = String(r.sign);
-    qReadout.setQuaternion(q);
-    minusReadout.setQuaternion(minus);
-    minusReadout.element.hidden = !showCopy;
-    halfReadout.set(`${formatNumber(alphaDeg / 2, 1)}°: w = cos(α/2) = ${formatNumber(q.w, 4)}`);
-    beltReadout.set(`turns through ${formatNumber(turning, 0)}° from plate to model`);
-    plot.setMarker(alphaDeg, [q.x, q.y, q.z, q.w]);
-    playButton.textContent = stopPlay ? 'Pause' : alphaDeg >= MAX_ALPHA_DEG ? 'Play again from 0°' : 'Play to 720°';
-    playButton.setAttribute('aria-pressed', String(stopPlay !== null));
-    beltNote.textContent = untangle === 0 ? beltIntro(turning) : beltAdvice(turning);
-    layout.describe(describe(r.status, q, turning));
-    stage.requestRender();
-  }
+    // --- panel: controls -------------------------------------------------------------------------
+    let stopSwing: (() => void) | null = null;
+    const alphaSlider = slider({
+      label: 'Turn α',
+      min: 0,
+      max: MAX_ALPHA_DEG,
+      step: 1,
+      value: alphaDeg,
+      onInput: (v) => {
+        stopAnimations();
+        alphaDeg = v;
+        update();
+      },
+    });
+    const playButton = button('Play to 720°', () => {});
+    const jumpButtons = [0, 360, 720].map((v) =>
+      button(`${v}°`, () => {
+        stopAnimations();
+        alphaDeg = v;
+        update();
+      }, { 'aria-label': `Go to α = ${v}°` }),
+    );
+    const axisSelect = select<AxisPreset>(
+      'Axis â',
+      (Object.keys(AXIS_PRESETS) as AxisPreset[]).map((k) => ({ value: k, label: AXIS_PRESETS[k].label })),
+      axisName,
+      (v) => {
+        axisName = v;
+        placeView();
+        rebuildCurves();
+        update();
+      },
+    );
+    const copyToggle = checkbox('Show a copy turned by −q', showCopy, (v) => {
+      showCopy = v;
+      placeView();
+      update();
+    });
+    const untangleSlider = slider({
+      label: 'Swing the belt (ends held)',
+      min: 0,
+      max: 100,
+      step: 1,
+      value: Math.round(untangle * 100),
+      unit: '%',
+      unitWords: 'per cent',
+      onInput: (v) => {
+        stopAnimations();
+        untangle = v / 100;
+        update();
+      },
+    });
+    const swingButton = button('Try to untangle', () => swing());
+    // What the belt shows, in words next to its controls (the full description may be for screen readers only).
+    const beltNote = h('p', { class: 'demo-note', 'aria-live': 'polite' });
+    const viewSlider = slider({
+      label: 'View from',
+      min: -180,
+      max: 180,
+      step: 5,
+      value: 0,
+      onInput: (v) => {
+        viewDeg = v;
+        placeView();
+        stage.requestRender();
+      },
+    });
+    // The turn slider and play sit right under the status line (next to the picture on a phone).
+    layout.readouts.append(
+      h('div', { class: 'demo-main-controls' }, alphaSlider.element, h('div', { class: 'demo-buttons' }, playButton, ...jumpButtons)),
+      ...readoutsRest,
+    );
+    layout.controls.append(
+      axisSelect.element,
+      copyToggle.element,
+      untangleSlider.element,
+      h('div', { class: 'demo-buttons' }, swingButton),
+      beltNote,
+      viewSlider.element,
+    );
 
-  function describe(statusText: string, q: Quaternion, turning: number): string {
-    const axisText = AXIS_PRESETS[axisName].label;
-    const parts = [
-      `The aircraft has turned by α = ${formatNumber(alphaDeg, 0)}° about the ${axisText} axis; its quaternion is q = (sin(α/2) â, cos(α/2)) = ${q.toString(3)}.`,
-      `${statusText}.`,
-      showCopy
-        ? 'The second aircraft is turned by −q: every component has the opposite sign, yet it looks exactly the same, because q·p·q̄ = (−q)·p·(−q̄).'
-        : '',
-      `The belt joins a fixed plate to the model; walking along it, each cross-section is turned a little more, from 1 at the plate to q at the model, so the belt turns through ${formatNumber(turning, 0)}° in total.`,
-      untangle === 0
-        ? 'Swing the belt to try to untangle it with both ends held: the swing passes the belt round the model, keeping every cross-section a rotation and both ends fixed.'
-        : beltAdvice(turning),
-      ...notes,
-    ];
-    return parts.filter(Boolean).join(' ');
-  }
+    // --- drawing ---------------------------------------------------------------------------------
+    const axis = (): Vec3 => AXIS_PRESETS[axisName].axis;
+    const yUp = new Vec3(0, 1, 0);
+    const toV3 = (v: Vec3Like): Vector3 => new Vector3(v.x, v.y, v.z);
 
-  function beltIntro(turning: number): string {
-    return `The belt's cross-sections turn from 1 at the plate to q at the model: ${formatNumber(turning, 0)}° of twist. Swing it, ends held, to see whether the twist can be undone.`;
-  }
+    /** Where the −q copy sits: beside the model, at right angles to the axis and towards the camera's right. */
+    function copyOffset(): Vec3 {
+      const a = axis();
+      const right = yUp.cross(cameraDirection()); // the screen's right, as the camera sees it
+      let side = right.sub(a.scale(right.dot(a)));
+      if (side.length() < 0.3) side = perpendicular(a);
+      return side.normalize().scale(2.6);
+    }
 
-  function beltAdvice(turning: number): string {
-    if (alphaDeg >= 719.5 && turning >= 1) return `Keep swinging: after 720° this belt can come out completely flat (it still turns through ${formatNumber(turning, 0)}°), because its quaternion path ends at q₀ again.`;
-    if (alphaDeg >= 719.5 && turning < 1) return 'After 720° the belt has come out completely flat: two full turns can be undone without moving the ends (the quaternion path closed up at q₀).';
-    if (Math.abs(alphaDeg - 360) < 0.5) return 'After 360° a full twist always remains, however the belt is swung: its quaternion path runs from q₀ to −q₀, and no deformation with fixed ends can bring −q₀ back to q₀.';
-    if (alphaDeg > 360) return `Swung all the way over (100%), the belt keeps only ${formatNumber(MAX_ALPHA_DEG - alphaDeg, 0)}° of twist the other way (720° − α).`;
-    return `Below 360° the belt is already as untwisted as it can be; swung all the way over it shows the same twist as ${formatNumber(MAX_ALPHA_DEG - alphaDeg, 0)}° the other way.`;
-  }
+    /** The direction from the scene's centre to the camera: roughly across the axis, so the belt is seen from the side. */
+    function cameraDirection(): Vec3 {
+      const a = axis();
+      const base = Quaternion.fromAxisAngle(yUp, degToRad(viewDeg)).rotate(new Vec3(0.6, 0.55, 0.7).normalize());
+      const across = base.sub(a.scale(0.55 * base.dot(a)));
+      return across.normalize();
+    }
 
-  function stopAnimations(): void {
-    const wasPlaying = stopPlay !== null || stopSwing !== null;
-    stopPlay?.();
-    stopSwing?.();
-    stopPlay = null;
-    stopSwing = null;
-    if (wasPlaying) playButton.textContent = alphaDeg >= MAX_ALPHA_DEG ? 'Play again from 0°' : 'Play to 720°';
-    playButton.setAttribute('aria-pressed', 'false');
-  }
+    /** The camera's up direction on screen (world units), from src/math. */
+    function screenUp(): Vec3 {
+      const d = cameraDirection();
+      const right = yUp.cross(d).normalize();
+      return d.cross(right).normalize();
+    }
 
-  function play(): void {
-    stopAnimations();
-    if (alphaDeg >= MAX_ALPHA_DEG) alphaDeg = 0;
-    // Driven by the clock, not by frame count, so a slow device still turns at PLAY_DEG_PER_S.
-    let last = performance.now();
+    function placeView(): void {
+      const a = axis();
+      // Frame a sphere holding the plate, the belt, the model and its axis arrow (and the copy), so
+      // that it fits the view's height and width whatever the layout makes of them.
+      const centre = a.scale(-0.55).add(showCopy ? copyOffset().scale(0.5) : Vec3.zero());
+      const radius = showCopy ? 3.5 : 2.45;
+      const el = layout.views[0]!;
+      const aspect = el.clientWidth > 0 && el.clientHeight > 0 ? el.clientWidth / el.clientHeight : 1.2;
+      const vertical = degToRad(view.camera.fov);
+      const horizontal = 2 * Math.atan(Math.tan(vertical / 2) * aspect);
+      const distance = radius / Math.sin(Math.min(vertical, horizontal) / 2);
+      const eye = centre.add(cameraDirection().scale(distance));
+      placeCamera(view.camera, [eye.x, eye.y, eye.z], [centre.x, centre.y, centre.z]);
+      // Axis arrow, plate and labels follow the axis (placed from src/math: the minimal rotation Y → â).
+      const toAxis = Quaternion.fromUnitVectors(yUp, a);
+      setQuaternion(axisArrow, toAxis);
+      axisArrow.position.copy(toV3(a.scale(0.2)));
+      axisLabel.position.copy(toV3(a.scale(1.95)));
+      setQuaternion(plate, toAxis);
+      plate.position.copy(toV3(a.scale(-WALL - 0.04)));
+    }
+
+    let curves = componentCurves(axis());
+    function rebuildCurves(): void {
+      curves = componentCurves(axis());
+      plot.setSeries(0, curves.map((s) => [s.alphaDeg, s.x]));
+      plot.setSeries(1, curves.map((s) => [s.alphaDeg, s.y]));
+      plot.setSeries(2, curves.map((s) => [s.alphaDeg, s.z]));
+      plot.setSeries(3, curves.map((s) => [s.alphaDeg, s.w]));
+    }
+
+    function drawBelt(alphaRad: number): number {
+      const a = axis();
+      const path = beltPath(a, alphaRad, untangle, BELT_SEGMENTS);
+      const start = a.scale(-WALL), end = a.scale(-ATTACH);
+      const centre = beltCentreLine(path, a, start, end);
+      const width = perpendicular(a);
+      for (let i = 0; i <= BELT_SEGMENTS; i++) {
+        const w = path[i].rotate(width).scale(BELT_HALF_WIDTH);
+        const c = centre[i];
+        beltPositions.set([c.x - w.x, c.y - w.y, c.z - w.z, c.x + w.x, c.y + w.y, c.z + w.z], 6 * i);
+        edgePositions.set([c.x + w.x * 1.02, c.y + w.y * 1.02, c.z + w.z * 1.02], 3 * i);
+      }
+      beltGeometry.attributes.position!.needsUpdate = true;
+      edgeGeometry.attributes.position!.needsUpdate = true;
+      beltGeometry.computeVertexNormals();
+      beltGeometry.computeBoundingSphere();
+      edgeGeometry.computeBoundingSphere();
+      return beltTurningDeg(path);
+    }
+
+    function update(): void {
+      alphaSlider.set(alphaDeg);
+      untangleSlider.set(Math.round(untangle * 100));
+      const a = axis();
+      const r = coverReadout(a, alphaDeg);
+      const q = r.q;
+      const minus = q.neg();
+      // three.js only draws: both copies get their orientation from the src/math quaternions.
+      setQuaternion(model, q);
+      setQuaternion(copy, minus);
+      copy.visible = showCopy;
+      labelMinusQ.visible = showCopy;
+      labelQ.visible = showCopy;
+      const offset = copyOffset();
+      copy.position.copy(toV3(offset));
+      // Labels under each copy, clear of the axis arrow and the belt's plate.
+      const below = screenUp().scale(-1.05).add(offset.normalize().scale(-0.55));
+      labelQ.position.copy(toV3(below));
+      labelMinusQ.position.copy(toV3(offset.add(below)));
+      setQuaternion(stub, q.mul(Quaternion.fromUnitVectors(yUp, a)));
+      stub.position.copy(toV3(a.scale(-ATTACH)));
+      const turning = drawBelt(degToRad(alphaDeg));
+
+      status.textContent = r.status;
+      status.dataset.sign = String(r.sign);
+      qReadout.setQuaternion(q);
+      minusReadout.setQuaternion(minus);
+      minusReadout.element.hidden = !showCopy;
+      halfReadout.set(`${formatNumber(alphaDeg / 2, 1)}°: w = cos(α/2) = ${formatNumber(q.w, 4)}`);
+      beltReadout.set(`turns through ${formatNumber(turning, 0)}° from plate to model`);
+      plot.setMarker(alphaDeg, [q.x, q.y, q.z, q.w]);
+      playback.sync();
+      beltNote.textContent = untangle === 0 ? beltIntro(turning) : beltAdvice(turning);
+      ctx.describe(describe(r.status, q, turning));
+      stage.requestRender();
+    }
+
+    function describe(statusText: string, q: Quaternion, turning: number): string {
+      const axisText = AXIS_PRESETS[axisName].label;
+      const parts = [
+        `The aircraft has turned by α = ${formatNumber(alphaDeg, 0)}° about the ${axisText} axis; its quaternion is q = (sin(α/2) â, cos(α/2)) = ${q.toString(3)}.`,
+        `${statusText}.`,
+        showCopy
+          ? 'The second aircraft is turned by −q: every component has the opposite sign, yet it looks exactly the same, because q·p·q̄ = (−q)·p·(−q̄).'
+          : '',
+        `The belt joins a fixed plate to the model; walking along it, each cross-section is turned a little more, from 1 at the plate to q at the model, so the belt turns through ${formatNumber(turning, 0)}° in total.`,
+        untangle === 0
+          ? 'Swing the belt to try to untangle it with both ends held: the swing passes the belt round the model, keeping every cross-section a rotation and both ends fixed.'
+          : beltAdvice(turning),
+      ];
+      return parts.filter(Boolean).join(' ');
+    }
+
+    function beltIntro(turning: number): string {
+      return `The belt's cross-sections turn from 1 at the plate to q at the model: ${formatNumber(turning, 0)}° of twist. Swing it, ends held, to see whether the twist can be undone.`;
+    }
+
+    function beltAdvice(turning: number): string {
+      if (alphaDeg >= 719.5 && turning >= 1) return `Keep swinging: after 720° this belt can come out completely flat (it still turns through ${formatNumber(turning, 0)}°), because its quaternion path ends at q₀ again.`;
+      if (alphaDeg >= 719.5 && turning < 1) return 'After 720° the belt has come out completely flat: two full turns can be undone without moving the ends (the quaternion path closed up at q₀).';
+      if (Math.abs(alphaDeg - 360) < 0.5) return 'After 360° a full twist always remains, however the belt is swung: its quaternion path runs from q₀ to −q₀, and no deformation with fixed ends can bring −q₀ back to q₀.';
+      if (alphaDeg > 360) return `Swung all the way over (100%), the belt keeps only ${formatNumber(MAX_ALPHA_DEG - alphaDeg, 0)}° of twist the other way (720° − α).`;
+      return `Below 360° the belt is already as untwisted as it can be; swung all the way over it shows the same twist as ${formatNumber(MAX_ALPHA_DEG - alphaDeg, 0)}° the other way.`;
+    }
+
+    function stopAnimations(): void {
+      playback.stop();
+      stopSwing?.();
+      stopSwing = null;
+    }
+
+    // Playing turns at PLAY_DEG_PER_S and stops exactly on 360° for a moment, where the readout says q = −q₀.
     let carry = 0;
     let hold = 0;
-    const stop = stage.animate(() => {
-      const now = performance.now();
-      const dt = now - last;
-      last = now;
-      if (hold > 0) {
-        hold -= dt;
-        return true;
-      }
-      const before = alphaDeg;
-      if (stage.reducedMotion) {
-        // Reduced motion: discrete 45° jumps, no continuous motion.
-        carry += dt;
-        if (carry < REDUCED_STEP_MS) return true;
+    const playback = ctx.timeline({
+      button: playButton,
+      labels: { play: 'Play to 720°', pause: 'Pause', again: 'Play again from 0°' },
+      frames: (step) => stage.animate(step),
+      atEnd: () => alphaDeg >= MAX_ALPHA_DEG,
+      onStart() {
+        stopSwing?.();
+        stopSwing = null;
+        if (alphaDeg >= MAX_ALPHA_DEG) alphaDeg = 0;
         carry = 0;
-        alphaDeg = Math.min(MAX_ALPHA_DEG, Math.floor(alphaDeg / REDUCED_STEP_DEG + 1) * REDUCED_STEP_DEG);
-      } else {
-        alphaDeg = Math.min(MAX_ALPHA_DEG, alphaDeg + (PLAY_DEG_PER_S * dt) / 1000);
-      }
-      // Stop exactly on 360° for a moment on the way, so the readout can say q = −q₀ there.
-      if (before < 360 && alphaDeg > 360) alphaDeg = 360;
-      if (alphaDeg === 360 && before < 360) hold = HOLD_AT_360_MS;
-      const done = alphaDeg >= MAX_ALPHA_DEG;
-      if (done) stopPlay = null;
-      update();
-      return !done;
+        hold = 0;
+        update();
+      },
+      step(dt, reduced) {
+        if (hold > 0) {
+          hold -= dt;
+          return true;
+        }
+        const before = alphaDeg;
+        if (reduced) {
+          // Reduced motion: discrete 45° jumps, no continuous motion.
+          carry += dt;
+          if (carry < REDUCED_STEP_MS) return true;
+          carry = 0;
+          alphaDeg = Math.min(MAX_ALPHA_DEG, Math.floor(alphaDeg / REDUCED_STEP_DEG + 1) * REDUCED_STEP_DEG);
+        } else {
+          alphaDeg = Math.min(MAX_ALPHA_DEG, alphaDeg + (PLAY_DEG_PER_S * dt) / 1000);
+        }
+        if (before < 360 && alphaDeg > 360) alphaDeg = 360;
+        if (alphaDeg === 360 && before < 360) hold = HOLD_AT_360_MS;
+        update();
+        return alphaDeg < MAX_ALPHA_DEG;
+      },
     });
-    stopPlay = () => stop();
-    update();
-  }
 
-  function swing(): void {
-    stopAnimations();
-    const from = untangle >= 1 ? 0 : untangle;
-    untangle = from;
-    const start = performance.now();
-    const stop = stage.animate(() => {
-      const elapsed = performance.now() - start;
-      untangle = stage.reducedMotion ? 1 : Math.min(1, from + elapsed / 3000);
-      const done = untangle >= 1;
-      if (done) stopSwing = null;
-      update();
-      return !done;
-    });
-    stopSwing = () => stop();
-  }
-
-  placeView();
-  rebuildCurves();
-  update();
-  const resizeObserver = typeof ResizeObserver === 'function' ? new ResizeObserver(() => {
-    placeView();
-    stage.requestRender();
-  }) : null;
-  resizeObserver?.observe(layout.views[0]!);
-
-  return {
-    dispose() {
-      resizeObserver?.disconnect();
+    function swing(): void {
       stopAnimations();
-      stage.dispose();
-      layout.remove();
-    },
-  };
-};
+      const from = untangle >= 1 ? 0 : untangle;
+      untangle = from;
+      const start = performance.now();
+      const stop = stage.animate(() => {
+        const elapsed = performance.now() - start;
+        untangle = stage.reducedMotion ? 1 : Math.min(1, from + elapsed / 3000);
+        const done = untangle >= 1;
+        if (done) stopSwing = null;
+        update();
+        return !done;
+      });
+      stopSwing = () => stop();
+    }
+
+    placeView();
+    rebuildCurves();
+    update();
+    ctx.onResize(() => {
+      placeView();
+      stage.requestRender();
+    }, layout.views[0]!);
+    ctx.onDispose(stopAnimations);
+  },
+});

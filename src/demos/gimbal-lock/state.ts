@@ -10,6 +10,7 @@
  * Euler), the third axis, carried by the first two rings, lies along the first axis: sliders a and c
  * turn the model about the same line and one degree of freedom is lost.
  */
+import type { DemoStateModule } from '../types';
 import {
   degToRad,
   isProperEuler,
@@ -171,3 +172,6 @@ export function parseGimbalState(input: Readonly<Record<string, string>>): { sta
   });
   return { state, problems };
 }
+
+/** The deep-link contract of the demo: defaults and reader. */
+export const gimbalLockState: DemoStateModule<GimbalState> = { defaults: () => defaultState(), parse: parseGimbalState };

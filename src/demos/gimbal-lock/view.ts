@@ -20,6 +20,7 @@ import {
   lockStatus,
   middleRangeDeg,
   nearestLockAngleDeg,
+  gimbalLockState,
   parseGimbalState,
   ringQuaternions,
   sequenceAxes,
@@ -28,12 +29,12 @@ import {
   type GimbalState,
 } from './state';
 import { button, formatNumber, select, slider, type Slider } from '../../scene/controls';
-import { createLayout } from '../../scene/layout';
 import { AXIS_COLORS, createAircraft, createAxes, createLabel, createLights } from '../../scene/model';
 import { quaternionReadout, readout, vectorReadout } from '../../scene/readouts';
 import { attachTrackball, screenBasis } from '../../scene/trackball';
 import { createStage, disposeObject, placeCamera, setQuaternion } from '../../scene/stage';
-import type { MountDemo } from '../types';
+import { defineDemo } from '../contract';
+import { meta } from './meta';
 
 const RING_RADII = [2.1, 1.78, 1.46] as const;
 const CAMERA_POSITION: [number, number, number] = [5.6, 3.9, 6.6];
@@ -105,209 +106,196 @@ function buildRings(seq: IntrinsicEulerSequence): Ring[] {
   });
 }
 
-export const mount: MountDemo = (host, options) => {
-  const parsed = parseGimbalState(options.state);
-  let state: GimbalState = parsed.state;
-  let orientation: Quaternion = stateQuaternion(state);
+export const { mount } = defineDemo({
+  meta,
+  state: gimbalLockState,
+  layout: { viewCaptions: ['Euler angles (gimbal)', 'Quaternion (drag me)'], classes: ['demo-gimbal', 'demo--wide'] },
+  build(ctx) {
+    let state: GimbalState = ctx.state;
+    let orientation: Quaternion = stateQuaternion(state);
+    const layout = ctx.layout;
+    const stage = ctx.createStage({ label: 'Three nested gimbal rings holding an aircraft, and a quaternion-controlled copy' });
+    const badge = h('span', { class: 'demo-badge', 'aria-hidden': 'true', hidden: true }, 'Gimbal lock');
+    layout.views[0]!.append(badge);
 
-  const layout = createLayout(host, {
-    label: 'Gimbal lock demo',
-    embedded: options.embedded,
-    viewCaptions: ['Euler angles (gimbal)', 'Quaternion (drag me)'],
-  });
-  layout.root.classList.add('demo-gimbal', 'demo--wide');
-  const stage = createStage(layout.figure, { label: 'Three nested gimbal rings holding an aircraft, and a quaternion-controlled copy' });
-  const badge = h('span', { class: 'demo-badge', 'aria-hidden': 'true', hidden: true }, 'Gimbal lock');
-  layout.views[0]!.append(badge);
+    // --- Euler view: stand, rings, aircraft.
+    const eulerView = stage.addView(layout.views[0]!, { fitRadius: RING_RADII[0] + 0.35 });
+    placeCamera(eulerView.camera, CAMERA_POSITION);
+    eulerView.scene.add(...createLights());
+    const gimbal = new Group();
+    eulerView.scene.add(gimbal);
+    const eulerPlane = createAircraft();
+    eulerPlane.scale.setScalar(0.8);
+    eulerView.scene.add(eulerPlane);
+    let rings: Ring[] = [];
+    const rebuildRings = (): void => {
+      for (const ring of rings) {
+        gimbal.remove(ring.group);
+        disposeObject(ring.group);
+      }
+      rings = buildRings(state.seq);
+      gimbal.add(...rings.map((r) => r.group));
+    };
 
-  // --- Euler view: stand, rings, aircraft.
-  const eulerView = stage.addView(layout.views[0]!, { fitRadius: RING_RADII[0] + 0.35 });
-  placeCamera(eulerView.camera, CAMERA_POSITION);
-  eulerView.scene.add(...createLights());
-  const gimbal = new Group();
-  eulerView.scene.add(gimbal);
-  const eulerPlane = createAircraft();
-  eulerPlane.scale.setScalar(0.8);
-  eulerView.scene.add(eulerPlane);
-  let rings: Ring[] = [];
-  const rebuildRings = (): void => {
-    for (const ring of rings) {
-      gimbal.remove(ring.group);
-      disposeObject(ring.group);
-    }
-    rings = buildRings(state.seq);
-    gimbal.add(...rings.map((r) => r.group));
-  };
-
-  // --- Quaternion view: the same aircraft, driven by a quaternion, with world axes.
-  const quatView = stage.addView(layout.views[1]!, { fitRadius: 2.0 });
-  placeCamera(quatView.camera, [3.6, 2.6, 4.4]);
-  quatView.scene.add(...createLights(), createAxes(1.5));
-  const quatPlane = createAircraft();
-  quatView.scene.add(quatPlane);
-  const basis = screenBasis({ x: 3.6, y: 2.6, z: 4.4 });
-  attachTrackball(layout.views[1]!, {
-    label: 'Quaternion-controlled aircraft: drag, or use the arrow keys, to turn it in any direction',
-    basis: () => basis,
-    listen: (target, type, handler) => stage.listen(target, type, handler),
-    onRotate: (delta) => {
-      stopTween();
-      orientation = delta.mul(orientation).normalize();
-      state = stateFromQuaternion(orientation, state.seq);
-      update({ fromSliders: false });
-    },
-  });
-
-  // --- Panel: status, sequence, sliders, buttons, readouts.
-  const status = h('p', { class: 'demo-status', role: 'status' });
-  const seqSelect = select(
-    'Euler sequence',
-    GIMBAL_SEQUENCES.map((s) => ({ value: s, label: `${s}${isProperEuler(s) ? ' (proper Euler)' : ''}` })),
-    state.seq,
-    (seq) => {
-      stopTween();
-      // Same orientation, new angles: the lock depends on the sequence, not on the orientation.
-      state = stateFromQuaternion(orientation, seq);
-      rebuildRings();
-      configureSliders();
-      update({ fromSliders: false });
-    },
-  );
-  const sliders: Slider[] = [0, 1, 2].map((i) =>
-    slider({
-      label: '',
-      min: -180,
-      max: 180,
-      step: 1,
-      value: state.anglesDeg[i]!,
-      onInput: (value) => {
+    // --- Quaternion view: the same aircraft, driven by a quaternion, with world axes.
+    const quatView = stage.addView(layout.views[1]!, { fitRadius: 2.0 });
+    placeCamera(quatView.camera, [3.6, 2.6, 4.4]);
+    quatView.scene.add(...createLights(), createAxes(1.5));
+    const quatPlane = createAircraft();
+    quatView.scene.add(quatPlane);
+    const basis = screenBasis({ x: 3.6, y: 2.6, z: 4.4 });
+    attachTrackball(layout.views[1]!, {
+      label: 'Quaternion-controlled aircraft: drag, or use the arrow keys, to turn it in any direction',
+      basis: () => basis,
+      listen: (target, type, handler) => stage.listen(target, type, handler),
+      onRotate: (delta) => {
         stopTween();
-        const next = [...state.anglesDeg] as [number, number, number];
-        next[i] = value;
-        state = { seq: state.seq, anglesDeg: next };
-        orientation = stateQuaternion(state);
-        update({ fromSliders: true });
+        orientation = delta.mul(orientation).normalize();
+        state = stateFromQuaternion(orientation, state.seq);
+        update({ fromSliders: false });
       },
-    }),
-  );
-  const configureSliders = (): void => {
-    const [low, high] = middleRangeDeg(state.seq);
-    sliders.forEach((s, i) => {
-      const letter = state.seq[i] as Letter;
-      const label = s.element.querySelector('label')!;
-      label.textContent = `${SLIDER_NAMES[i]}: ${RING_NAMES[i]} ring, about ${letter}`;
-      s.element.className = `demo-slider axis-${letter.toLowerCase()}`;
-      s.input.min = String(i === 1 ? low : -180);
-      s.input.max = String(i === 1 ? high : 180);
     });
-  };
 
-  let stopTween: () => void = () => {};
-  const goToLock = button('Go to gimbal lock', () => {
-    stopTween();
-    const target = nearestLockAngleDeg(state.seq, state.anglesDeg[1]);
-    const from = state.anglesDeg[1];
-    const setB = (b: number): void => {
-      state = { seq: state.seq, anglesDeg: [state.anglesDeg[0], b, state.anglesDeg[2]] };
+    // --- Panel: status, sequence, sliders, buttons, readouts.
+    const status = h('p', { class: 'demo-status', role: 'status' });
+    const seqSelect = select(
+      'Euler sequence',
+      GIMBAL_SEQUENCES.map((s) => ({ value: s, label: `${s}${isProperEuler(s) ? ' (proper Euler)' : ''}` })),
+      state.seq,
+      (seq) => {
+        stopTween();
+        // Same orientation, new angles: the lock depends on the sequence, not on the orientation.
+        state = stateFromQuaternion(orientation, seq);
+        rebuildRings();
+        configureSliders();
+        update({ fromSliders: false });
+      },
+    );
+    const sliders: Slider[] = [0, 1, 2].map((i) =>
+      slider({
+        label: '',
+        min: -180,
+        max: 180,
+        step: 1,
+        value: state.anglesDeg[i]!,
+        onInput: (value) => {
+          stopTween();
+          const next = [...state.anglesDeg] as [number, number, number];
+          next[i] = value;
+          state = { seq: state.seq, anglesDeg: next };
+          orientation = stateQuaternion(state);
+          update({ fromSliders: true });
+        },
+      }),
+    );
+    const configureSliders = (): void => {
+      const [low, high] = middleRangeDeg(state.seq);
+      sliders.forEach((s, i) => {
+        const letter = state.seq[i] as Letter;
+        const label = s.element.querySelector('label')!;
+        label.textContent = `${SLIDER_NAMES[i]}: ${RING_NAMES[i]} ring, about ${letter}`;
+        s.element.className = `demo-slider axis-${letter.toLowerCase()}`;
+        s.input.min = String(i === 1 ? low : -180);
+        s.input.max = String(i === 1 ? high : 180);
+      });
+    };
+
+    let stopTween: () => void = () => {};
+    const goToLock = button('Go to gimbal lock', () => {
+      stopTween();
+      const target = nearestLockAngleDeg(state.seq, state.anglesDeg[1]);
+      const from = state.anglesDeg[1];
+      const setB = (b: number): void => {
+        state = { seq: state.seq, anglesDeg: [state.anglesDeg[0], b, state.anglesDeg[2]] };
+        orientation = stateQuaternion(state);
+        update({ fromSliders: false });
+      };
+      if (stage.reducedMotion || !stage.available || from === target) {
+        setB(target);
+        return;
+      }
+      let t = 0;
+      const durationMs = 700;
+      stopTween = stage.animate((dt) => {
+        t = Math.min(1, t + dt / durationMs);
+        const eased = t < 0.5 ? 2 * t * t : 1 - (2 - 2 * t) ** 2 / 2;
+        setB(t >= 1 ? target : from + (target - from) * eased);
+        return t < 1;
+      });
+    });
+    const reset = button('Reset', () => {
+      stopTween();
+      state = parseGimbalState({ seq: state.seq }).state;
       orientation = stateQuaternion(state);
       update({ fromSliders: false });
-    };
-    if (stage.reducedMotion || !stage.available || from === target) {
-      setB(target);
-      return;
-    }
-    let t = 0;
-    const durationMs = 700;
-    stopTween = stage.animate((dt) => {
-      t = Math.min(1, t + dt / durationMs);
-      const eased = t < 0.5 ? 2 * t * t : 1 - (2 - 2 * t) ** 2 / 2;
-      setB(t >= 1 ? target : from + (target - from) * eased);
-      return t < 1;
     });
-  });
-  const reset = button('Reset', () => {
-    stopTween();
-    state = parseGimbalState({ seq: state.seq }).state;
-    orientation = stateQuaternion(state);
-    update({ fromSliders: false });
-  });
 
-  const eulerReadout = readout('Euler', ['a', 'b', 'c']);
-  const quatReadout = quaternionReadout('q');
-  const axisA = vectorReadout('axis of a');
-  const axisC = vectorReadout('axis of c');
-  const between = readout('a∠c', ['angle']);
-  const notes = parsed.problems.length
-    ? h('p', { class: 'demo-note', role: 'note' }, `Ignored in the link: ${parsed.problems.join('; ')}.`)
-    : null;
+    const eulerReadout = readout('Euler', ['a', 'b', 'c']);
+    const quatReadout = quaternionReadout('q');
+    const axisA = vectorReadout('axis of a');
+    const axisC = vectorReadout('axis of c');
+    const between = readout('a∠c', ['angle']);
 
-  layout.controls.append(
-    status,
-    seqSelect.element,
-    ...sliders.map((s) => s.element),
-    h('div', { class: 'demo-buttons' }, goToLock, reset),
-  );
-  layout.readouts.append(eulerReadout.element, quatReadout.element, axisA.element, axisC.element, between.element);
-  if (notes) layout.panel.append(notes);
-  // Status first: it is the one thing to notice.
-  layout.panel.prepend(layout.controls);
-
-  function update({ fromSliders }: { fromSliders: boolean }): void {
-    const angles = state.anglesDeg;
-    if (!fromSliders) sliders.forEach((s, i) => s.set(Math.round(angles[i]!)));
-    seqSelect.input.value = state.seq;
-
-    const ringQs = ringQuaternions(state.seq, angles.map(degToRad) as [number, number, number]);
-    rings.forEach((ring, i) => setQuaternion(ring.group, ringQs[i]!));
-    setQuaternion(eulerPlane, ringQs[2]);
-    setQuaternion(quatPlane, orientation);
-
-    const lock = lockStatus(state);
-    const locked = lock.level === 'locked';
-    for (const [i, ring] of rings.entries()) {
-      const glow = locked && i < 2;
-      ring.material.emissive.setHex(glow ? 0xf97316 : 0x000000);
-      ring.material.emissiveIntensity = glow ? 0.3 : 0;
-    }
-    badge.hidden = !locked;
-    const [la, , lc] = [state.seq[0], state.seq[1], state.seq[2]];
-    status.classList.toggle('demo-status--alert', lock.level !== 'free');
-    status.textContent =
-      lock.level === 'locked'
-        ? `Gimbal lock: sliders a and c now turn the aircraft about the same axis. One degree of freedom is lost.`
-        : lock.level === 'near'
-          ? `Close to gimbal lock: the axes of a and c are only ${formatNumber(lock.axesAngleDeg, 0)}° apart.`
-          : 'No gimbal lock: the three sliders turn about three different axes.';
-
-    eulerReadout.element.querySelector('.demo-readout-title')!.textContent = `Euler ${state.seq}`;
-    eulerReadout.set(angles.map((v) => `${formatNumber(v, 1)}°`));
-    quatReadout.setQuaternion(orientation);
-    axisA.setVector(lock.axes[0]);
-    axisC.setVector(lock.axes[2]);
-    between.set([`${formatNumber(lock.axesAngleDeg, 1)}°`]);
-
-    const deg = (v: number): string => `${formatNumber(v, 0)}°`;
-    layout.describe(
-      `Left: a gimbal for the sequence ${state.seq}. The outer ring turns about ${la} by a = ${deg(angles[0])}, ` +
-        `the middle ring about ${state.seq[1]} by b = ${deg(angles[1])}, the inner ring about ${lc} by c = ${deg(angles[2])}; ` +
-        `the inner ring holds an aircraft (orange nose, yellow tail fin on top). ` +
-        (locked
-          ? `The outer and middle rings lie in one plane and the inner axle lies along the outer one, so a and c spin the aircraft about the same line. `
-          : `The axes turned by a and c are ${formatNumber(lock.axesAngleDeg, 0)}° apart. `) +
-        `Right: the same orientation as a quaternion, q = ${orientation.toString(3)}; dragging it turns it in any direction, even at gimbal lock.`,
+    layout.controls.append(
+      status,
+      seqSelect.element,
+      ...sliders.map((s) => s.element),
+      h('div', { class: 'demo-buttons' }, goToLock, reset),
     );
-    stage.requestRender();
-  }
+    layout.readouts.append(eulerReadout.element, quatReadout.element, axisA.element, axisC.element, between.element);
+    // Status first: it is the one thing to notice.
+    layout.panel.prepend(layout.controls);
 
-  rebuildRings();
-  configureSliders();
-  update({ fromSliders: false });
+    function update({ fromSliders }: { fromSliders: boolean }): void {
+      const angles = state.anglesDeg;
+      if (!fromSliders) sliders.forEach((s, i) => s.set(Math.round(angles[i]!)));
+      seqSelect.input.value = state.seq;
 
-  return {
-    dispose() {
-      stopTween();
-      stage.dispose();
-      layout.remove();
-    },
-  };
-};
+      const ringQs = ringQuaternions(state.seq, angles.map(degToRad) as [number, number, number]);
+      rings.forEach((ring, i) => setQuaternion(ring.group, ringQs[i]!));
+      setQuaternion(eulerPlane, ringQs[2]);
+      setQuaternion(quatPlane, orientation);
+
+      const lock = lockStatus(state);
+      const locked = lock.level === 'locked';
+      for (const [i, ring] of rings.entries()) {
+        const glow = locked && i < 2;
+        ring.material.emissive.setHex(glow ? 0xf97316 : 0x000000);
+        ring.material.emissiveIntensity = glow ? 0.3 : 0;
+      }
+      badge.hidden = !locked;
+      const [la, , lc] = [state.seq[0], state.seq[1], state.seq[2]];
+      status.classList.toggle('demo-status--alert', lock.level !== 'free');
+      status.textContent =
+        lock.level === 'locked'
+          ? `Gimbal lock: sliders a and c now turn the aircraft about the same axis. One degree of freedom is lost.`
+          : lock.level === 'near'
+            ? `Close to gimbal lock: the axes of a and c are only ${formatNumber(lock.axesAngleDeg, 0)}° apart.`
+            : 'No gimbal lock: the three sliders turn about three different axes.';
+
+      eulerReadout.element.querySelector('.demo-readout-title')!.textContent = `Euler ${state.seq}`;
+      eulerReadout.set(angles.map((v) => `${formatNumber(v, 1)}°`));
+      quatReadout.setQuaternion(orientation);
+      axisA.setVector(lock.axes[0]);
+      axisC.setVector(lock.axes[2]);
+      between.set([`${formatNumber(lock.axesAngleDeg, 1)}°`]);
+
+      const deg = (v: number): string => `${formatNumber(v, 0)}°`;
+      ctx.describe(
+        `Left: a gimbal for the sequence ${state.seq}. The outer ring turns about ${la} by a = ${deg(angles[0])}, ` +
+          `the middle ring about ${state.seq[1]} by b = ${deg(angles[1])}, the inner ring about ${lc} by c = ${deg(angles[2])}; ` +
+          `the inner ring holds an aircraft (orange nose, yellow tail fin on top). ` +
+          (locked
+            ? `The outer and middle rings lie in one plane and the inner axle lies along the outer one, so a and c spin the aircraft about the same line. `
+            : `The axes turned by a and c are ${formatNumber(lock.axesAngleDeg, 0)}° apart. `) +
+          `Right: the same orientation as a quaternion, q = ${orientation.toString(3)}; dragging it turns it in any direction, even at gimbal lock.`,
+      );
+      stage.requestRender();
+    }
+
+    rebuildRings();
+    configureSliders();
+    update({ fromSliders: false });
+    ctx.onDispose(() => stopTween());
+  },
+});

@@ -8,6 +8,8 @@
  * @module
  */
 import { Mat3, Quaternion, Vec3, degToRad, radToDeg, type EulerSequence, type QuaternionLike, type Vec3Like } from '../../math';
+import { readChoice } from '../link-values';
+import type { DemoStateModule, ParsedState } from '../types';
 
 /** The three gizmos of slides 69–71. */
 export const GIZMO_MODES = ['rotate', 'translate', 'scale'] as const;
@@ -261,3 +263,30 @@ export function applyNudge(transform: Transform, mode: GizmoMode, axis: AxisName
   }
   return { ...transform, position: nudgeTranslation(transform.position, axis, sign * NUDGE.translate, space, transform.quaternion) };
 }
+
+/** What a deep link can set: the gizmo's mode and space, and the sequence of the Euler readout. */
+export interface GizmosState {
+  readonly mode: GizmoMode;
+  readonly space: Space;
+  readonly sequence: EulerSequence;
+}
+
+/** Rotate, in world space, Euler angles XYZ. */
+export function defaultGizmosState(): GizmosState {
+  return { mode: 'rotate', space: 'world', sequence: 'XYZ' };
+}
+
+/** Reads `mode` (rotate | translate | scale), `space` (world | local), `euler` (one of EULER_CHOICES). */
+export function parseGizmosState(query: Readonly<Record<string, string>>): ParsedState<GizmosState> {
+  const problems: string[] = [];
+  const defaults = defaultGizmosState();
+  const state: GizmosState = {
+    mode: readChoice(query, 'mode', GIZMO_MODES, problems) ?? defaults.mode,
+    space: readChoice(query, 'space', ['world', 'local'] as const, problems) ?? defaults.space,
+    sequence: readChoice(query, 'euler', EULER_CHOICES.map((c) => c.seq), problems) ?? defaults.sequence,
+  };
+  return { state, problems };
+}
+
+/** The deep-link contract of the demo: defaults and reader. */
+export const gizmosState: DemoStateModule<GizmosState> = { defaults: defaultGizmosState, parse: parseGizmosState };

@@ -5,6 +5,7 @@
  */
 import { Quaternion, isEulerSequence, type EulerSequence } from '../../math';
 import { formatNumber } from './fields';
+import type { DemoStateModule } from '../types';
 
 /** Everything the page shows is derived from this. */
 export interface PlaygroundState {
@@ -36,21 +37,21 @@ export function readState(query: Readonly<Record<string, string>>): { state: Pla
     const parts = query.q.split(',').map((p) => p.trim());
     const values = parts.map(Number);
     if (parts.length !== 4 || parts.some((p) => p === '') || !values.every(Number.isFinite)) {
-      problems.push(`The link's q="${query.q}" is not four numbers x,y,z,w; showing the default rotation instead.`);
+      problems.push(`q="${query.q}" is not four numbers x,y,z,w; showing the default rotation`);
     } else {
       const candidate = new Quaternion(values[0], values[1], values[2], values[3]);
-      if (!(candidate.norm() > 1e-12)) problems.push("The link's q is the zero quaternion, which is not a rotation; showing the default rotation instead.");
+      if (!(candidate.norm() > 1e-12)) problems.push('q is the zero quaternion, which is not a rotation; showing the default rotation');
       else q = candidate.normalize();
     }
   }
   if (query.seq !== undefined) {
     if (isEulerSequence(query.seq)) seq = query.seq;
-    else problems.push(`The link's seq="${query.seq}" is not one of the 24 Euler sequences; using ${seq}.`);
+    else problems.push(`seq="${query.seq}" is not one of the 24 Euler sequences; using ${seq}`);
   }
   if (query.digits !== undefined) {
     const d = Number(query.digits);
     if ((DIGIT_CHOICES as readonly number[]).includes(d)) digits = d;
-    else problems.push(`The link's digits="${query.digits}" is not one of ${DIGIT_CHOICES.join(', ')}; using ${digits}.`);
+    else problems.push(`digits="${query.digits}" is not one of ${DIGIT_CHOICES.join(', ')}; using ${digits}`);
   }
   return { state: { q, seq, digits }, problems };
 }
@@ -68,3 +69,6 @@ export function stateQuery(state: PlaygroundState): string {
 export function stateHash(state: PlaygroundState): string {
   return `#/demo/playground?${stateQuery(state)}`;
 }
+
+/** The deep-link contract of the demo: defaults and reader. */
+export const playgroundState: DemoStateModule<PlaygroundState> = { defaults: () => DEFAULT_STATE, parse: readState };

@@ -4,6 +4,7 @@
  * q·p alone is generally not a point (its real part −sin(α/2)·(â·p) is not 0), and the product
  * q₀·q₁ rotates by q₁ first, then by q₀ (slide 54): the order matters.
  */
+import type { DemoStateModule } from '../types';
 import { degToRad, Quaternion, Vec3, type Vec3Like } from '../../math';
 
 /** Axes offered in the axis menus (unit length after normalising). */
@@ -173,3 +174,6 @@ export function parseRotatePointState(input: Readonly<Record<string, string>>): 
 export function presetIdOf(axis: Vec3Like): string {
   return AXIS_PRESETS.find((a) => a.axis.sub(axis).length() < 1e-9)?.id ?? 'custom';
 }
+
+/** The deep-link contract of the demo: defaults and reader. */
+export const rotatePointState: DemoStateModule<RotatePointState> = { defaults: defaultRotatePointState, parse: parseRotatePointState };

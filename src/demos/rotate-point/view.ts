@@ -15,7 +15,7 @@ import {
   arcPoints,
   AXIS_PRESETS,
   compose,
-  parseRotatePointState,
+  rotatePointState,
   POINT_LIMIT,
   presetIdOf,
   rotationOf,
@@ -23,11 +23,11 @@ import {
   type RotatePointState,
 } from './state';
 import { button, checkbox, formatNumber, select, slider, type Slider } from '../../scene/controls';
-import { createLayout } from '../../scene/layout';
 import { createAxes, createLabel, createLights, createVectorArrow } from '../../scene/model';
 import { lineReadout, quaternionReadout } from '../../scene/readouts';
 import { createStage, placeCamera } from '../../scene/stage';
-import type { MountDemo } from '../types';
+import { defineDemo } from '../contract';
+import { meta } from './meta';
 
 const COLORS = {
   p: 0x334155,
@@ -88,201 +88,196 @@ function vecText(v: Vec3Like, digits = 2): string {
   return `(${formatNumber(v.x, digits)}, ${formatNumber(v.y, digits)}, ${formatNumber(v.z, digits)})`;
 }
 
-export const mount: MountDemo = (host, options) => {
-  const parsed = parseRotatePointState(options.state);
-  let state: RotatePointState = parsed.state;
+export const { mount } = defineDemo({
+  meta,
+  state: rotatePointState,
+  build(ctx) {
+    let state: RotatePointState = ctx.state;
+    const layout = ctx.layout;
+    const stage = ctx.createStage({ label: 'A point p, a rotation axis and the rotated point q·p·q̄ in 3D' });
+    const view = stage.addView(layout.views[0]!, { fitRadius: 2.15 });
+    placeCamera(view.camera, [3.6, 2.2, 4.4]);
+    // A floor grid and drop lines give the points a depth cue that a still picture otherwise lacks.
+    const grid = new GridHelper(4, 8, 0xc0c6d0, 0xdde1e7);
+    view.scene.add(...createLights(), createAxes(1.35), grid);
 
-  const layout = createLayout(host, { label: 'Rotating a point with a quaternion demo', embedded: options.embedded });
-  const stage = createStage(layout.figure, { label: 'A point p, a rotation axis and the rotated point q·p·q̄ in 3D' });
-  const view = stage.addView(layout.views[0]!, { fitRadius: 2.15 });
-  placeCamera(view.camera, [3.6, 2.2, 4.4]);
-  // A floor grid and drop lines give the points a depth cue that a still picture otherwise lacks.
-  const grid = new GridHelper(4, 8, 0xc0c6d0, 0xdde1e7);
-  view.scene.add(...createLights(), createAxes(1.35), grid);
+    const axis0Line = createVectorArrow(COLORS.q0, 0.014);
+    const axis0Back = createVectorArrow(COLORS.q0, 0.014);
+    const axis1Line = createVectorArrow(COLORS.q1, 0.014);
+    const axis1Back = createVectorArrow(COLORS.q1, 0.014);
+    const axis0Label = createLabel('axis of q', CSS.q0, 0.18);
+    const axis0LabelComposed = createLabel('axis of q₀', CSS.q0, 0.18);
+    const axis1Label = createLabel('axis of q₁', CSS.q1, 0.18);
+    const pArrow = createVectorArrow(COLORS.p);
+    const resultArrow = createVectorArrow(COLORS.result);
+    const pMarker = createMarker(COLORS.p, CSS.p, 'p');
+    const resultMarker = createMarker(COLORS.result, CSS.result, 'q·p·q̄', 0.09);
+    const resultMarkerComposed = createMarker(COLORS.result, CSS.result, 'result', 0.09);
+    const midMarker = createMarker(COLORS.q1, CSS.q1, 'after q₁', 0.055);
+    const ghostMarker = createMarker(COLORS.ghost, CSS.ghost, 'other order', 0.065);
+    const arcMain = createArc(COLORS.q0);
+    const arcFirst = createArc(COLORS.q1);
+    const arcGhost = createArc(COLORS.ghost);
+    view.scene.add(
+      axis0Line.group, axis0Back.group, axis1Line.group, axis1Back.group, axis0Label, axis0LabelComposed, axis1Label,
+      pArrow.group, resultArrow.group, arcMain.line, arcFirst.line, arcGhost.line,
+      ...[pMarker, resultMarker, resultMarkerComposed, midMarker, ghostMarker].flatMap((m) => [m.mesh, m.label, m.drop]),
+    );
 
-  const axis0Line = createVectorArrow(COLORS.q0, 0.014);
-  const axis0Back = createVectorArrow(COLORS.q0, 0.014);
-  const axis1Line = createVectorArrow(COLORS.q1, 0.014);
-  const axis1Back = createVectorArrow(COLORS.q1, 0.014);
-  const axis0Label = createLabel('axis of q', CSS.q0, 0.18);
-  const axis0LabelComposed = createLabel('axis of q₀', CSS.q0, 0.18);
-  const axis1Label = createLabel('axis of q₁', CSS.q1, 0.18);
-  const pArrow = createVectorArrow(COLORS.p);
-  const resultArrow = createVectorArrow(COLORS.result);
-  const pMarker = createMarker(COLORS.p, CSS.p, 'p');
-  const resultMarker = createMarker(COLORS.result, CSS.result, 'q·p·q̄', 0.09);
-  const resultMarkerComposed = createMarker(COLORS.result, CSS.result, 'result', 0.09);
-  const midMarker = createMarker(COLORS.q1, CSS.q1, 'after q₁', 0.055);
-  const ghostMarker = createMarker(COLORS.ghost, CSS.ghost, 'other order', 0.065);
-  const arcMain = createArc(COLORS.q0);
-  const arcFirst = createArc(COLORS.q1);
-  const arcGhost = createArc(COLORS.ghost);
-  view.scene.add(
-    axis0Line.group, axis0Back.group, axis1Line.group, axis1Back.group, axis0Label, axis0LabelComposed, axis1Label,
-    pArrow.group, resultArrow.group, arcMain.line, arcFirst.line, arcGhost.line,
-    ...[pMarker, resultMarker, resultMarkerComposed, midMarker, ghostMarker].flatMap((m) => [m.mesh, m.label, m.drop]),
-  );
+    // --- Controls.
+    const setState = (patch: Partial<RotatePointState>): void => {
+      state = { ...state, ...patch };
+      update();
+    };
+    const pSliders: Slider[] = (['x', 'y', 'z'] as const).map((c) =>
+      slider({
+        label: `p ${c}`,
+        min: -POINT_LIMIT,
+        max: POINT_LIMIT,
+        step: 0.1,
+        value: state.p[c],
+        unit: '',
+        digits: 1,
+        className: `axis-${c}`,
+        onInput: (value) => setState({ p: new Vec3(c === 'x' ? value : state.p.x, c === 'y' ? value : state.p.y, c === 'z' ? value : state.p.z) }),
+      }),
+    );
+    const axisChoices = (axis: Vec3Like) => {
+      const choices = AXIS_PRESETS.map((a) => ({ value: a.id, label: a.label }));
+      if (presetIdOf(axis) === 'custom') choices.push({ value: 'custom', label: `${vecText(axis)} (from the link)` });
+      return choices;
+    };
+    const customAxis0 = state.axis0;
+    const customAxis1 = state.axis1;
+    const pickAxis = (id: string, custom: Vec3): Vec3 => AXIS_PRESETS.find((a) => a.id === id)?.axis ?? custom;
+    const axis0Select = select('Axis of q', axisChoices(state.axis0), presetIdOf(state.axis0), (id) => setState({ axis0: pickAxis(id, customAxis0) }));
+    const angle0 = slider({ label: 'Angle of q', min: -180, max: 180, step: 1, value: state.angle0Deg, onInput: (v) => setState({ angle0Deg: v }) });
+    const composeToggle = checkbox('Compose: apply a second rotation q₁ first', state.compose, (on) => setState({ compose: on }));
+    const axis1Select = select('Axis of q₁', axisChoices(state.axis1), presetIdOf(state.axis1), (id) => setState({ axis1: pickAxis(id, customAxis1) }));
+    const angle1 = slider({ label: 'Angle of q₁', min: -180, max: 180, step: 1, value: state.angle1Deg, onInput: (v) => setState({ angle1Deg: v }) });
+    const swap = button('Swap q₀ and q₁', () => {
+      setState({ axis0: state.axis1, angle0Deg: state.angle1Deg, axis1: state.axis0, angle1Deg: state.angle0Deg });
+      syncControls();
+    });
+    const composeGroup = h('div', { class: 'demo-controls' }, axis1Select.element, angle1.element, h('div', { class: 'demo-buttons' }, swap));
+    const syncControls = (): void => {
+      pSliders.forEach((s, i) => s.set([state.p.x, state.p.y, state.p.z][i]!));
+      axis0Select.input.value = presetIdOf(state.axis0) === 'custom' ? 'custom' : presetIdOf(state.axis0);
+      axis1Select.input.value = presetIdOf(state.axis1) === 'custom' ? 'custom' : presetIdOf(state.axis1);
+      angle0.set(state.angle0Deg);
+      angle1.set(state.angle1Deg);
+      composeToggle.input.checked = state.compose;
+    };
+    const reset = button('Reset', () => {
+      state = rotatePointState.defaults();
+      syncControls();
+      update();
+    });
+    layout.controls.append(
+      h('fieldset', { class: 'demo-fieldset' }, h('legend', {}, 'Point p'), ...pSliders.map((s) => s.element)),
+      h('fieldset', { class: 'demo-fieldset' }, h('legend', {}, 'Rotation'), axis0Select.element, angle0.element, composeToggle.element, composeGroup),
+      h('div', { class: 'demo-buttons' }, reset),
+    );
 
-  // --- Controls.
-  const setState = (patch: Partial<RotatePointState>): void => {
-    state = { ...state, ...patch };
-    update();
-  };
-  const pSliders: Slider[] = (['x', 'y', 'z'] as const).map((c) =>
-    slider({
-      label: `p ${c}`,
-      min: -POINT_LIMIT,
-      max: POINT_LIMIT,
-      step: 0.1,
-      value: state.p[c],
-      unit: '',
-      digits: 1,
-      className: `axis-${c}`,
-      onInput: (value) => setState({ p: new Vec3(c === 'x' ? value : state.p.x, c === 'y' ? value : state.p.y, c === 'z' ? value : state.p.z) }),
-    }),
-  );
-  const axisChoices = (axis: Vec3Like) => {
-    const choices = AXIS_PRESETS.map((a) => ({ value: a.id, label: a.label }));
-    if (presetIdOf(axis) === 'custom') choices.push({ value: 'custom', label: `${vecText(axis)} (from the link)` });
-    return choices;
-  };
-  const customAxis0 = state.axis0;
-  const customAxis1 = state.axis1;
-  const pickAxis = (id: string, custom: Vec3): Vec3 => AXIS_PRESETS.find((a) => a.id === id)?.axis ?? custom;
-  const axis0Select = select('Axis of q', axisChoices(state.axis0), presetIdOf(state.axis0), (id) => setState({ axis0: pickAxis(id, customAxis0) }));
-  const angle0 = slider({ label: 'Angle of q', min: -180, max: 180, step: 1, value: state.angle0Deg, onInput: (v) => setState({ angle0Deg: v }) });
-  const composeToggle = checkbox('Compose: apply a second rotation q₁ first', state.compose, (on) => setState({ compose: on }));
-  const axis1Select = select('Axis of q₁', axisChoices(state.axis1), presetIdOf(state.axis1), (id) => setState({ axis1: pickAxis(id, customAxis1) }));
-  const angle1 = slider({ label: 'Angle of q₁', min: -180, max: 180, step: 1, value: state.angle1Deg, onInput: (v) => setState({ angle1Deg: v }) });
-  const swap = button('Swap q₀ and q₁', () => {
-    setState({ axis0: state.axis1, angle0Deg: state.angle1Deg, axis1: state.axis0, angle1Deg: state.angle0Deg });
-    syncControls();
-  });
-  const composeGroup = h('div', { class: 'demo-controls' }, axis1Select.element, angle1.element, h('div', { class: 'demo-buttons' }, swap));
-  const syncControls = (): void => {
-    pSliders.forEach((s, i) => s.set([state.p.x, state.p.y, state.p.z][i]!));
-    axis0Select.input.value = presetIdOf(state.axis0) === 'custom' ? 'custom' : presetIdOf(state.axis0);
-    axis1Select.input.value = presetIdOf(state.axis1) === 'custom' ? 'custom' : presetIdOf(state.axis1);
-    angle0.set(state.angle0Deg);
-    angle1.set(state.angle1Deg);
-    composeToggle.input.checked = state.compose;
-  };
-  const reset = button('Reset', () => {
-    state = parseRotatePointState({}).state;
-    syncControls();
-    update();
-  });
-  layout.controls.append(
-    h('fieldset', { class: 'demo-fieldset' }, h('legend', {}, 'Point p'), ...pSliders.map((s) => s.element)),
-    h('fieldset', { class: 'demo-fieldset' }, h('legend', {}, 'Rotation'), axis0Select.element, angle0.element, composeToggle.element, composeGroup),
-    h('div', { class: 'demo-buttons' }, reset),
-  );
+    // --- Readouts.
+    const pRead = quaternionReadout('p');
+    const q0Read = quaternionReadout('q₀');
+    const q1Read = quaternionReadout('q₁');
+    const qRead = quaternionReadout('q');
+    const qpRead = quaternionReadout('q·p');
+    const qpNote = h('p', { class: 'demo-note demo-note--bad' });
+    const rotRead = quaternionReadout('q·p·q̄');
+    const rotNote = h('p', { class: 'demo-note' });
+    const q10Read = quaternionReadout('q₁·q₀');
+    const otherRead = quaternionReadout('its result');
+    const orderLine = lineReadout('Order:');
+    const composeFactors = h('div', { class: 'demo-readouts' }, q0Read.element, q1Read.element);
+    const composeReadouts = h('div', { class: 'demo-readouts' }, h('p', { class: 'demo-note' }, 'The other order:'), q10Read.element, otherRead.element, orderLine.element);
+    layout.readouts.append(pRead.element, composeFactors, qRead.element, qpRead.element, qpNote, rotRead.element, rotNote, composeReadouts);
+    // The numbers first on the demo's own page would push the controls down on a phone; keep controls first.
+    layout.panel.prepend(layout.controls);
 
-  // --- Readouts.
-  const pRead = quaternionReadout('p');
-  const q0Read = quaternionReadout('q₀');
-  const q1Read = quaternionReadout('q₁');
-  const qRead = quaternionReadout('q');
-  const qpRead = quaternionReadout('q·p');
-  const qpNote = h('p', { class: 'demo-note demo-note--bad' });
-  const rotRead = quaternionReadout('q·p·q̄');
-  const rotNote = h('p', { class: 'demo-note' });
-  const q10Read = quaternionReadout('q₁·q₀');
-  const otherRead = quaternionReadout('its result');
-  const orderLine = lineReadout('Order:');
-  const composeFactors = h('div', { class: 'demo-readouts' }, q0Read.element, q1Read.element);
-  const composeReadouts = h('div', { class: 'demo-readouts' }, h('p', { class: 'demo-note' }, 'The other order:'), q10Read.element, otherRead.element, orderLine.element);
-  layout.readouts.append(pRead.element, composeFactors, qRead.element, qpRead.element, qpNote, rotRead.element, rotNote, composeReadouts);
-  if (parsed.problems.length) layout.panel.append(h('p', { class: 'demo-note', role: 'note' }, `Ignored in the link: ${parsed.problems.join('; ')}.`));
-  // The numbers first on the demo's own page would push the controls down on a phone; keep controls first.
-  layout.panel.prepend(layout.controls);
+    function update(): void {
+      const q0 = rotationOf(state.axis0, state.angle0Deg);
+      const q1 = rotationOf(state.axis1, state.angle1Deg);
+      const comp = compose(q0, q1, state.p);
+      // The sandwich readouts are always for the whole rotation q: q₀ alone, or q = q₀·q₁ when composing.
+      const q = state.compose ? comp.q01 : q0;
+      const single = sandwich(q, state.p);
+      const result = single.rotated.vector();
 
-  function update(): void {
-    const q0 = rotationOf(state.axis0, state.angle0Deg);
-    const q1 = rotationOf(state.axis1, state.angle1Deg);
-    const comp = compose(q0, q1, state.p);
-    // The sandwich readouts are always for the whole rotation q: q₀ alone, or q = q₀·q₁ when composing.
-    const q = state.compose ? comp.q01 : q0;
-    const single = sandwich(q, state.p);
-    const result = single.rotated.vector();
+      // Picture.
+      const axisLength = AXIS_LENGTH;
+      axis0Line.set(Vec3.zero(), state.axis0.scale(axisLength));
+      axis0Back.set(Vec3.zero(), state.axis0.scale(-axisLength * 0.6));
+      axis0Label.position.set(state.axis0.x * (axisLength + 0.2), state.axis0.y * (axisLength + 0.2), state.axis0.z * (axisLength + 0.2));
+      axis0LabelComposed.position.copy(axis0Label.position);
+      axis0Label.visible = !state.compose;
+      axis0LabelComposed.visible = state.compose;
+      for (const part of [axis1Line.group, axis1Back.group, axis1Label, arcFirst.line, arcGhost.line, ...markerParts(midMarker), ...markerParts(ghostMarker), ...markerParts(resultMarkerComposed)]) {
+        part.visible = state.compose;
+      }
+      for (const part of markerParts(resultMarker)) part.visible = !state.compose;
+      if (state.compose) {
+        axis1Line.set(Vec3.zero(), state.axis1.scale(axisLength));
+        axis1Back.set(Vec3.zero(), state.axis1.scale(-axisLength * 0.6));
+        axis1Label.position.set(state.axis1.x * (axisLength + 0.2), state.axis1.y * (axisLength + 0.2), state.axis1.z * (axisLength + 0.2));
+        arcFirst.set(arcPoints(state.axis1, state.angle1Deg, state.p, ARC_SEGMENTS));
+        arcMain.set(arcPoints(state.axis0, state.angle0Deg, comp.afterFirst, ARC_SEGMENTS));
+        const ghostPath = [...arcPoints(state.axis0, state.angle0Deg, state.p, ARC_SEGMENTS), ...arcPoints(state.axis1, state.angle1Deg, comp.otherAfterFirst, ARC_SEGMENTS).slice(1)];
+        arcGhost.set(ghostPath);
+        midMarker.set(comp.afterFirst);
+        ghostMarker.set(comp.otherResult);
+        for (const part of markerParts(ghostMarker)) part.visible = comp.orderGap > 1e-6;
+      } else {
+        arcMain.set(arcPoints(state.axis0, state.angle0Deg, state.p, ARC_SEGMENTS));
+      }
+      pArrow.set(Vec3.zero(), state.p);
+      resultArrow.set(Vec3.zero(), result);
+      pMarker.set(state.p);
+      resultMarker.set(result);
+      resultMarkerComposed.set(result);
+      stage.requestRender();
 
-    // Picture.
-    const axisLength = AXIS_LENGTH;
-    axis0Line.set(Vec3.zero(), state.axis0.scale(axisLength));
-    axis0Back.set(Vec3.zero(), state.axis0.scale(-axisLength * 0.6));
-    axis0Label.position.set(state.axis0.x * (axisLength + 0.2), state.axis0.y * (axisLength + 0.2), state.axis0.z * (axisLength + 0.2));
-    axis0LabelComposed.position.copy(axis0Label.position);
-    axis0Label.visible = !state.compose;
-    axis0LabelComposed.visible = state.compose;
-    for (const part of [axis1Line.group, axis1Back.group, axis1Label, arcFirst.line, arcGhost.line, ...markerParts(midMarker), ...markerParts(ghostMarker), ...markerParts(resultMarkerComposed)]) {
-      part.visible = state.compose;
-    }
-    for (const part of markerParts(resultMarker)) part.visible = !state.compose;
-    if (state.compose) {
-      axis1Line.set(Vec3.zero(), state.axis1.scale(axisLength));
-      axis1Back.set(Vec3.zero(), state.axis1.scale(-axisLength * 0.6));
-      axis1Label.position.set(state.axis1.x * (axisLength + 0.2), state.axis1.y * (axisLength + 0.2), state.axis1.z * (axisLength + 0.2));
-      arcFirst.set(arcPoints(state.axis1, state.angle1Deg, state.p, ARC_SEGMENTS));
-      arcMain.set(arcPoints(state.axis0, state.angle0Deg, comp.afterFirst, ARC_SEGMENTS));
-      const ghostPath = [...arcPoints(state.axis0, state.angle0Deg, state.p, ARC_SEGMENTS), ...arcPoints(state.axis1, state.angle1Deg, comp.otherAfterFirst, ARC_SEGMENTS).slice(1)];
-      arcGhost.set(ghostPath);
-      midMarker.set(comp.afterFirst);
-      ghostMarker.set(comp.otherResult);
-      for (const part of markerParts(ghostMarker)) part.visible = comp.orderGap > 1e-6;
-    } else {
-      arcMain.set(arcPoints(state.axis0, state.angle0Deg, state.p, ARC_SEGMENTS));
-    }
-    pArrow.set(Vec3.zero(), state.p);
-    resultArrow.set(Vec3.zero(), result);
-    pMarker.set(state.p);
-    resultMarker.set(result);
-    resultMarkerComposed.set(result);
-    stage.requestRender();
+      // Numbers.
+      qRead.element.querySelector('.demo-readout-title')!.textContent = state.compose ? 'q = q₀·q₁' : 'q';
+      pRead.setQuaternion(single.p);
+      qRead.setQuaternion(q);
+      qpRead.setQuaternion(single.qp);
+      rotRead.setQuaternion(single.rotated);
+      qpNote.textContent = single.qpIsPure
+        ? `Here w = 0 only because p ⊥ the axis (or the angle is 0); even so q·p is p turned by half the angle, not the rotated point.`
+        : `w = ${formatNumber(single.qp.w)} ≠ 0: q·p is not a point (a point has w = 0).`;
+      rotNote.textContent = `w = 0: a point again, at the same distance from the origin (|p| = ${formatNumber(state.p.length(), 3)}, |q·p·q̄| = ${formatNumber(single.rotated.vector().length(), 3)}).`;
+      composeReadouts.hidden = !state.compose;
+      composeFactors.hidden = !state.compose;
+      composeGroup.hidden = !state.compose;
+      axis0Select.element.querySelector('label')!.textContent = state.compose ? 'Axis of q₀' : 'Axis of q';
+      angle0.element.querySelector('label')!.textContent = state.compose ? 'Angle of q₀ (applied second)' : 'Angle of q';
+      angle1.element.querySelector('label')!.textContent = 'Angle of q₁ (applied first)';
+      if (state.compose) {
+        q0Read.setQuaternion(q0);
+        q1Read.setQuaternion(q1);
+        q10Read.setQuaternion(comp.q10);
+        otherRead.setQuaternion(sandwich(comp.q10, state.p).rotated);
+        orderLine.set(
+          comp.orderGap > 1e-6
+            ? `first q₁ then q₀ gives ${vecText(comp.result)}; first q₀ then q₁ gives ${vecText(comp.otherResult)}: the order matters.`
+            : `both orders give ${vecText(comp.result)}: these two rotations commute (same axis, or an angle of 0° or a half turn pair).`,
+        );
+      }
 
-    // Numbers.
-    qRead.element.querySelector('.demo-readout-title')!.textContent = state.compose ? 'q = q₀·q₁' : 'q';
-    pRead.setQuaternion(single.p);
-    qRead.setQuaternion(q);
-    qpRead.setQuaternion(single.qp);
-    rotRead.setQuaternion(single.rotated);
-    qpNote.textContent = single.qpIsPure
-      ? `Here w = 0 only because p ⊥ the axis (or the angle is 0); even so q·p is p turned by half the angle, not the rotated point.`
-      : `w = ${formatNumber(single.qp.w)} ≠ 0: q·p is not a point (a point has w = 0).`;
-    rotNote.textContent = `w = 0: a point again, at the same distance from the origin (|p| = ${formatNumber(state.p.length(), 3)}, |q·p·q̄| = ${formatNumber(single.rotated.vector().length(), 3)}).`;
-    composeReadouts.hidden = !state.compose;
-    composeFactors.hidden = !state.compose;
-    composeGroup.hidden = !state.compose;
-    axis0Select.element.querySelector('label')!.textContent = state.compose ? 'Axis of q₀' : 'Axis of q';
-    angle0.element.querySelector('label')!.textContent = state.compose ? 'Angle of q₀ (applied second)' : 'Angle of q';
-    angle1.element.querySelector('label')!.textContent = 'Angle of q₁ (applied first)';
-    if (state.compose) {
-      q0Read.setQuaternion(q0);
-      q1Read.setQuaternion(q1);
-      q10Read.setQuaternion(comp.q10);
-      otherRead.setQuaternion(sandwich(comp.q10, state.p).rotated);
-      orderLine.set(
-        comp.orderGap > 1e-6
-          ? `first q₁ then q₀ gives ${vecText(comp.result)}; first q₀ then q₁ gives ${vecText(comp.otherResult)}: the order matters.`
-          : `both orders give ${vecText(comp.result)}: these two rotations commute (same axis, or an angle of 0° or a half turn pair).`,
+      const deg = (v: number): string => `${formatNumber(v, 0)}°`;
+      ctx.describe(
+        state.compose
+          ? `The grey point p = ${vecText(state.p)} is turned first by q₁ (${deg(state.angle1Deg)} about ${vecText(state.axis1)}, purple arc) to ${vecText(comp.afterFirst)}, ` +
+              `then by q₀ (${deg(state.angle0Deg)} about ${vecText(state.axis0)}, orange arc) to the orange point ${vecText(comp.result)} = (q₀·q₁)·p·(q₀·q₁)‾. ` +
+              (comp.orderGap > 1e-6 ? `The other order, q₁·q₀, ends at the grey ghost ${vecText(comp.otherResult)}.` : `The other order ends at the same place.`)
+          : `The grey point p = ${vecText(state.p)} is turned by q, ${deg(state.angle0Deg)} about the axis ${vecText(state.axis0)} (orange line), ` +
+              `along the orange arc to the orange point q·p·q̄ = ${vecText(result)}. Red, green and blue arrows are the X, Y and Z axes.`,
       );
     }
 
-    const deg = (v: number): string => `${formatNumber(v, 0)}°`;
-    layout.describe(
-      state.compose
-        ? `The grey point p = ${vecText(state.p)} is turned first by q₁ (${deg(state.angle1Deg)} about ${vecText(state.axis1)}, purple arc) to ${vecText(comp.afterFirst)}, ` +
-            `then by q₀ (${deg(state.angle0Deg)} about ${vecText(state.axis0)}, orange arc) to the orange point ${vecText(comp.result)} = (q₀·q₁)·p·(q₀·q₁)‾. ` +
-            (comp.orderGap > 1e-6 ? `The other order, q₁·q₀, ends at the grey ghost ${vecText(comp.otherResult)}.` : `The other order ends at the same place.`)
-        : `The grey point p = ${vecText(state.p)} is turned by q, ${deg(state.angle0Deg)} about the axis ${vecText(state.axis0)} (orange line), ` +
-            `along the orange arc to the orange point q·p·q̄ = ${vecText(result)}. Red, green and blue arrows are the X, Y and Z axes.`,
-    );
-  }
-
-  update();
-  return {
-    dispose() {
-      stage.dispose();
-      layout.remove();
-    },
-  };
-};
+    update();
+  },
+});

@@ -11,6 +11,8 @@
  * @module
  */
 import { Quaternion, Vec3, degToRad, lerp, nlerp, radToDeg, slerp, slerpAngle, type QuaternionLike, type Vec3Like } from '../../math';
+import { readChoice, readFlag, readNumberIn } from '../link-values';
+import type { DemoStateModule, ParsedState } from '../types';
 
 /** The three interpolation methods of slide 58. */
 export const METHODS = ['lerp', 'nlerp', 'slerp'] as const;
@@ -60,6 +62,34 @@ export type PresetName = keyof typeof PRESETS;
 export function isPresetName(name: string): name is PresetName {
   return Object.prototype.hasOwnProperty.call(PRESETS, name);
 }
+
+/** What a deep link can set: the pair of keys, the parameter t and the shortest-path switch. */
+export interface SlerpNlerpState {
+  readonly preset: PresetName;
+  /** The interpolation parameter, 0…1. */
+  readonly t: number;
+  readonly shortest: boolean;
+}
+
+/** The 170° tumble at t = 0.35, shortest path on. */
+export function defaultSlerpNlerpState(): SlerpNlerpState {
+  return { preset: 'wide', t: 0.35, shortest: true };
+}
+
+/** Reads `preset` (quarter | wide | negative | tilted), `t` (0…1), `shortest` (0 | 1). */
+export function parseSlerpNlerpState(query: Readonly<Record<string, string>>): ParsedState<SlerpNlerpState> {
+  const problems: string[] = [];
+  const defaults = defaultSlerpNlerpState();
+  const state: SlerpNlerpState = {
+    preset: readChoice(query, 'preset', Object.keys(PRESETS) as PresetName[], problems) ?? defaults.preset,
+    t: readNumberIn(query, 't', 0, 1, problems) ?? defaults.t,
+    shortest: readFlag(query, 'shortest', defaults.shortest),
+  };
+  return { state, problems };
+}
+
+/** The deep-link contract of the demo: defaults and reader. */
+export const slerpNlerpState: DemoStateModule<SlerpNlerpState> = { defaults: defaultSlerpNlerpState, parse: parseSlerpNlerpState };
 
 /**
  * The second key as the interpolation uses it: −b when `shortestPath` is on and a·b < 0 ("flip the

@@ -29,7 +29,6 @@ import {
 } from 'three';
 import { Quaternion, degToRad, radToDeg, type EulerSequence } from '../../math';
 import { createStage, placeCamera, setQuaternion, type StageView } from '../../scene/stage';
-import { createLayout } from '../../scene/layout';
 import { button, checkbox, formatNumber, select, slider, type Slider } from '../../scene/controls';
 import { lineReadout, quaternionReadout } from '../../scene/readouts';
 import { createAircraft, createLabel, createLights } from '../../scene/model';
@@ -41,7 +40,7 @@ import {
   angleTravelled,
   angularSpeed,
   interpolate,
-  isPresetName,
+  slerpNlerpState,
   lerpNorm,
   noseTrace,
   pathSummary,
@@ -53,8 +52,9 @@ import {
 } from './state';
 import { createPlot } from '../../scene/plot';
 import { h } from '../../ui/dom';
-import type { MountDemo } from '../types';
 import '../../scene/plot.css';
+import { defineDemo } from '../contract';
+import { meta } from './meta';
 
 /** Radius of the sphere the nose is traced on (the aircraft's nose tip is at about 1.2). */
 const SPHERE_RADIUS = 1.3;
@@ -84,334 +84,303 @@ interface MethodView {
   readonly labelB: ReturnType<typeof createLabel>;
 }
 
-export const mount: MountDemo = (host, { embedded, state }) => {
-  const notes: string[] = [];
-  let presetName: PresetName | 'custom';
-  let initialPreset: PresetName = 'wide';
-  if (state.preset !== undefined) {
-    if (isPresetName(state.preset)) initialPreset = state.preset;
-    else notes.push(`The link's preset=${state.preset} was ignored (expected quarter, wide, negative or tilted).`);
-  }
-  presetName = initialPreset;
-  let pair: KeyPair = PRESETS[initialPreset].pair;
-  let t = 0.35;
-  if (state.t !== undefined) {
-    const v = Number(state.t);
-    if (state.t.trim() !== '' && v >= 0 && v <= 1) t = v;
-    else notes.push(`The link's t=${state.t} was ignored (expected a number from 0 to 1).`);
-  }
-  let shortest = state.shortest === undefined ? true : state.shortest !== '0' && state.shortest !== 'false';
-
-  const layout = createLayout(host, {
-    label: 'LERP, NLERP and SLERP demo',
-    embedded,
-    viewCaptions: METHODS.map((m) => METHOD_LABELS[m]),
-  });
-  layout.root.classList.add('demo-b', 'demo-b-slerp');
-  const stage = createStage(layout.figure, {
-    label: 'Three aircraft interpolating between the same two orientations by LERP, NLERP and SLERP, with the trace of each nose on a sphere',
-  });
-
-  // --- the three views ---------------------------------------------------------------------------
-  const tickGeometry = new SphereGeometry(0.045, 10, 8);
-  const views: MethodView[] = METHODS.map((method, i) => {
-    const view = stage.addView(layout.views[i]!, { fov: 34 });
-    view.scene.add(...createLights());
-    const model = createAircraft();
-    model.scale.setScalar(0.85);
-    const sphere = new Mesh(
-      new SphereGeometry(SPHERE_RADIUS, 24, 14),
-      new MeshBasicMaterial({ color: 0x94a3b8, wireframe: true, transparent: true, opacity: 0.13 }),
-    );
-    const color = METHOD_COLORS[method];
-    const tickMesh = new InstancedMesh(tickGeometry, new MeshStandardMaterial({ color }), TICKS);
-    tickMesh.count = 0;
-    const current = new Mesh(new SphereGeometry(0.085, 16, 12), new MeshStandardMaterial({ color, emissive: color, emissiveIntensity: 0.3 }));
-    const pathGeometry = new BufferGeometry();
-    const pathPositions = new Float32Array(97 * 3);
-    pathGeometry.setAttribute('position', new BufferAttribute(pathPositions, 3));
-    const pathLine = new Line(pathGeometry, new LineDashedMaterial({ color: 0x475569, dashSize: 0.08, gapSize: 0.05 }));
-    const keyMaterial = new MeshStandardMaterial({ color: 0x111827 });
-    const keyA = new Mesh(new SphereGeometry(0.06, 12, 10), keyMaterial);
-    const keyB = new Mesh(new SphereGeometry(0.06, 12, 10), keyMaterial);
-    const labelA = createLabel('a', '#111827', 0.34);
-    const labelB = createLabel('b', '#111827', 0.34);
-    view.scene.add(model, sphere, tickMesh, current, pathLine, keyA, keyB, labelA, labelB);
-    return { method, view, model, tickMesh, current, pathGeometry, pathPositions, pathLine, keyA, keyB, labelA, labelB };
-  });
-  // The tick geometry is shared by three meshes: dispose it once, with the stage.
-  stage.track(tickGeometry);
-
-  // --- panel -------------------------------------------------------------------------------------
-  const pathLine = lineReadout('Keys');
-  const methodReadouts = METHODS.map((m) => {
-    const q = quaternionReadout(METHOD_LABELS[m]);
-    q.element.classList.add(`method-${m}`);
-    const line = lineReadout('');
-    line.element.classList.add('demo-b-method-line');
-    return { q, line };
-  });
-  const anglePlot = createPlot({
-    title: 'Angle travelled from a against t',
-    xLabel: 't',
-    xMin: 0,
-    xMax: 1,
-    yMin: 0,
-    yMax: 180,
-    xTicks: [0, 0.25, 0.5, 0.75, 1],
-    yTicks: [0, 90, 180],
-    formatY: (v) => `${v}°`,
-    series: [
-      { name: 'SLERP', kind: 'slerp' },
-      { name: 'NLERP (= LERP)', kind: 'nlerp' },
-    ],
-    height: 130,
-  });
-  const normPlot = createPlot({
-    title: '|q| against t',
-    xLabel: 't',
-    xMin: 0,
-    xMax: 1,
-    yMin: 0,
-    yMax: 1.1,
-    xTicks: [0, 0.25, 0.5, 0.75, 1],
-    yTicks: [0, 0.5, 1],
-    formatY: (v) => formatNumber(v, 1),
-    series: [
-      { name: 'LERP', kind: 'lerp' },
-      { name: 'NLERP, SLERP', kind: 'slerp' },
-    ],
-    height: 110,
-  });
-
-  let stopPlay: (() => void) | null = null;
-  const tSlider = slider({
-    label: 'Interpolation t',
-    min: 0,
-    max: 1,
-    step: 0.01,
-    value: t,
-    unit: '',
-    digits: 2,
-    unitWords: '',
-    onInput: (v) => {
-      stopAnimation();
-      t = v;
-      update();
-    },
-  });
-  const playButton = button('Play', () => (stopPlay ? stopAnimation() : play()));
-  const shortestToggle = checkbox('Shortest path (flip b to −b when a·b < 0)', shortest, (v) => {
-    shortest = v;
-    update();
-  });
-  const presetSelect = select<PresetName | 'custom'>(
-    'Keys',
-    [
-      ...(Object.keys(PRESETS) as PresetName[]).map((k) => ({ value: k, label: PRESETS[k].label })),
-      { value: 'custom', label: 'Custom (sliders below)' },
-    ],
-    presetName,
-    (v) => {
-      if (v === 'custom') return;
-      presetName = v;
-      pair = PRESETS[v].pair;
-      syncKeySliders();
-      update();
-    },
-  );
-  const negateButton = button('Negate b (same orientation)', () => {
-    pair = { a: pair.a, b: pair.b.neg() };
-    markCustom();
-    update();
-  });
-
-  // Key sliders: yaw, pitch, roll of a and of b. Dragging keeps each key's sign continuous (the new
-  // quaternion is chosen on the same side as the old one), so only "Negate b" flips it.
-  const keyLabels = ['yaw (Y)', 'pitch (X)', 'roll (Z)'];
-  const makeKeySliders = (key: 'a' | 'b'): Slider[] =>
-    keyLabels.map((label, i) =>
-      slider({
-        label: `${key}: ${label}`,
-        min: i === 1 ? -90 : -180,
-        max: i === 1 ? 90 : 180,
-        step: 1,
-        value: 0,
-        className: ['axis-y', 'axis-x', 'axis-z'][i],
-        onInput: () => {
-          const sliders = key === 'a' ? aSliders : bSliders;
-          const old = pair[key];
-          let q = Quaternion.fromEuler(sliders.map((s) => degToRad(s.value)), KEY_SEQUENCE);
-          if (q.dot(old) < 0) q = q.neg();
-          pair = key === 'a' ? { a: q, b: pair.b } : { a: pair.a, b: q };
-          markCustom();
-          update();
-        },
-      }),
-    );
-  const aSliders = makeKeySliders('a');
-  const bSliders = makeKeySliders('b');
-  function syncKeySliders(): void {
-    const ea = pair.a.toEuler(KEY_SEQUENCE).angles, eb = pair.b.toEuler(KEY_SEQUENCE).angles;
-    aSliders.forEach((s, i) => s.set(Math.round(radToDeg(ea[i]!))));
-    bSliders.forEach((s, i) => s.set(Math.round(radToDeg(eb[i]!))));
-  }
-  function markCustom(): void {
-    presetName = 'custom';
-    presetSelect.input.value = 'custom';
-  }
-  const keyDetails = h(
-    'details',
-    { class: 'demo-b-details' },
-    h('summary', {}, 'Set the keys with sliders (yaw, pitch, roll in degrees)'),
-    ...aSliders.map((s) => s.element),
-    ...bSliders.map((s) => s.element),
-  );
-
-  layout.readouts.append(
-    h('div', { class: 'demo-b-main-controls' }, tSlider.element, h('div', { class: 'demo-buttons' }, playButton), shortestToggle.element),
-    pathLine.element,
-    ...methodReadouts.flatMap((r) => [r.q.element, r.line.element]),
-    anglePlot.element,
-    normPlot.element,
-  );
-  layout.controls.append(presetSelect.element, h('div', { class: 'demo-buttons' }, negateButton), keyDetails);
-
-  // Each narrow view gets a camera distance that fits the sphere and its labels in both directions.
-  const FIT_RADIUS = 1.6;
-  const VIEW_DIRECTION = new Vector3(2.6, 2.2, 4.6).normalize();
-  function fitCameras(): void {
-    for (const mv of views) {
-      const el = mv.view.element;
-      const aspect = el.clientWidth > 0 && el.clientHeight > 0 ? el.clientWidth / el.clientHeight : 1;
-      const tanHalf = Math.tan(degToRad(mv.view.camera.fov / 2));
-      const distance = FIT_RADIUS / (tanHalf * Math.min(1, aspect));
-      const eye = VIEW_DIRECTION.clone().multiplyScalar(distance);
-      placeCamera(mv.view.camera, [eye.x, eye.y, eye.z]);
-    }
-    stage.requestRender();
-  }
-  const resizeObserver = typeof ResizeObserver === 'function' ? new ResizeObserver(fitCameras) : null;
-  resizeObserver?.observe(layout.figure);
-
-  // --- drawing -----------------------------------------------------------------------------------
-  const scratch = new Matrix4();
-  const toVector = (v: { x: number; y: number; z: number }, r = SPHERE_RADIUS): Vector3 => new Vector3(v.x * r, v.y * r, v.z * r);
-
-  function drawView(mv: MethodView): void {
-    const q = interpolate(mv.method, pair, t, shortest);
-    const norm = q.norm();
-    // three.js only draws: the orientation is src/math's (normalized for three.js, which assumes |q| = 1);
-    // LERP's loss of length shows as the |q|² scaling that q·p·q̄ applies (slide 53).
-    setQuaternion(mv.model, q.normalize());
-    mv.model.scale.setScalar(0.85 * (mv.method === 'lerp' ? norm * norm : 1));
-    const full = noseTrace(mv.method, pair, shortest, 1, 96);
-    full.forEach((p, i) => mv.pathPositions.set([p.x * SPHERE_RADIUS, p.y * SPHERE_RADIUS, p.z * SPHERE_RADIUS], 3 * i));
-    mv.pathGeometry.attributes.position!.needsUpdate = true;
-    mv.pathGeometry.computeBoundingSphere();
-    mv.pathLine.computeLineDistances();
-    const n = Math.floor(t / TICK_DT + 1e-9) + 1;
-    for (let i = 0; i < n; i++) {
-      const p = interpolate(mv.method, pair, i * TICK_DT, shortest).normalize().rotate(NOSE);
-      scratch.makeTranslation(p.x * SPHERE_RADIUS, p.y * SPHERE_RADIUS, p.z * SPHERE_RADIUS);
-      mv.tickMesh.setMatrixAt(i, scratch);
-    }
-    mv.tickMesh.count = n;
-    mv.tickMesh.instanceMatrix.needsUpdate = true;
-    mv.tickMesh.computeBoundingSphere();
-    mv.current.position.copy(toVector(q.normalize().rotate(NOSE)));
-    const a = pair.a.rotate(NOSE), b = pair.b.normalize().rotate(NOSE);
-    mv.keyA.position.copy(toVector(a));
-    mv.keyB.position.copy(toVector(b));
-    mv.labelA.position.copy(toVector(a, SPHERE_RADIUS + 0.25));
-    mv.labelB.position.copy(toVector(b, SPHERE_RADIUS + 0.25));
-  }
-
-  function update(): void {
-    tSlider.set(t);
-    shortestToggle.input.checked = shortest;
-    for (const mv of views) drawView(mv);
-    const total = radToDeg(totalAngle(pair, shortest));
-    pathLine.set(pathSummary(pair, shortest));
-    const lines: string[] = [];
-    METHODS.forEach((m, i) => {
-      const q = interpolate(m, pair, t, shortest);
-      const theta = radToDeg(angleTravelled(m, pair, t, shortest));
-      const omega = radToDeg(angularSpeed(m, pair, t, shortest));
-      methodReadouts[i]!.q.setQuaternion(q);
-      const text = `|q| ${formatNumber(q.norm(), 3)} · turned ${formatNumber(theta, 1)}° · speed ${formatNumber(omega, 1)}°/t`;
-      methodReadouts[i]!.line.set(text);
-      lines.push(`${METHOD_LABELS[m]} has turned ${formatNumber(theta, 1)}° at ${formatNumber(omega, 1)}° per unit of t, with |q| = ${formatNumber(q.norm(), 3)}`);
+export const { mount } = defineDemo({
+  meta,
+  state: slerpNlerpState,
+  layout: { viewCaptions: METHODS.map((m) => METHOD_LABELS[m]), classes: ['demo-slerp'] },
+  build(ctx) {
+    let presetName: PresetName | 'custom' = ctx.state.preset;
+    let pair: KeyPair = PRESETS[ctx.state.preset].pair;
+    let { t, shortest } = ctx.state;
+    const layout = ctx.layout;
+    const stage = ctx.createStage({
+      label: 'Three aircraft interpolating between the same two orientations by LERP, NLERP and SLERP, with the trace of each nose on a sphere',
     });
-    // Plots: the long way round needs up to 360°.
-    const yMax = total > 180 + 1e-9 ? 360 : 180;
-    anglePlot.setYRange(0, yMax, yMax === 360 ? [0, 90, 180, 270, 360] : [0, 45, 90, 135, 180]);
-    const samples = plotSamples(pair, shortest, 60);
-    anglePlot.setSeries(0, samples.map((s) => [s.t, s.angleDeg.slerp]));
-    anglePlot.setSeries(1, samples.map((s) => [s.t, s.angleDeg.nlerp]));
-    anglePlot.setMarker(t, [radToDeg(angleTravelled('slerp', pair, t, shortest)), radToDeg(angleTravelled('nlerp', pair, t, shortest))]);
-    const minNorm = Math.min(...samples.map((s) => s.lerpNorm));
-    normPlot.setYRange(0, 1.1, [0, 0.5, 1]);
-    normPlot.setSeries(0, samples.map((s) => [s.t, s.lerpNorm]));
-    normPlot.setSeries(1, [[0, 1], [1, 1]]);
-    normPlot.setMarker(t, [lerpNorm(pair, t, shortest), 1]);
-    playButton.textContent = stopPlay ? 'Pause' : t >= 1 ? 'Play again from t = 0' : 'Play';
-    playButton.setAttribute('aria-pressed', String(stopPlay !== null));
-    layout.describe(
+
+    // --- the three views ---------------------------------------------------------------------------
+    const tickGeometry = new SphereGeometry(0.045, 10, 8);
+    const views: MethodView[] = METHODS.map((method, i) => {
+      const view = stage.addView(layout.views[i]!, { fov: 34 });
+      view.scene.add(...createLights());
+      const model = createAircraft();
+      model.scale.setScalar(0.85);
+      const sphere = new Mesh(
+        new SphereGeometry(SPHERE_RADIUS, 24, 14),
+        new MeshBasicMaterial({ color: 0x94a3b8, wireframe: true, transparent: true, opacity: 0.13 }),
+      );
+      const color = METHOD_COLORS[method];
+      const tickMesh = new InstancedMesh(tickGeometry, new MeshStandardMaterial({ color }), TICKS);
+      tickMesh.count = 0;
+      const current = new Mesh(new SphereGeometry(0.085, 16, 12), new MeshStandardMaterial({ color, emissive: color, emissiveIntensity: 0.3 }));
+      const pathGeometry = new BufferGeometry();
+      const pathPositions = new Float32Array(97 * 3);
+      pathGeometry.setAttribute('position', new BufferAttribute(pathPositions, 3));
+      const pathLine = new Line(pathGeometry, new LineDashedMaterial({ color: 0x475569, dashSize: 0.08, gapSize: 0.05 }));
+      const keyMaterial = new MeshStandardMaterial({ color: 0x111827 });
+      const keyA = new Mesh(new SphereGeometry(0.06, 12, 10), keyMaterial);
+      const keyB = new Mesh(new SphereGeometry(0.06, 12, 10), keyMaterial);
+      const labelA = createLabel('a', '#111827', 0.34);
+      const labelB = createLabel('b', '#111827', 0.34);
+      view.scene.add(model, sphere, tickMesh, current, pathLine, keyA, keyB, labelA, labelB);
+      return { method, view, model, tickMesh, current, pathGeometry, pathPositions, pathLine, keyA, keyB, labelA, labelB };
+    });
+    // The tick geometry is shared by three meshes: dispose it once, with the stage.
+    stage.track(tickGeometry);
+
+    // --- panel -------------------------------------------------------------------------------------
+    const pathLine = lineReadout('Keys');
+    const methodReadouts = METHODS.map((m) => {
+      const q = quaternionReadout(METHOD_LABELS[m]);
+      q.element.classList.add(`method-${m}`);
+      const line = lineReadout('');
+      line.element.classList.add('demo-method-line');
+      return { q, line };
+    });
+    const anglePlot = createPlot({
+      title: 'Angle travelled from a against t',
+      xLabel: 't',
+      xMin: 0,
+      xMax: 1,
+      yMin: 0,
+      yMax: 180,
+      xTicks: [0, 0.25, 0.5, 0.75, 1],
+      yTicks: [0, 90, 180],
+      formatY: (v) => `${v}°`,
+      series: [
+        { name: 'SLERP', kind: 'slerp' },
+        { name: 'NLERP (= LERP)', kind: 'nlerp' },
+      ],
+      height: 130,
+    });
+    const normPlot = createPlot({
+      title: '|q| against t',
+      xLabel: 't',
+      xMin: 0,
+      xMax: 1,
+      yMin: 0,
+      yMax: 1.1,
+      xTicks: [0, 0.25, 0.5, 0.75, 1],
+      yTicks: [0, 0.5, 1],
+      formatY: (v) => formatNumber(v, 1),
+      series: [
+        { name: 'LERP', kind: 'lerp' },
+        { name: 'NLERP, SLERP', kind: 'slerp' },
+      ],
+      height: 110,
+    });
+
+    const tSlider = slider({
+      label: 'Interpolation t',
+      min: 0,
+      max: 1,
+      step: 0.01,
+      value: t,
+      unit: '',
+      digits: 2,
+      unitWords: '',
+      onInput: (v) => {
+        stopAnimation();
+        t = v;
+        update();
+      },
+    });
+    const playButton = button('Play', () => {});
+    const shortestToggle = checkbox('Shortest path (flip b to −b when a·b < 0)', shortest, (v) => {
+      shortest = v;
+      update();
+    });
+    const presetSelect = select<PresetName | 'custom'>(
+      'Keys',
       [
-        `Key a and key b are ${formatNumber(total, 1)}° apart along this path (${pathSummary(pair, shortest)}).`,
-        `At t = ${formatNumber(t, 2)}: ${lines.join('; ')}.`,
-        'All three visit the same orientations (their noses follow the same dashed trace on the sphere, from a to b); the dots mark every 0.05 of t: evenly spaced for SLERP (constant speed, a straight line in the plot), bunched at the ends for NLERP and LERP (an S-curve).',
-        `LERP does not renormalize: |q| drops to ${formatNumber(minNorm, 3)} half-way, and its aircraft, drawn with q·p·q̄, shrinks by |q|².`,
-        shortest || pair.a.dot(pair.b) >= 0 ? '' : 'With the shortest path off and a·b < 0, all three go the long way round: turn the shortest path on to flip b to −b.',
-        ...notes,
-      ]
-        .filter(Boolean)
-        .join(' '),
+        ...(Object.keys(PRESETS) as PresetName[]).map((k) => ({ value: k, label: PRESETS[k].label })),
+        { value: 'custom', label: 'Custom (sliders below)' },
+      ],
+      presetName,
+      (v) => {
+        if (v === 'custom') return;
+        presetName = v;
+        pair = PRESETS[v].pair;
+        syncKeySliders();
+        update();
+      },
     );
-    stage.requestRender();
-  }
-
-  function stopAnimation(): void {
-    stopPlay?.();
-    stopPlay = null;
-    playButton.textContent = t >= 1 ? 'Play again from t = 0' : 'Play';
-    playButton.setAttribute('aria-pressed', 'false');
-  }
-
-  function play(): void {
-    stopAnimation();
-    if (t >= 1) t = 0;
-    // Driven by the clock, not by frame count, so a slow device still finishes in PLAY_MS.
-    const t0 = t;
-    const start = performance.now();
-    const stop = stage.animate(() => {
-      const elapsed = performance.now() - start;
-      if (stage.reducedMotion) {
-        // Reduced motion: discrete steps of 0.1, no continuous motion.
-        t = Math.min(1, Math.round((t0 + REDUCED_STEP * Math.floor(elapsed / REDUCED_STEP_MS)) * 100) / 100);
-      } else {
-        t = Math.min(1, t0 + elapsed / PLAY_MS);
-      }
-      const done = t >= 1;
-      if (done) stopPlay = null;
+    const negateButton = button('Negate b (same orientation)', () => {
+      pair = { a: pair.a, b: pair.b.neg() };
+      markCustom();
       update();
-      return !done;
     });
-    stopPlay = () => stop();
+
+    // Key sliders: yaw, pitch, roll of a and of b. Dragging keeps each key's sign continuous (the new
+    // quaternion is chosen on the same side as the old one), so only "Negate b" flips it.
+    const keyLabels = ['yaw (Y)', 'pitch (X)', 'roll (Z)'];
+    const makeKeySliders = (key: 'a' | 'b'): Slider[] =>
+      keyLabels.map((label, i) =>
+        slider({
+          label: `${key}: ${label}`,
+          min: i === 1 ? -90 : -180,
+          max: i === 1 ? 90 : 180,
+          step: 1,
+          value: 0,
+          className: ['axis-y', 'axis-x', 'axis-z'][i],
+          onInput: () => {
+            const sliders = key === 'a' ? aSliders : bSliders;
+            const old = pair[key];
+            let q = Quaternion.fromEuler(sliders.map((s) => degToRad(s.value)), KEY_SEQUENCE);
+            if (q.dot(old) < 0) q = q.neg();
+            pair = key === 'a' ? { a: q, b: pair.b } : { a: pair.a, b: q };
+            markCustom();
+            update();
+          },
+        }),
+      );
+    const aSliders = makeKeySliders('a');
+    const bSliders = makeKeySliders('b');
+    function syncKeySliders(): void {
+      const ea = pair.a.toEuler(KEY_SEQUENCE).angles, eb = pair.b.toEuler(KEY_SEQUENCE).angles;
+      aSliders.forEach((s, i) => s.set(Math.round(radToDeg(ea[i]!))));
+      bSliders.forEach((s, i) => s.set(Math.round(radToDeg(eb[i]!))));
+    }
+    function markCustom(): void {
+      presetName = 'custom';
+      presetSelect.input.value = 'custom';
+    }
+    const keyDetails = h(
+      'details',
+      { class: 'demo-details' },
+      h('summary', {}, 'Set the keys with sliders (yaw, pitch, roll in degrees)'),
+      ...aSliders.map((s) => s.element),
+      ...bSliders.map((s) => s.element),
+    );
+
+    layout.readouts.append(
+      h('div', { class: 'demo-main-controls' }, tSlider.element, h('div', { class: 'demo-buttons' }, playButton), shortestToggle.element),
+      pathLine.element,
+      ...methodReadouts.flatMap((r) => [r.q.element, r.line.element]),
+      anglePlot.element,
+      normPlot.element,
+    );
+    layout.controls.append(presetSelect.element, h('div', { class: 'demo-buttons' }, negateButton), keyDetails);
+
+    // Each narrow view gets a camera distance that fits the sphere and its labels in both directions.
+    const FIT_RADIUS = 1.6;
+    const VIEW_DIRECTION = new Vector3(2.6, 2.2, 4.6).normalize();
+    function fitCameras(): void {
+      for (const mv of views) {
+        const el = mv.view.element;
+        const aspect = el.clientWidth > 0 && el.clientHeight > 0 ? el.clientWidth / el.clientHeight : 1;
+        const tanHalf = Math.tan(degToRad(mv.view.camera.fov / 2));
+        const distance = FIT_RADIUS / (tanHalf * Math.min(1, aspect));
+        const eye = VIEW_DIRECTION.clone().multiplyScalar(distance);
+        placeCamera(mv.view.camera, [eye.x, eye.y, eye.z]);
+      }
+      stage.requestRender();
+    }
+    ctx.onResize(fitCameras);
+
+    // --- drawing -----------------------------------------------------------------------------------
+    const scratch = new Matrix4();
+    const toVector = (v: { x: number; y: number; z: number }, r = SPHERE_RADIUS): Vector3 => new Vector3(v.x * r, v.y * r, v.z * r);
+
+    function drawView(mv: MethodView): void {
+      const q = interpolate(mv.method, pair, t, shortest);
+      const norm = q.norm();
+      // three.js only draws: the orientation is src/math's (normalized for three.js, which assumes |q| = 1);
+      // LERP's loss of length shows as the |q|² scaling that q·p·q̄ applies (slide 53).
+      setQuaternion(mv.model, q.normalize());
+      mv.model.scale.setScalar(0.85 * (mv.method === 'lerp' ? norm * norm : 1));
+      const full = noseTrace(mv.method, pair, shortest, 1, 96);
+      full.forEach((p, i) => mv.pathPositions.set([p.x * SPHERE_RADIUS, p.y * SPHERE_RADIUS, p.z * SPHERE_RADIUS], 3 * i));
+      mv.pathGeometry.attributes.position!.needsUpdate = true;
+      mv.pathGeometry.computeBoundingSphere();
+      mv.pathLine.computeLineDistances();
+      const n = Math.floor(t / TICK_DT + 1e-9) + 1;
+      for (let i = 0; i < n; i++) {
+        const p = interpolate(mv.method, pair, i * TICK_DT, shortest).normalize().rotate(NOSE);
+        scratch.makeTranslation(p.x * SPHERE_RADIUS, p.y * SPHERE_RADIUS, p.z * SPHERE_RADIUS);
+        mv.tickMesh.setMatrixAt(i, scratch);
+      }
+      mv.tickMesh.count = n;
+      mv.tickMesh.instanceMatrix.needsUpdate = true;
+      mv.tickMesh.computeBoundingSphere();
+      mv.current.position.copy(toVector(q.normalize().rotate(NOSE)));
+      const a = pair.a.rotate(NOSE), b = pair.b.normalize().rotate(NOSE);
+      mv.keyA.position.copy(toVector(a));
+      mv.keyB.position.copy(toVector(b));
+      mv.labelA.position.copy(toVector(a, SPHERE_RADIUS + 0.25));
+      mv.labelB.position.copy(toVector(b, SPHERE_RADIUS + 0.25));
+    }
+
+    function update(): void {
+      tSlider.set(t);
+      shortestToggle.input.checked = shortest;
+      for (const mv of views) drawView(mv);
+      const total = radToDeg(totalAngle(pair, shortest));
+      pathLine.set(pathSummary(pair, shortest));
+      const lines: string[] = [];
+      METHODS.forEach((m, i) => {
+        const q = interpolate(m, pair, t, shortest);
+        const theta = radToDeg(angleTravelled(m, pair, t, shortest));
+        const omega = radToDeg(angularSpeed(m, pair, t, shortest));
+        methodReadouts[i]!.q.setQuaternion(q);
+        const text = `|q| ${formatNumber(q.norm(), 3)} · turned ${formatNumber(theta, 1)}° · speed ${formatNumber(omega, 1)}°/t`;
+        methodReadouts[i]!.line.set(text);
+        lines.push(`${METHOD_LABELS[m]} has turned ${formatNumber(theta, 1)}° at ${formatNumber(omega, 1)}° per unit of t, with |q| = ${formatNumber(q.norm(), 3)}`);
+      });
+      // Plots: the long way round needs up to 360°.
+      const yMax = total > 180 + 1e-9 ? 360 : 180;
+      anglePlot.setYRange(0, yMax, yMax === 360 ? [0, 90, 180, 270, 360] : [0, 45, 90, 135, 180]);
+      const samples = plotSamples(pair, shortest, 60);
+      anglePlot.setSeries(0, samples.map((s) => [s.t, s.angleDeg.slerp]));
+      anglePlot.setSeries(1, samples.map((s) => [s.t, s.angleDeg.nlerp]));
+      anglePlot.setMarker(t, [radToDeg(angleTravelled('slerp', pair, t, shortest)), radToDeg(angleTravelled('nlerp', pair, t, shortest))]);
+      const minNorm = Math.min(...samples.map((s) => s.lerpNorm));
+      normPlot.setYRange(0, 1.1, [0, 0.5, 1]);
+      normPlot.setSeries(0, samples.map((s) => [s.t, s.lerpNorm]));
+      normPlot.setSeries(1, [[0, 1], [1, 1]]);
+      normPlot.setMarker(t, [lerpNorm(pair, t, shortest), 1]);
+      playback.sync();
+      ctx.describe(
+        [
+          `Key a and key b are ${formatNumber(total, 1)}° apart along this path (${pathSummary(pair, shortest)}).`,
+          `At t = ${formatNumber(t, 2)}: ${lines.join('; ')}.`,
+          'All three visit the same orientations (their noses follow the same dashed trace on the sphere, from a to b); the dots mark every 0.05 of t: evenly spaced for SLERP (constant speed, a straight line in the plot), bunched at the ends for NLERP and LERP (an S-curve).',
+          `LERP does not renormalize: |q| drops to ${formatNumber(minNorm, 3)} half-way, and its aircraft, drawn with q·p·q̄, shrinks by |q|².`,
+          shortest || pair.a.dot(pair.b) >= 0 ? '' : 'With the shortest path off and a·b < 0, all three go the long way round: turn the shortest path on to flip b to −b.',
+        ]
+          .filter(Boolean)
+          .join(' '),
+      );
+      stage.requestRender();
+    }
+
+    // Playing runs t from where it is to 1 in PLAY_MS (from 0 again once at the end).
+    let t0 = 0;
+    let elapsed = 0;
+    const playback = ctx.timeline({
+      button: playButton,
+      labels: { play: 'Play', pause: 'Pause', again: 'Play again from t = 0' },
+      frames: (step) => stage.animate(step),
+      atEnd: () => t >= 1,
+      onStart() {
+        if (t >= 1) t = 0;
+        t0 = t;
+        elapsed = 0;
+        update();
+      },
+      step(dt, reduced) {
+        elapsed += dt;
+        // Reduced motion: discrete steps of 0.1, no continuous motion.
+        t = reduced
+          ? Math.min(1, Math.round((t0 + REDUCED_STEP * Math.floor(elapsed / REDUCED_STEP_MS)) * 100) / 100)
+          : Math.min(1, t0 + elapsed / PLAY_MS);
+        update();
+        return t < 1;
+      },
+    });
+    const stopAnimation = (): void => playback.stop();
+
+    syncKeySliders();
+    fitCameras();
     update();
-  }
-
-  syncKeySliders();
-  fitCameras();
-  update();
-
-  return {
-    dispose() {
-      resizeObserver?.disconnect();
-      stopAnimation();
-      stage.dispose();
-      layout.remove();
-    },
-  };
-};
+  },
+});

@@ -4,7 +4,9 @@
  * says what was expected and what was found, so an instructor can fix the file without reading code.
  */
 import * as v from 'valibot';
-import { DEMO_NAMES } from '../../demos/names';
+import { demoFolderNames } from '../../../build/demo-folders';
+
+const DEMO_NAMES = demoFolderNames();
 
 /** The answer kinds, as written in `kind:`. */
 export const KINDS = ['quaternion', 'vector', 'number', 'choice', 'explain', 'orientation'] as const;

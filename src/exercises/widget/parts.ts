@@ -8,6 +8,7 @@ import { h, setTrustedHtml } from '../../ui/dom';
 import { quat as Qm, type Q } from '../expr';
 import type { AnswerPart, ChoicePart, ExplainPart, OrientationPart, Params, StudentAnswer } from '../types';
 import { labelledQuaternion, previewModel, startRotation, targetRotation, type PreviewModel } from './preview-model';
+import { watchVisibility } from '../../scene/visibility';
 
 /** What the widget needs from each part's controls. */
 export interface PartUI {
@@ -54,7 +55,7 @@ function whileVisible<V extends { readonly element: HTMLElement; dispose(): void
   let view: V | null = null;
   let loading = false;
   let disposed = false;
-  let visible = typeof IntersectionObserver === 'undefined';
+  let visible = false;
   const refresh = (): void => {
     if (disposed) return;
     if (visible && !slot.hidden && !view && !loading) {
@@ -72,23 +73,17 @@ function whileVisible<V extends { readonly element: HTMLElement; dispose(): void
       view = null;
     }
   };
-  const observer =
-    typeof IntersectionObserver === 'undefined'
-      ? null
-      : new IntersectionObserver(
-          (entries) => {
-            visible = entries[entries.length - 1].isIntersecting;
-            refresh();
-          },
-          { rootMargin: '150px' },
-        );
-  observer?.observe(slot);
+  const setVisible = (now: boolean): void => {
+    visible = now;
+    refresh();
+  };
+  const unwatch = watchVisibility(slot, { show: () => setVisible(true), hide: () => setVisible(false) });
   return {
     refresh,
     current: () => view,
     dispose() {
       disposed = true;
-      observer?.disconnect();
+      unwatch();
       view?.dispose();
       view = null;
     },

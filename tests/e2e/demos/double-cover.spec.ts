@@ -163,7 +163,7 @@ test.describe('double-cover', () => {
 
 test.describe('slerp-nlerp', () => {
   const region = (page: Page) => demo(page, /LERP, NLERP and SLERP demo/);
-  const methodLine = (root: Locator, i: number) => root.locator('.demo-b-method-line').nth(i);
+  const methodLine = (root: Locator, i: number) => root.locator('.demo-method-line').nth(i);
 
   test('alone: not blank; t changes picture and readouts; SLERP turns linearly, LERP loses length', async ({ page }) => {
     await openRoute(page, '#/demo/slerp-nlerp?preset=wide&t=0');
@@ -264,7 +264,7 @@ test.describe('slerp-nlerp', () => {
 test.describe('gizmos', () => {
   const region = (page: Page) => demo(page, /Gizmos demo/);
   const qReadout = (root: Locator) => readoutTitled(root, 'q');
-  const matrix = (root: Locator) => root.locator('.demo-b-matrix');
+  const matrix = (root: Locator) => root.locator('.demo-matrix');
 
   test('alone: not blank; dragging the rotation gizmo changes picture, quaternion, Euler angles and matrix', async ({ page }) => {
     await openRoute(page, '#/demo/gizmos');

@@ -113,7 +113,7 @@ test('the URL restores the state, and follows edits without adding history entri
 
 test('a bad link says what it could not read and shows a rotation anyway', async ({ page }) => {
   await openRoute(page, '#/demo/playground?q=1,2,3');
-  await expect(page.locator('.pg-link-problems')).toContainText('is not four numbers x,y,z,w');
+  await expect(page.getByRole('note').filter({ hasText: 'Ignored in the link' })).toContainText('is not four numbers x,y,z,w');
   await expect(field(page, 'rpy').locator('input').first()).toHaveValue('30');
 });
 

@@ -19,8 +19,9 @@ describe('double-cover without WebGL', () => {
   test('a link value it cannot read is ignored and said so', async () => {
     const host = await mountIn(mountDoubleCover, { alpha: 'lots', axis: 'w' });
     const text = host.querySelector('.demo-description')!.textContent!;
-    expect(text).toContain('alpha=lots was ignored');
-    expect(text).toContain('axis=w was ignored');
+    expect(text).toContain('alpha="lots" is not a number from 0 to 720');
+    expect(text).toContain('axis="w" is not one of y, x, z, diagonal');
+    expect(host.querySelector('[role="note"]')!.textContent).toMatch(/^Ignored in the link: alpha="lots"/);
   });
 
   test('dispose removes the demo from the page', async () => {

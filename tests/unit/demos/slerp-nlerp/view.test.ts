@@ -11,7 +11,7 @@ import { mountIn, setRange } from '../mount-helpers';
 describe('slerp-nlerp without WebGL', () => {
   test('the t slider moves all three readouts', async () => {
     const host = await mountIn(mountSlerp, { preset: 'quarter', t: '0' });
-    const lines = () => [...host.querySelectorAll('.demo-b-method-line')].map((e) => e.textContent);
+    const lines = () => [...host.querySelectorAll('.demo-method-line')].map((e) => e.textContent);
     expect(lines()[2]).toContain('turned 0.0°');
     setRange(host, 'Interpolation t', 0.5);
     expect(lines()[2]).toContain('turned 45.0°');

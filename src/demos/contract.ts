@@ -1,0 +1,133 @@
+/**
+ * The demo contract: `defineDemo({ meta, state, build })` is what every `view.ts` exports as its
+ * module. The contract owns what all demos share, so each demo's `build` only builds its scene:
+ *
+ * - the layout (figure, panel, description) labelled from `meta`;
+ * - the deep link: `state.parse(query)` (pure, in the demo's `state.ts`) gives the initial state and
+ *   the problems; the problems are shown as a note in the panel and end the text description;
+ * - the 3D stage (`ctx.createStage`), resize (`ctx.onResize`) and play/pause (`ctx.timeline`);
+ * - dispose, in one order: timelines stop, resize observers disconnect, the demo's own clean-ups
+ *   run (last registered first), the stages free their GPU resources, the layout leaves the page.
+ */
+import { h } from '../ui/dom';
+import { createLayout, type DemoLayout } from '../scene/layout';
+import { createStage, type Stage, type StageOptions } from '../scene/stage';
+import { createTimeline, type Timeline, type TimelineOptions } from '../scene/timeline';
+import type { DemoMeta } from './meta-types';
+import type { DemoHandle, DemoStateModule, MountDemo } from './types';
+
+export type { DemoStateModule, ParsedState } from './types';
+
+/** What `build` gets from the contract. */
+export interface DemoContext<S> {
+  /** The initial state, read from the deep link. */
+  readonly state: S;
+  /** What the deep link asked for and could not be had (already shown in the panel). */
+  readonly problems: readonly string[];
+  /** True inside a slide (compact), false on `#/demo/<name>`. */
+  readonly embedded: boolean;
+  readonly layout: DemoLayout;
+  /** The element that holds the layout: the wrapper when the layout spec asks for one, else the host. */
+  readonly container: HTMLElement;
+  /** Sets the figure's text description; the deep link's problems are appended. */
+  describe(text: string): void;
+  /** A 3D stage on the layout's figure, disposed with the demo (after the demo's own clean-ups). */
+  createStage(options: StageOptions): Stage;
+  /** Calls `callback` when `element` (default: the figure) changes size. */
+  onResize(callback: () => void, element?: Element): void;
+  /** A play/pause timeline, stopped first on dispose. Give a stage's `animate` as `frames` for 3D. */
+  timeline(options: TimelineOptions): Timeline;
+  /** Runs `cleanup` on dispose (before the stages are freed). */
+  onDispose(cleanup: () => void): void;
+}
+
+/** How the contract lays a demo out. */
+export interface LayoutSpec {
+  /** Captions of the figure's views (one view per caption; default one view without caption). */
+  readonly viewCaptions?: readonly string[];
+  /** Extra classes on the demo's root (e.g. `demo--wide` for side-by-side views). */
+  readonly classes?: readonly string[];
+  /** A class for a wrapper element around the layout (for demos whose CSS scopes everything). */
+  readonly wrapper?: string;
+}
+
+/** A demo definition. */
+export interface DemoDefinition<S> {
+  readonly meta: DemoMeta;
+  readonly state: DemoStateModule<S>;
+  readonly layout?: LayoutSpec | ((state: S, embedded: boolean) => LayoutSpec);
+  build(context: DemoContext<S>): void;
+}
+
+/** A demo's module: its metadata and its `mount`. */
+export interface DemoModule {
+  readonly meta: DemoMeta;
+  readonly mount: MountDemo;
+}
+
+/** The text of the note that lists a deep link's problems. */
+export function problemsNote(problems: readonly string[]): string {
+  return `Ignored in the link: ${problems.map((p) => p.replace(/\.$/, '')).join('; ')}.`;
+}
+
+/** Defines a demo: `export const { meta, mount } = defineDemo({ meta, state, build })`. */
+export function defineDemo<S>(definition: DemoDefinition<S>): DemoModule {
+  const mount: MountDemo = (host, options) => {
+    const parsed = definition.state.parse(options.state);
+    const spec = typeof definition.layout === 'function' ? definition.layout(parsed.state, options.embedded) : (definition.layout ?? {});
+    const wrapper = spec.wrapper ? h('div', { class: spec.wrapper }) : null;
+    if (wrapper) host.append(wrapper);
+    const layout = createLayout(wrapper ?? host, { label: definition.meta.label, embedded: options.embedded, viewCaptions: spec.viewCaptions });
+    layout.root.dataset.demo = definition.meta.name;
+    if (spec.classes?.length) layout.root.classList.add(...spec.classes);
+    const problemsText = parsed.problems.length ? problemsNote(parsed.problems) : '';
+    if (problemsText) layout.panel.append(h('p', { class: 'demo-note demo-link-problems', role: 'note' }, problemsText));
+
+    const timelines: Timeline[] = [];
+    const observers: ResizeObserver[] = [];
+    const cleanups: (() => void)[] = [];
+    const stages: Stage[] = [];
+    const context: DemoContext<S> = {
+      state: parsed.state,
+      problems: parsed.problems,
+      embedded: options.embedded,
+      layout,
+      container: wrapper ?? host,
+      describe: (text) => layout.describe(problemsText ? `${text} ${problemsText}` : text),
+      createStage(stageOptions) {
+        const stage = createStage(layout.figure, stageOptions);
+        stages.push(stage);
+        return stage;
+      },
+      onResize(callback, element = layout.figure) {
+        if (typeof ResizeObserver !== 'function') return;
+        const observer = new ResizeObserver(() => callback());
+        observer.observe(element);
+        observers.push(observer);
+      },
+      timeline(timelineOptions) {
+        const timeline = createTimeline(timelineOptions);
+        timelines.push(timeline);
+        return timeline;
+      },
+      onDispose: (cleanup) => void cleanups.push(cleanup),
+    };
+    definition.build(context);
+
+    let disposed = false;
+    const handle: DemoHandle = {
+      dispose() {
+        if (disposed) return;
+        disposed = true;
+        for (const timeline of timelines) timeline.dispose();
+        for (const observer of observers) observer.disconnect();
+        for (const cleanup of cleanups.reverse()) cleanup();
+        for (const stage of stages) stage.dispose();
+        if (wrapper) wrapper.remove();
+        else layout.remove();
+      },
+    };
+    return handle;
+  };
+  return { meta: definition.meta, mount };
+}

@@ -1,0 +1,112 @@
+/**
+ * One play/pause control for every animated demo: the button's text and `aria-pressed` follow the
+ * state, nothing starts by itself, and under `prefers-reduced-motion: reduce` the step function is
+ * told so (it then jumps in big steps or to the end instead of moving smoothly).
+ */
+
+/** Runs `step(dtMs)` every frame until it returns false; returns a function that stops it. */
+export type FrameLoop = (step: (dtMs: number) => boolean) => () => void;
+
+/** Options of `createTimeline`. */
+export interface TimelineOptions {
+  /** The play/pause button (the timeline handles its clicks, text and `aria-pressed`). */
+  readonly button: HTMLButtonElement;
+  /** Button texts: while stopped, while playing, and (optional) once the end is reached. */
+  readonly labels: { readonly play: string; readonly pause: string; readonly again?: string };
+  /** Advances the animation by `dtMs`; `reduced` under reduced motion. Returns false at the end. */
+  step(dtMs: number, reduced: boolean): boolean;
+  /** True when the animation stands at its end (play then starts again from the beginning). */
+  atEnd?(): boolean;
+  /** Called when play starts (e.g. go back to the start when at the end). */
+  onStart?(): void;
+  /** Called after play stops, by pause, by the end, or by `stop()`. */
+  onStop?(): void;
+  /** The frame loop: the stage's `animate` for 3D demos (it renders each frame); default requestAnimationFrame. */
+  readonly frames?: FrameLoop;
+  /** Reduced motion (default: the media query). */
+  readonly reducedMotion?: () => boolean;
+}
+
+/** A play/pause timeline. */
+export interface Timeline {
+  readonly playing: boolean;
+  play(): void;
+  /** Stops playing (no-op when stopped). */
+  stop(): void;
+  /** Brings the button's text in line with the state (after the demo moved the state itself). */
+  sync(): void;
+  /** Stops and detaches from the button. */
+  dispose(): void;
+}
+
+/** True when the user asked the system for less motion. */
+export function prefersReducedMotion(): boolean {
+  return typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
+}
+
+/** A frame loop on requestAnimationFrame, for demos without a 3D stage (SVG). */
+export const animationFrames: FrameLoop = (step) => {
+  let last = performance.now();
+  let request = requestAnimationFrame(function frame(now) {
+    const dt = Math.max(0, now - last);
+    last = now;
+    if (step(dt)) request = requestAnimationFrame(frame);
+    else request = 0;
+  });
+  return () => {
+    if (request) cancelAnimationFrame(request);
+    request = 0;
+  };
+};
+
+/** Wires a play/pause button to an animation. */
+export function createTimeline(options: TimelineOptions): Timeline {
+  const frames = options.frames ?? animationFrames;
+  const reduced = options.reducedMotion ?? prefersReducedMotion;
+  let stopFrames: (() => void) | null = null;
+
+  const sync = (): void => {
+    const playing = stopFrames !== null;
+    const { play, pause, again } = options.labels;
+    options.button.textContent = playing ? pause : again && options.atEnd?.() ? again : play;
+    options.button.setAttribute('aria-pressed', String(playing));
+  };
+  const stop = (): void => {
+    if (!stopFrames) return;
+    stopFrames();
+    stopFrames = null;
+    sync();
+    options.onStop?.();
+  };
+  const play = (): void => {
+    if (stopFrames) return;
+    options.onStart?.();
+    // Driven by the clock (dtMs), not by the frame count, so a slow device plays at the same speed.
+    stopFrames = frames((dt) => {
+      const more = options.step(dt, reduced());
+      if (!more) {
+        // The loop ends itself after this frame; only the bookkeeping is left.
+        stopFrames = null;
+        sync();
+        options.onStop?.();
+      }
+      return more;
+    });
+    sync();
+  };
+  const onClick = (): void => (stopFrames ? stop() : play());
+  options.button.addEventListener('click', onClick);
+  sync();
+  return {
+    get playing() {
+      return stopFrames !== null;
+    },
+    play,
+    stop,
+    sync,
+    dispose() {
+      stop();
+      options.button.removeEventListener('click', onClick);
+    },
+  };
+}

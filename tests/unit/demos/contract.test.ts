@@ -1,0 +1,81 @@
+// @vitest-environment happy-dom
+/**
+ * The demo contract: the layout labelled from meta, the deep link's problems shown in a note and in
+ * the description, and dispose in one order (timelines, the demo's clean-ups, then the layout).
+ */
+import { afterEach, describe, expect, test } from 'vitest';
+import { defineDemo } from '../../../src/demos/contract';
+import { defineMeta } from '../../../src/demos/meta-types';
+import { readNumberIn } from '../../../src/demos/link-values';
+
+const meta = defineMeta({
+  name: 'fixture',
+  slide: 40,
+  title: 'A fixture demo',
+  label: 'Fixture demo',
+  description: 'A test fixture: one number n, shown in the description.',
+  placeholder: { wide: 20, medium: 20, narrow: 20 },
+  keys: [{ key: 'n', doc: '0…10' }],
+});
+
+const log: string[] = [];
+const fixture = defineDemo({
+  meta,
+  state: {
+    defaults: () => ({ n: 1 }),
+    parse(query) {
+      const problems: string[] = [];
+      return { state: { n: readNumberIn(query, 'n', 0, 10, problems) ?? 1 }, problems };
+    },
+  },
+  layout: { classes: ['demo-fixture'] },
+  build(ctx) {
+    ctx.describe(`n is ${ctx.state.n}.`);
+    const button = document.createElement('button');
+    ctx.layout.controls.append(button);
+    ctx.timeline({ button, labels: { play: 'Play', pause: 'Pause' }, step: () => true, frames: () => () => log.push('timeline stopped'), onStop: () => log.push('timeline onStop') });
+    ctx.onDispose(() => log.push('first clean-up'));
+    ctx.onDispose(() => log.push('second clean-up'));
+  },
+});
+
+afterEach(() => {
+  document.body.replaceChildren();
+  log.length = 0;
+});
+
+async function mounted(state: Record<string, string>) {
+  const host = document.createElement('div');
+  document.body.append(host);
+  const handle = await fixture.mount(host, { embedded: false, state });
+  return { host, handle };
+}
+
+describe('defineDemo', () => {
+  test('lays the demo out under its label and describes the state read from the link', async () => {
+    const { host } = await mounted({ n: '7' });
+    const root = host.querySelector('section.demo')!;
+    expect(root.getAttribute('aria-label')).toBe('Fixture demo');
+    expect(root.classList.contains('demo-fixture')).toBe(true);
+    expect(root.getAttribute('data-demo')).toBe('fixture');
+    expect(host.querySelector('.demo-description')!.textContent).toBe('n is 7.');
+    expect(host.querySelector('[role="note"]')).toBeNull();
+  });
+
+  test('a bad link value is ignored: a note says so, and so does the description', async () => {
+    const { host } = await mounted({ n: 'many' });
+    expect(host.querySelector('[role="note"]')!.textContent).toBe('Ignored in the link: n="many" is not a number from 0 to 10.');
+    expect(host.querySelector('.demo-description')!.textContent).toBe('n is 1. Ignored in the link: n="many" is not a number from 0 to 10.');
+  });
+
+  test('dispose stops the timeline first, runs the clean-ups last-first, then removes the layout', async () => {
+    const { host, handle } = await mounted({});
+    host.querySelector('button')!.click(); // play
+    expect(host.querySelector('button')!.getAttribute('aria-pressed')).toBe('true');
+    handle.dispose();
+    expect(log).toEqual(['timeline stopped', 'timeline onStop', 'second clean-up', 'first clean-up']);
+    expect(host.children).toHaveLength(0);
+    handle.dispose();
+    expect(log).toHaveLength(4);
+  });
+});

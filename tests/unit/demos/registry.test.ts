@@ -1,0 +1,40 @@
+/**
+ * A demo is one folder: the names, titles, print descriptions, placeholder sizes and the README's
+ * key table all come from the folders' meta.ts files.
+ */
+import { readFileSync } from 'node:fs';
+import { describe, expect, test } from 'vitest';
+import { demoFolderNames } from '../../../build/demo-folders';
+import { deepLinkKeysTable } from '../../../src/demos/keys-table';
+import { DEMO_METAS, DEMO_NAMES, DEMO_TITLES, isDemoName } from '../../../src/demos/names';
+import { DEMO_DESCRIPTIONS } from '../../../src/lecture/demo-descriptions';
+
+describe('the demo registry', () => {
+  test('the browser (import.meta.glob) and Node tooling (the folders) find the same demos', () => {
+    expect([...DEMO_NAMES].sort()).toEqual(demoFolderNames());
+    expect(DEMO_NAMES.length).toBeGreaterThanOrEqual(7);
+  });
+
+  test('every meta.ts names its folder and says what the demo shows', () => {
+    for (const meta of DEMO_METAS) {
+      expect(isDemoName(meta.name)).toBe(true);
+      expect(DEMO_TITLES[meta.name as (typeof DEMO_NAMES)[number]]).toBe(meta.title);
+      expect(DEMO_DESCRIPTIONS[meta.name as (typeof DEMO_NAMES)[number]]).toBe(meta.description);
+      expect(meta.description.length, meta.name).toBeGreaterThan(60);
+      expect(meta.keys.length, `${meta.name} documents its deep-link keys`).toBeGreaterThan(0);
+      for (const h of Object.values(meta.placeholder)) expect(h, `${meta.name} placeholder`).toBeGreaterThan(10);
+    }
+    expect(isDemoName('no-such-demo')).toBe(false);
+  });
+
+  test('the menu lists the demos in lecture order', () => {
+    const slides = DEMO_METAS.map((m) => m.slide);
+    expect(slides).toEqual([...slides].sort((a, b) => a - b));
+  });
+
+  test("src/demos/README.md's key table is the one made from meta.ts", () => {
+    const readme = readFileSync(new URL('../../../src/demos/README.md', import.meta.url), 'utf8');
+    const table = deepLinkKeysTable(DEMO_METAS);
+    expect(readme.includes(table), `README table out of date; it should read:\n${table}`).toBe(true);
+  });
+});
