@@ -3,7 +3,8 @@
  *
  * It stays light (names and the registry only, never three.js): it shows a labelled placeholder of
  * the demo's final size at once (no layout jump), loads and mounts the demo when the element comes
- * near the viewport (IntersectionObserver), and disposes it when it scrolls away or leaves the page,
+ * near the viewport (src/scene/visibility.ts), and disposes it when it has stayed away for a moment
+ * (UNMOUNT_DELAY_MS) or leaves the page,
  * so a deck with many demos holds at most a few WebGL contexts (Chromium keeps 16).
  *
  * Every attribute other than `name` (and `class`, `id`, `style`) becomes `DemoOptions.state`, e.g.
@@ -12,7 +13,7 @@
 import { DEMO_TITLES, demoMeta, isDemoName, type DemoName } from './names';
 import { loadDemo } from './registry';
 import type { DemoHandle } from './types';
-import { watchVisibility } from '../scene/visibility';
+import { VISIBILITY_MARGIN, watchVisibility } from '../scene/visibility';
 import './element.css';
 
 /** Attributes that are HTML's own, never demo state. */
@@ -46,6 +47,13 @@ function rememberHeight(name: DemoName, width: number, height: number): void {
   }
 }
 
+/**
+ * How long a demo must stay out of view before it is disposed. A passing change of the viewport (a
+ * phone's address bar, a window resize, print preview, a screenshot) can report it out of view for a
+ * frame; disposing then would throw away what the student set and draw the demo anew.
+ */
+export const UNMOUNT_DELAY_MS = 1500;
+
 /** The placeholder heights of the demo's meta.ts, as custom properties that element.css picks per width. */
 function setPlaceholderHeights(element: HTMLElement, name: DemoName): void {
   const { wide, medium, narrow } = demoMeta(name).placeholder;
@@ -60,6 +68,7 @@ class RotationDemoElement extends HTMLElement {
   #host: HTMLElement | null = null;
   #generation = 0;
   #lastHeight = 0;
+  #unmountTimer: ReturnType<typeof setTimeout> | undefined;
 
   connectedCallback(): void {
     const name = this.getAttribute('name') ?? '';
@@ -72,15 +81,17 @@ class RotationDemoElement extends HTMLElement {
     this.#showPlaceholder(name);
     this.#unwatch = watchVisibility(this, {
       show: () => {
+        this.#cancelUnmount();
         if (!this.#handle && !this.#host) void this.#mount(name);
       },
       hide: () => {
-        if (this.#handle || this.#host) this.#unmount(name);
+        if ((this.#handle || this.#host) && this.#unmountTimer === undefined) this.#scheduleUnmount(name, 1);
       },
     });
   }
 
   disconnectedCallback(): void {
+    this.#cancelUnmount();
     this.#unwatch?.();
     this.#unwatch = null;
     this.#generation++;
@@ -88,6 +99,31 @@ class RotationDemoElement extends HTMLElement {
     this.#handle = null;
     this.#host = null;
     this.replaceChildren();
+  }
+
+  /** Whether the element is now within VISIBILITY_MARGIN of the viewport (the observer's entry may be stale). */
+  #isNearViewport(): boolean {
+    const r = this.getBoundingClientRect();
+    const margin = parseFloat(VISIBILITY_MARGIN);
+    return r.height > 0 && r.bottom > -margin && r.top < window.innerHeight + margin;
+  }
+
+  /**
+   * Disposes the demo after UNMOUNT_DELAY_MS unless it came back into view. If it looks near the
+   * viewport then, the observer's report may be stale: wait once more (a clipping scroll box would
+   * fool the position check, so the second time the observer is trusted).
+   */
+  #scheduleUnmount(name: DemoName, recheck: number): void {
+    this.#unmountTimer = setTimeout(() => {
+      this.#unmountTimer = undefined;
+      if (recheck > 0 && this.#isNearViewport()) this.#scheduleUnmount(name, recheck - 1);
+      else this.#unmount(name);
+    }, UNMOUNT_DELAY_MS);
+  }
+
+  #cancelUnmount(): void {
+    clearTimeout(this.#unmountTimer);
+    this.#unmountTimer = undefined;
   }
 
   #showPlaceholder(name: DemoName): void {

@@ -39,4 +39,4 @@ export function demoMeta(name: DemoName): DemoMeta {
 }
 
 /** Human titles for the navigation menu and the demo page heading. */
-export const DEMO_TITLES: Readonly<Record<DemoName, string>> = Object.fromEntries(DEMO_METAS.map((m) => [m.name, m.title]));
+export const DEMO_TITLES: Readonly<Record<string, string>> = Object.fromEntries(DEMO_METAS.map((m) => [m.name, m.title]));

@@ -19,6 +19,8 @@ import { h, setTrustedHtml } from '../ui/dom';
 import type { AppContext, MountView, PageRoute } from '../ui/view';
 import { DEMO_DESCRIPTIONS } from './demo-descriptions';
 import { actionForKey, keyBelongsToTarget, modesFromQuery, neighbours, slideHash, targetSlide, type DeckAction, type DeckModes } from './navigation';
+import { fitDisplayMath, keepDisplayMathFitted } from './fit-math';
+import { labelTableForCards } from './table-cards';
 import { defineLectureWidgets } from './widgets';
 
 defineLectureWidgets();
@@ -40,6 +42,7 @@ function loadSlide(n: number): Promise<RenderedSlide> {
 function slideContent(slide: RenderedSlide, print: boolean): DocumentFragment {
   const holder = document.createElement('div');
   setTrustedHtml(holder, slide.html);
+  for (const table of holder.querySelectorAll<HTMLTableElement>('.table-scroll > table')) labelTableForCards(table);
   // Live demos get a description that only print shows (a still of a WebGL canvas may be blank).
   for (const demo of holder.querySelectorAll('rotation-demo')) {
     const name = demo.getAttribute('name') ?? '';
@@ -55,10 +58,27 @@ function slideContent(slide: RenderedSlide, print: boolean): DocumentFragment {
       const id = ex.getAttribute('name') ?? '';
       ex.replaceWith(h('p', { class: 'exercise-print' }, 'Exercise ', h('code', {}, id), ': answer it online at ', h('code', {}, `#/exercise/${id}`), '.'));
     }
+  } else {
+    for (const ex of holder.querySelectorAll('rotation-exercise')) {
+      const details = collapsedExercise(ex.getAttribute('name') ?? '', slide.n);
+      ex.replaceWith(details);
+      details.append(ex);
+    }
   }
   const fragment = document.createDocumentFragment();
   fragment.append(...holder.childNodes);
   return fragment;
+}
+
+/**
+ * A closed disclosure for one exercise of slide `n`, titled by the exercise: a slide with many
+ * exercises (59) stays short, and the exercises of one slide share a `name`, so opening one closes
+ * the others. The widget inside loads only once it is opened (it waits until it is visible).
+ */
+function collapsedExercise(id: string, n: number, exercise?: HTMLElement): HTMLDetailsElement {
+  const title = exerciseIndex.find((e) => e.id === id)?.title ?? id;
+  const summary = h('summary', {}, h('span', { class: 'slide-exercise-kicker' }, 'Exercise: '), title);
+  return h('details', { class: 'slide-exercise', name: `slide-${n}-exercises` }, summary, exercise ?? null);
 }
 
 function demoDescription(name: string): HTMLElement {
@@ -71,12 +91,22 @@ function demoDescription(name: string): HTMLElement {
   );
 }
 
+/**
+ * The badge of a slide that is not the deck's own: "added" for a bridging slide, "reconstructed" for one
+ * that stands in for an original slide whose content was lost. Null for the deck's own slides.
+ */
+function slideBadge(slide: { readonly added: boolean; readonly reconstructed: boolean }): HTMLElement | null {
+  if (slide.reconstructed) return h('span', { class: 'added-badge', title: 'The original slide was lost; this one was rebuilt for the web lecture' }, 'reconstructed');
+  if (slide.added) return h('span', { class: 'added-badge', title: 'This slide was added to the original deck for the web lecture' }, 'added');
+  return null;
+}
+
 /** Builds one slide's article: its h1 (the only one) and its body. */
 function slideArticle(slide: RenderedSlide, print: boolean): HTMLElement {
   const headingId = `slide-title-${slide.n}`;
   const title = h('h1', { id: headingId, class: 'slide-title' });
   setTrustedHtml(title, slide.titleHtml);
-  const meta = h('p', { class: 'slide-meta' }, h('span', { class: 'slide-number' }, `Slide ${slide.n}`), slide.added ? h('span', { class: 'added-badge', title: 'This slide was added to the original deck for the web lecture' }, 'added') : null);
+  const meta = h('p', { class: 'slide-meta' }, h('span', { class: 'slide-number' }, `Slide ${slide.n}`), slideBadge(slide));
   const body = h('div', { class: 'slide-body' }, slideContent(slide, print));
   return h(
     'article',
@@ -99,7 +129,7 @@ function slideExercises(n: number, body: HTMLElement, print: boolean): HTMLEleme
   const items = extra.map((e) =>
     print
       ? h('li', {}, e.title, ': answer it online at ', h('code', {}, `#/exercise/${e.id}`))
-      : h('li', {}, h('rotation-exercise' as 'div', { name: e.id })),
+      : h('li', {}, collapsedExercise(e.id, n, h('rotation-exercise' as 'div', { name: e.id }))),
   );
   return h('section', { class: 'slide-exercises', 'aria-labelledby': headingId }, h('h2', { id: headingId }, 'Exercises on this slide'), h('ul', { class: 'slide-exercise-list' }, ...items));
 }
@@ -176,6 +206,7 @@ class Deck {
     this.listen(document, 'keydown', (e) => this.onKey(e as KeyboardEvent));
     this.listen(document, 'fullscreenchange', () => this.fullscreenButton.setAttribute('aria-pressed', String(document.fullscreenElement === this.root)));
     this.listenSwipe();
+    this.cleanups.push(keepDisplayMathFitted(this.stage));
   }
 
   /** Shows the route's slide and modes (called on mount and for every later slide route). */
@@ -246,6 +277,7 @@ class Deck {
     const focusWasInSlide = this.stage.contains(document.activeElement);
     const article = slideArticle(slide, false);
     this.stage.replaceChildren(article);
+    fitDisplayMath(article);
     this.renderNotes(slide);
     if (focusWasInSlide) article.focus({ preventScroll: true });
     this.root.scrollIntoView?.({ block: 'start' });
@@ -418,7 +450,7 @@ class Deck {
       'ol',
       { class: 'overview-list' },
       ...slideIndex.map((s) =>
-        h('li', {}, h('a', { href: slideHash(s.n), 'data-n': s.n }, h('span', { class: 'overview-n' }, String(s.n)), ' ', h('span', { class: 'overview-title' }, s.title), s.added ? h('span', { class: 'added-badge' }, 'added') : null)),
+        h('li', {}, h('a', { href: slideHash(s.n), 'data-n': s.n }, h('span', { class: 'overview-n' }, String(s.n)), ' ', h('span', { class: 'overview-title' }, s.title), slideBadge(s))),
       ),
     );
     const dialog = h('dialog', { class: 'overview', 'aria-labelledby': 'overview-title' }, h('div', { class: 'overview-head' }, h('h2', { id: 'overview-title' }, `Contents: ${slideIndex.length} slides`), close), list) as HTMLDialogElement;

@@ -20,11 +20,6 @@ export function h<K extends keyof HTMLElementTagNameMap>(tag: K, attrs: Attrs = 
   return el;
 }
 
-/** Escapes text for inclusion in HTML (for the rare template that must build an HTML string). */
-export function escapeHtml(text: string): string {
-  return text.replace(/[&<>"']/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;' })[c]!);
-}
-
 /**
  * Puts HTML that the build produced from the project's own content (Markdown + KaTeX) into `el`.
  * Never pass anything a user typed: use text nodes for that.
@@ -32,4 +27,12 @@ export function escapeHtml(text: string): string {
 export function setTrustedHtml(el: Element, html: string): void {
   // The one sanctioned HTML sink: content rendered at build time from files in the repository.
   el.innerHTML = html; // trusted-html
+}
+
+/**
+ * Sets an element's text only when it differs: rewriting the same text still replaces the text node
+ * and makes the browser lay the page out again, which adds up in handlers that run per pointer move.
+ */
+export function setText(el: Element, text: string): void {
+  if (el.textContent !== text) el.textContent = text;
 }

@@ -136,5 +136,18 @@ export function parseComplexState(input: Readonly<Record<string, string>>): { st
   return { state: { z, angleDeg, magnitude, conjugate }, problems };
 }
 
+/** "1 multiplication", "3 multiplications": a count with its noun, singular for one. */
+export function plural(count: number, noun: string): string {
+  return `${count} ${noun}${count === 1 ? '' : 's'}`;
+}
+
+const SUPERSCRIPT_DIGITS = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+
+/** `base` to the power `n` as read on the slides: "z·c" for 1, "z·c²", "z·c¹²" (superscript digits). */
+export function powerText(base: string, n: number): string {
+  if (n === 1) return base;
+  return base + String(n).replace(/\d/g, (d) => SUPERSCRIPT_DIGITS[Number(d)]!);
+}
+
 /** The deep-link contract of the demo: defaults and reader. */
 export const complexPlaneState: DemoStateModule<ComplexPlaneState> = { defaults: defaultComplexState, parse: parseComplexState };

@@ -7,7 +7,7 @@ export const meta = defineMeta({
   title: 'Gimbal lock',
   label: 'Gimbal lock demo',
   description:
-    'Three nested gimbal rings driven by Euler angles; when the middle angle reaches its singular value (±90° for Tait–Bryan sequences such as XYZ, 0° or 180° for proper Euler sequences such as ZXZ) two rings line up, one degree of freedom is lost and the readout says “Gimbal lock”.',
+    'Three nested gimbal rings driven by Euler angles; when the middle angle reaches its singular value (±90° for sequences of three different axes such as XYZ, 0° or 180° for sequences such as ZXZ) two rings line up, one degree of freedom is lost and the readout says “Gimbal lock”.',
   placeholder: { wide: 43.15, medium: 43.85, narrow: 67.4 },
   keys: [
     { key: 'seq', doc: 'one of the 12 intrinsic sequences (`XYZ`, `YXZ`, `ZYX`, `ZXZ`, …; any case)' },

@@ -16,10 +16,8 @@
  * z-x-y order seen from its side). Aviation's Z-down frames (NED) make yaw right and roll right
  * positive instead; the page says so.
  */
-import { Mat3, Quaternion, isEulerSequence, isProperEuler, type EulerSequence } from '../../math';
-import { ExprError, evaluate, evaluateReal } from './expr';
-
-const DEG = Math.PI / 180;
+import { DEG_PER_RAD, Mat3, Quaternion, RAD_PER_DEG, isProperEuler, type EulerSequence } from '../../math';
+import { read, readReal } from '../../notation';
 
 /** The result of reading a field: the rotation it means, or what is wrong and in which boxes. */
 export type FieldResult =
@@ -63,12 +61,10 @@ export function formatNumber(v: number, digits: number): string {
 
 /** Reads one box: a number or a small expression (`√2/2`, `pi/4`, `45°`); the error names the box. */
 export function readNumber(text: string, label: string): { ok: true; value: number } | { ok: false; message: string } {
-  try {
-    return { ok: true, value: evaluateReal(text) };
-  } catch (error) {
-    const why = error instanceof ExprError ? error.message : String(error);
-    return { ok: false, message: `${label}: "${text.trim()}" is not a number (${why}).` };
-  }
+  if (text.trim() === '') return { ok: false, message: `${label}: "" is not a number (it is empty).` };
+  const r = readReal(text, { engine: true });
+  if (r.ok) return { ok: true, value: r.value };
+  return { ok: false, message: `${label}: "${text.trim()}" is not a number (${r.error.message}).` };
 }
 
 /**
@@ -107,14 +103,9 @@ export function formatAlgebraic(q: Quaternion, digits: number): string {
 
 /** Reads `0.7071 j + 0.7071`, `(√2/2)(j + 1)`, `-j`, `i j` …; non-unit input is normalized with a note. */
 export function readAlgebraic(text: string): FieldResult {
-  let v: [number, number, number, number];
-  try {
-    v = evaluate(text, { quaternion: true });
-  } catch (error) {
-    const why = error instanceof ExprError ? error.message : String(error);
-    return { ok: false, message: `Quaternion: "${text.trim()}" could not be read (${why}). Write it like 0.7071 j + 0.7071.`, invalid: [0] };
-  }
-  return normalized(new Quaternion(v[0], v[1], v[2], v[3]), [0]);
+  const r = read(text, [], {}, { engine: true });
+  if (!r.ok) return { ok: false, message: `Quaternion: "${text.trim()}" could not be read (${r.error.message}). Write it like 0.7071 j + 0.7071.`, invalid: [0] };
+  return normalized(Quaternion.from(r.value), [0]);
 }
 
 function normalized(q: Quaternion, boxes: readonly number[]): FieldResult {
@@ -151,18 +142,18 @@ export const AXIS_ANGLE_FIELD: NumericField = {
   units: () => ['', '', '', '°'],
   toValues(q) {
     const { axis, angle } = q.toAxisAngle();
-    return [axis.x, axis.y, axis.z, angle / DEG];
+    return [axis.x, axis.y, axis.z, angle * DEG_PER_RAD];
   },
   fromValues(v) {
     const [ax, ay, az, angleDeg] = v as [number, number, number, number];
     const len = Math.hypot(ax, ay, az);
     if (!(len > 1e-12)) {
-      if (Math.abs(Math.sin((angleDeg * DEG) / 2)) < 1e-12) {
+      if (Math.abs(Math.sin((angleDeg * RAD_PER_DEG) / 2)) < 1e-12) {
         return { ok: true, q: Quaternion.identity(), note: 'Angle 0: no rotation, so any axis (even none) will do.' };
       }
       return { ok: false, message: 'The axis is the zero vector: a rotation by a non-zero angle needs a direction to turn about.', invalid: [0, 1, 2] };
     }
-    const q = Quaternion.fromAxisAngle({ x: ax, y: ay, z: az }, angleDeg * DEG);
+    const q = Quaternion.fromAxisAngle({ x: ax, y: ay, z: az }, angleDeg * RAD_PER_DEG);
     return Math.abs(len - 1) > 1e-9 ? { ok: true, q, note: `The axis had length ${formatNumber(len, 4)}; only its direction counts.` } : { ok: true, q };
   },
 };
@@ -209,10 +200,10 @@ export const EULER_FIELD: NumericField = {
   units: () => ['°', '°', '°'],
   toValues(q, ctx) {
     const { angles } = q.toEuler(ctx.seq);
-    return angles.map((a) => a / DEG);
+    return angles.map((a) => a * DEG_PER_RAD);
   },
   fromValues(v, ctx) {
-    return { ok: true, q: Quaternion.fromEuler([v[0]! * DEG, v[1]! * DEG, v[2]! * DEG], ctx.seq) };
+    return { ok: true, q: Quaternion.fromEuler([v[0]! * RAD_PER_DEG, v[1]! * RAD_PER_DEG, v[2]! * RAD_PER_DEG], ctx.seq) };
   },
 };
 
@@ -227,10 +218,10 @@ export const RPY_FIELD: NumericField = {
   labels: () => ['yaw (about +Y)', 'pitch (about +X)', 'roll (about +Z)'],
   units: () => ['°', '°', '°'],
   toValues(q) {
-    return q.toEuler(RPY_SEQUENCE).angles.map((a) => a / DEG);
+    return q.toEuler(RPY_SEQUENCE).angles.map((a) => a * DEG_PER_RAD);
   },
   fromValues(v) {
-    return { ok: true, q: Quaternion.fromEuler([v[0]! * DEG, v[1]! * DEG, v[2]! * DEG], RPY_SEQUENCE) };
+    return { ok: true, q: Quaternion.fromEuler([v[0]! * RAD_PER_DEG, v[1]! * RAD_PER_DEG, v[2]! * RAD_PER_DEG], RPY_SEQUENCE) };
   },
 };
 
@@ -264,7 +255,7 @@ export function gimbalFamily(q: Quaternion, seq: EulerSequence): GimbalFamily | 
   const diffFixed = Quaternion.fromEuler([a + t, b, c + t], seq).equalsRotation(q, 1e-6);
   if (!sumFixed && !diffFixed) return null;
   const fixed = sumFixed ? 'sum' : 'difference';
-  const chosen = [a / DEG, b / DEG, c / DEG] as const;
+  const chosen = [a * DEG_PER_RAD, b * DEG_PER_RAD, c * DEG_PER_RAD] as const;
   const valueDeg = wrap180(fixed === 'sum' ? chosen[0] + chosen[2] : chosen[0] - chosen[2]);
   const member = (third: number): readonly [number, number, number] => {
     const first = fixed === 'sum' ? valueDeg - third : valueDeg + third;
@@ -316,7 +307,7 @@ export function readMatrix(v: readonly number[]): FieldResult {
   for (const [a, b] of [[0, 1], [0, 2], [1, 2]] as const) {
     const dot = cols[a]!.dot(cols[b]!) / (cols[a]!.length() * cols[b]!.length());
     if (Math.abs(dot) > TYPED_MATRIX_TOLERANCE) {
-      const angle = Math.acos(Math.max(-1, Math.min(1, dot))) / DEG;
+      const angle = Math.acos(Math.max(-1, Math.min(1, dot))) * DEG_PER_RAD;
       return {
         ok: false,
         message: `Columns ${AXIS_NAMES[a]} and ${AXIS_NAMES[b]} meet at ${formatNumber(angle, 2)}°, not 90°: this matrix skews, so it is not a rotation.`,
@@ -351,8 +342,3 @@ export const MATRIX_FIELD: NumericField = {
 
 /** The number-box fields, in page order. */
 export const NUMERIC_FIELDS: readonly NumericField[] = [COMPONENTS_FIELD, AXIS_ANGLE_FIELD, ROTATION_VECTOR_FIELD, EULER_FIELD, MATRIX_FIELD, RPY_FIELD];
-
-/** The Euler sequence named by `text`, or null. */
-export function parseSequence(text: string): EulerSequence | null {
-  return isEulerSequence(text) ? text : null;
-}

@@ -4,8 +4,8 @@
  * seed, so a verdict is the same on every machine and every reload (the idea of STACK's and
  * PrairieLearn's symbolic checks, without a computer algebra system).
  */
-import { evaluate, parse, type Env, type EvaluateOptions, type Node, type Q } from '../expr';
-import type { ExprError } from '../expr';
+import { evaluate, parse, type Env, type EvaluateOptions, type Node, type Q } from '../../notation';
+import type { ExprError } from '../../notation';
 import type { GradeContext, Tolerance } from '../types';
 import { hashString, mulberry32 } from '../../math';
 
@@ -56,6 +56,11 @@ export function instructorValues(text: string, names: readonly string[], points:
   const values = valuesAt(parsed.node, points);
   if (!values.ok) return { ok: false, message: `"${text}": ${values.error.message}` };
   return { ok: true, node: parsed.node, values: values.values };
+}
+
+/** The part's tolerance, or the default when the file gives none. */
+export function partTolerance(tolerance: Tolerance | undefined): Tolerance {
+  return tolerance && (tolerance.abs !== undefined || tolerance.rel !== undefined) ? tolerance : DEFAULT_TOLERANCE;
 }
 
 /** True if `actual` is within the tolerance of `expected`: |a − e| ≤ abs OR |a − e| ≤ rel·|e|. */

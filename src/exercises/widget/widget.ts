@@ -7,10 +7,12 @@
 import 'katex/dist/katex.min.css';
 import '../exercises.css';
 import { h, setTrustedHtml } from '../../ui/dom';
-import { gradePart } from '../grading';
+import { gradeAnswer } from '../custom-grader';
 import { NOT_SAVED_MESSAGE, progressStore, type ProgressResult, type ProgressStore } from '../progress';
+import { exerciseScore, formatScore } from '../score';
 import type { AnswerPart, CustomGrader, Exercise, ExerciseVariant, GradeContext, StudentAnswer, Verdict } from '../types';
 import { createPartUI, type PartEnv, type PartUI } from './parts';
+import { announceAttempt, answerText } from '../attempt-event';
 
 /** Options of `mountExerciseWidget`. */
 export interface WidgetOptions {
@@ -42,19 +44,6 @@ export function pickVariant(exercise: Exercise, seed: number | undefined): Exerc
   return (seed !== undefined && exercise.variants.find((v) => v.seed === seed)) || exercise.variants[0];
 }
 
-/** Grades with the custom grader when the exercise has one (it may defer with undefined; a throw defers too). */
-function grade(part: AnswerPart, answer: StudentAnswer, ctx: GradeContext, grader?: CustomGrader): Verdict {
-  if (grader) {
-    try {
-      const v = grader(part, answer, ctx, gradePart);
-      if (v) return v;
-    } catch (error) {
-      console.error('custom grader failed; using the built-in grader', error);
-    }
-  }
-  return gradePart(part, answer, ctx);
-}
-
 let widgetCount = 0;
 
 /** Mounts the widget for `exercise` into `host`. */
@@ -75,7 +64,8 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
   };
 
   const headingTag = options.embedded ? 'h2' : 'h1';
-  const heading = h(headingTag, { class: 'exercise-title', id: `${uid}-title` }, options.embedded ? h('a', { href: `#/exercise/${exercise.id}` }, exercise.title) : exercise.title);
+  const title = variant.title ?? exercise.title;
+  const heading = h(headingTag, { class: 'exercise-title', id: `${uid}-title` }, options.embedded ? h('a', { href: `#/exercise/${exercise.id}` }, title) : title);
   const meta: (string | Node)[] = [];
   if (exercise.slide !== undefined) meta.push(h('a', { href: `#/slide/${exercise.slide}` }, `Slide ${exercise.slide}`));
   meta.push(exercise.difficulty);
@@ -128,8 +118,8 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
   // ---- progress
   let solvedNow = false;
   const showProgress = (r: ProgressResult) => {
-    const { attempts, solved } = r.progress;
-    attemptsText.textContent = `Attempts: ${attempts} · ${solved ? 'Solved' : 'Not solved yet'}`;
+    const { attempts, solved, best } = r.progress;
+    attemptsText.textContent = `Attempts: ${attempts} · ${solved ? 'Solved' : 'Not solved yet'}${!solved && best ? ` · best score ${formatScore(best)}` : ''}`;
     root.dataset.solved = String(solved);
     storageNote.hidden = r.saved;
     storageNote.textContent = r.saved ? '' : `${NOT_SAVED_MESSAGE} (${r.problem ?? 'unknown problem'})`;
@@ -203,7 +193,7 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
         const written = answer.kind === 'text' && answer.text.trim() !== '';
         return { ui: p, verdict: (written ? { status: 'self-assessed' } : { status: 'unreadable', message: 'write your explanation first, then compare it with the model answer' }) as Verdict };
       }
-      return { ui: p, verdict: grade(p.part, answer, ctx, options.grader) };
+      return { ui: p, verdict: gradeAnswer(p.part, answer, ctx, options.grader) };
     });
     const graded = results.filter((r) => r.ui.part.kind !== 'explain');
     const explains = results.filter((r) => r.ui.part.kind === 'explain');
@@ -238,7 +228,25 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
       return;
     }
     const allCorrect = graded.every((r) => r.verdict.status === 'correct');
-    const progress = store.recordAttempt(exercise.id, allCorrect);
+    const score = exerciseScore(graded.map((r) => ({ part: r.ui.part, verdict: r.verdict }))) ?? 0;
+    status.dataset.score = String(score);
+    const progress = store.recordAttempt(exercise.id, allCorrect, Date.now(), score);
+    announceAttempt(root, {
+      exerciseId: exercise.id,
+      title: exercise.title,
+      seed: variant.seed,
+      parts: results.map((r) => ({
+        id: r.ui.part.id,
+        kind: r.ui.part.kind,
+        label: r.ui.part.label,
+        response: answerText(r.ui.read()),
+        result: r.verdict.status === 'correct' ? 'correct' : r.verdict.status === 'incorrect' ? 'incorrect' : 'neutral',
+      })),
+      correct: allCorrect,
+      attempts: progress.progress.attempts,
+      solved: progress.progress.solved,
+      at: progress.progress.updatedAt ?? Date.now(),
+    });
     const children: Node[] = [];
     if (graded.length === 1) {
       children.push(h('p', { class: 'exercise-verdict' }, h('strong', {}, allCorrect ? 'Correct.' : 'Not yet.'), allCorrect ? ' Well done.' : ''));
@@ -246,7 +254,12 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
     } else {
       const right = graded.filter((r) => r.verdict.status === 'correct').length;
       children.push(
-        h('p', { class: 'exercise-verdict' }, h('strong', {}, allCorrect ? 'Correct.' : 'Not yet.'), allCorrect ? ' Every part is right.' : ` ${right} of ${graded.length} parts are right.`),
+        h(
+          'p',
+          { class: 'exercise-verdict' },
+          h('strong', {}, allCorrect ? 'Correct.' : 'Not yet.'),
+          allCorrect ? ' Every part is right.' : ` ${right} of ${graded.length} parts are right: score ${formatScore(score)}.`,
+        ),
       );
       for (const r of graded) {
         const ok = r.verdict.status === 'correct';

@@ -4,9 +4,9 @@
  * adding a file to exercises/ adds it here.
  */
 import { describe, expect, test } from 'vitest';
-import { discoverExercises, exerciseDirs, REPO_ROOT } from '../../../src/exercises/format/discover';
-import { parseExerciseSource } from '../../../src/exercises/format/compile';
-import { selfTest } from '../../../src/exercises/format/self-test';
+import { discoverExercises, exerciseDirs, REPO_ROOT } from '../../../build/exercises/discover';
+import { parseExerciseSource } from '../../../build/exercises/compile';
+import { selfTest } from '../../../build/exercises/self-test';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 
@@ -52,7 +52,7 @@ describe('the exercise set', () => {
 
   test('uses every answer kind at least once', () => {
     const kinds = new Set(shipped.flatMap((e) => e.parsed!.exercise.variants[0].parts.map((p) => p.kind)));
-    expect([...kinds].sort()).toEqual(['choice', 'explain', 'number', 'orientation', 'quaternion', 'vector']);
+    expect([...kinds].sort()).toEqual(['axis-angle', 'choice', 'euler', 'explain', 'matrix', 'number', 'orientation', 'quaternion', 'vector']);
   });
 
   test('ids are unique', () => {
