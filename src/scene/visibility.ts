@@ -25,7 +25,8 @@ export function watchVisibility(element: Element, callbacks: VisibilityCallbacks
   let visible = false;
   const observer = new IntersectionObserver(
     (entries) => {
-      const now = entries.some((entry) => entry.isIntersecting);
+      // The last entry is the element's current state (several may be queued since the last callback).
+      const now = entries[entries.length - 1]?.isIntersecting ?? false;
       if (now === visible) return;
       visible = now;
       if (now) callbacks.show();
