@@ -16,7 +16,9 @@ import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Plugin } from 'vite';
 import { parse as parseYaml } from 'yaml';
-import { DEMO_NAMES } from '../src/demos/names';
+import { demoFolderNames } from './demo-folders';
+
+const DEMO_NAMES = demoFolderNames();
 import { renderMarkdown, renderMarkdownInline } from './markdown';
 // Declared once, for the browser and for this plugin, in src/lecture/virtual-slides.d.ts.
 import type { RenderedSlide } from 'virtual:slides-content';

@@ -12,7 +12,7 @@
 // BENCH_NO_WEBGL=1 (also Lighthouse with WebGL turned off, to see what drawing through SwiftShader
 // costs), BENCH_JSON (write every number there as JSON).
 import { spawn } from 'node:child_process';
-import { readFileSync, writeFileSync } from 'node:fs';
+import { existsSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { chromium } from '@playwright/test';
 import { findChromium, CHROMIUM_ARGS } from './browser.mjs';
@@ -190,9 +190,13 @@ async function main() {
 }
 
 /** The demo names, read from their one list (plain Node cannot import the TypeScript module). */
+/** The demo names: the folders of src/demos that hold a meta.ts (plain Node cannot import the TypeScript module). */
 function demoNames() {
-  const source = readFileSync(new URL('../src/demos/names.ts', import.meta.url), 'utf8');
-  return [...source.slice(source.indexOf('DEMO_NAMES'), source.indexOf('] as const')).matchAll(/'([a-z-]+)'/g)].map((m) => m[1]);
+  const demosDir = new URL('../src/demos/', import.meta.url);
+  return readdirSync(demosDir, { withFileTypes: true })
+    .filter((entry) => entry.isDirectory() && existsSync(new URL(`${entry.name}/meta.ts`, demosDir)))
+    .map((entry) => entry.name)
+    .sort((x, y) => x.localeCompare(y));
 }
 
 /** Median script time per move while `move()` moves a control: handlers plus the frame asked for; NaN if nothing moved. */

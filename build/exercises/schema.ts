@@ -4,8 +4,10 @@
  * says what was expected and what was found, so an instructor can fix the file without reading code.
  */
 import * as v from 'valibot';
-import { DEMO_NAMES } from '../../src/demos/names';
+import { demoFolderNames } from '../demo-folders';
 import { EULER_SEQUENCES } from '../../src/math';
+
+const DEMO_NAMES = demoFolderNames();
 
 /** The answer kinds, as written in `kind:`. */
 export const KINDS = ['quaternion', 'vector', 'number', 'choice', 'explain', 'orientation', 'matrix', 'euler', 'axis-angle'] as const;

@@ -3,16 +3,17 @@
  *
  * It stays light (names and the registry only, never three.js): it shows a labelled placeholder of
  * the demo's final size at once (no layout jump), loads and mounts the demo when the element comes
- * near the viewport (IntersectionObserver), and disposes it when it has stayed away for a moment
+ * near the viewport (src/scene/visibility.ts), and disposes it when it has stayed away for a moment
  * (UNMOUNT_DELAY_MS) or leaves the page,
  * so a deck with many demos holds at most a few WebGL contexts (Chromium keeps 16).
  *
  * Every attribute other than `name` (and `class`, `id`, `style`) becomes `DemoOptions.state`, e.g.
  * `<rotation-demo name="gimbal-lock" seq="ZXZ" b="0">` (see src/demos/README.md for each demo's keys).
  */
-import { DEMO_TITLES, isDemoName, type DemoName } from './names';
+import { DEMO_TITLES, demoMeta, isDemoName, type DemoName } from './names';
 import { loadDemo } from './registry';
 import type { DemoHandle } from './types';
+import { VISIBILITY_MARGIN, watchVisibility } from '../scene/visibility';
 import './element.css';
 
 /** Attributes that are HTML's own, never demo state. */
@@ -46,8 +47,6 @@ function rememberHeight(name: DemoName, width: number, height: number): void {
   }
 }
 
-/** How far outside the viewport a demo is already mounted, so it is ready when scrolled to. */
-const ROOT_MARGIN = '200px 0px';
 /**
  * How long a demo must stay out of view before it is disposed. A passing change of the viewport (a
  * phone's address bar, a window resize, print preview, a screenshot) can report it out of view for a
@@ -55,8 +54,16 @@ const ROOT_MARGIN = '200px 0px';
  */
 export const UNMOUNT_DELAY_MS = 1500;
 
+/** The placeholder heights of the demo's meta.ts, as custom properties that element.css picks per width. */
+function setPlaceholderHeights(element: HTMLElement, name: DemoName): void {
+  const { wide, medium, narrow } = demoMeta(name).placeholder;
+  element.style.setProperty('--demo-height-wide', `${wide}rem`);
+  element.style.setProperty('--demo-height-medium', `${medium}rem`);
+  element.style.setProperty('--demo-height-narrow', `${narrow}rem`);
+}
+
 class RotationDemoElement extends HTMLElement {
-  #observer: IntersectionObserver | null = null;
+  #unwatch: (() => void) | null = null;
   #handle: DemoHandle | null = null;
   #host: HTMLElement | null = null;
   #generation = 0;
@@ -70,31 +77,23 @@ class RotationDemoElement extends HTMLElement {
       return;
     }
     this.dataset.state = 'placeholder';
+    setPlaceholderHeights(this, name);
     this.#showPlaceholder(name);
-    if (typeof IntersectionObserver !== 'function') {
-      void this.#mount(name);
-      return;
-    }
-    this.#observer = new IntersectionObserver(
-      (entries) => {
-        // The last entry is the element's current state (several may be queued since the last callback).
-        const visible = entries[entries.length - 1]?.isIntersecting ?? false;
-        if (visible) {
-          this.#cancelUnmount();
-          if (!this.#handle && !this.#host) void this.#mount(name);
-        } else if ((this.#handle || this.#host) && this.#unmountTimer === undefined) {
-          this.#scheduleUnmount(name, 1);
-        }
+    this.#unwatch = watchVisibility(this, {
+      show: () => {
+        this.#cancelUnmount();
+        if (!this.#handle && !this.#host) void this.#mount(name);
       },
-      { rootMargin: ROOT_MARGIN },
-    );
-    this.#observer.observe(this);
+      hide: () => {
+        if ((this.#handle || this.#host) && this.#unmountTimer === undefined) this.#scheduleUnmount(name, 1);
+      },
+    });
   }
 
   disconnectedCallback(): void {
     this.#cancelUnmount();
-    this.#observer?.disconnect();
-    this.#observer = null;
+    this.#unwatch?.();
+    this.#unwatch = null;
     this.#generation++;
     this.#handle?.dispose();
     this.#handle = null;
@@ -102,10 +101,10 @@ class RotationDemoElement extends HTMLElement {
     this.replaceChildren();
   }
 
-  /** Whether the element is now within ROOT_MARGIN of the viewport (the observer's entry may be stale). */
+  /** Whether the element is now within VISIBILITY_MARGIN of the viewport (the observer's entry may be stale). */
   #isNearViewport(): boolean {
     const r = this.getBoundingClientRect();
-    const margin = parseFloat(ROOT_MARGIN);
+    const margin = parseFloat(VISIBILITY_MARGIN);
     return r.height > 0 && r.bottom > -margin && r.top < window.innerHeight + margin;
   }
 

@@ -8,7 +8,9 @@
 import AxeBuilder from '@axe-core/playwright';
 import type { Page } from '@playwright/test';
 import { readSlideIndex } from '../../build/lecture-plugin';
-import { DEMO_NAMES } from '../../src/demos/names';
+import { demoFolderNames } from '../../build/demo-folders';
+
+const DEMO_NAMES = demoFolderNames();
 import { test, expect, openRoute } from './fixtures';
 
 const SLIDES = readSlideIndex();

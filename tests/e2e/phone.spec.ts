@@ -6,7 +6,9 @@ import { readdirSync } from 'node:fs';
 import { basename, dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Page } from '@playwright/test';
-import { DEMO_NAMES } from '../../src/demos/names';
+import { demoFolderNames } from '../../build/demo-folders';
+
+const DEMO_NAMES = demoFolderNames();
 import { test, expect, openRoute } from './fixtures';
 import { waitForVisibleDemos } from './demo-pixels';
 import { outsideViewport, pageOverflow, smallText } from './layout-checks';

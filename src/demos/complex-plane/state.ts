@@ -4,6 +4,7 @@
  * whose magnitude is |z|·|c|. With |c| = 1 the product is a pure rotation; the conjugate z̄ mirrors
  * z across the real axis; multiplying again and again walks z around the circle.
  */
+import type { DemoStateModule } from '../types';
 import { Complex, degToRad, radToDeg, wrapAngle } from '../../math';
 
 /** Limits of the sliders: z's coordinates and c's magnitude. */
@@ -147,3 +148,6 @@ export function powerText(base: string, n: number): string {
   if (n === 1) return base;
   return base + String(n).replace(/\d/g, (d) => SUPERSCRIPT_DIGITS[Number(d)]!);
 }
+
+/** The deep-link contract of the demo: defaults and reader. */
+export const complexPlaneState: DemoStateModule<ComplexPlaneState> = { defaults: defaultComplexState, parse: parseComplexState };

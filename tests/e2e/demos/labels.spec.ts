@@ -4,7 +4,9 @@
  * desktop and on a 375-px phone, for every demo and for slide 54's composition.
  */
 import type { Page } from '@playwright/test';
-import { DEMO_NAMES } from '../../../src/demos/names';
+import { demoFolderNames } from '../../../build/demo-folders';
+
+const DEMO_NAMES = demoFolderNames();
 import { test, expect, openRoute } from '../fixtures';
 
 interface Box {
