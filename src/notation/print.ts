@@ -39,7 +39,8 @@ function plainNumber(v: number, style: NumberStyle): string {
   if (style.significant !== undefined) return String(noNegativeZero(Number(v.toPrecision(style.significant))));
   const fixed = v.toFixed(digits);
   if (Number(fixed) === 0) return style.fixed ? (0).toFixed(digits) : '0';
-  return style.fixed ? fixed : String(Number(fixed));
+  // Trimmed by hand: String(Number(…)) would turn 0.0000001 into 1e-7.
+  return style.fixed || !fixed.includes('.') ? fixed : fixed.replace(/\.?0+$/, '');
 }
 
 const noNegativeZero = (v: number): number => (Object.is(v, -0) ? 0 : v);
