@@ -131,7 +131,7 @@ describe('identity-other', () => {
     open('identity-other');
     choose(host, /No, there is another one/);
     answer([/^Answer \(b\)/, '1'], [/^Answer \(c\)/, '(x, y, z)']);
-    expect(status()).toMatch(/^Not yet\. 2 of 3 parts are right\./);
+    expect(status()).toMatch(/^Not yet\. 2 of 3 parts are right\b/);
     expect(status()).toContain('That is the one you already found');
   });
 
@@ -240,7 +240,7 @@ describe('left-45-verify', () => {
   test('the full angle is named', () => {
     open('left-45-verify');
     answer([/^Answer \(a\)/, '45'], [/^Answer \(b\)/, 'cos(22.5°)'], [/^Answer \(c\)/, 'sin(22.5°)']);
-    expect(status()).toMatch(/^Not yet\. 2 of 3 parts are right\./);
+    expect(status()).toMatch(/^Not yet\. 2 of 3 parts are right\b/);
     expect(status()).toContain('uses half the angle');
   });
 

@@ -165,7 +165,7 @@ describe('exercise widget', () => {
     type(fieldByName(/^Answer \(b\)$/), 'because of symmetry');
     type(fieldByName(/^Answer \(c\)$/), '30°');
     button('Check').click();
-    expect(statusText()).toMatch(/^Not yet\. 1 of 2 parts are right\./);
+    expect(statusText()).toMatch(/^Not yet\. 1 of 2 parts are right\b/);
     expect(statusText()).toContain('Not at the midpoint.');
     expect(host.querySelector('.exercise-model')!.textContent).toContain('Model answer text.');
     radios[0].checked = true;
