@@ -1,10 +1,13 @@
 import './ui/styles.css';
 import { startApp } from './app/shell';
 import { startOfflineSupport } from './app/offline';
+import { startAnswerMemory } from './exercises/progress-transfer';
 
 const root = document.getElementById('app')!;
 startApp(root);
 startOfflineSupport(document.body);
+// The last answers of each exercise, for the progress file (export and import on the exercise list).
+startAnswerMemory(document, () => localStorage);
 
 // Inside an LMS (the SCORM package runs in its frame): report results to its gradebook. Top-level
 // visits never download the LMS code.

@@ -11,6 +11,7 @@ import { h, setTrustedHtml } from '../ui/dom';
 import type { AppContext, MountView, PageRoute, Query } from '../ui/view';
 import type { AnswerPart, Exercise, ExerciseVariant } from './types';
 import { readProgress, type Progress } from './progress';
+import { renderProgressSummary, renderProgressTransfer } from './progress-transfer-view';
 import './list-view.css';
 
 /** Progress of one exercise as the list shows it (attempts, solved). */
@@ -75,7 +76,8 @@ export const mountView: MountView = (host, route, app) => {
   const show = (r: PageRoute) => {
     const query = r.kind === 'exercises' ? r.query : {};
     const print = query.print === 'solutions' || query.print === 'prompts' ? query.print : undefined;
-    if (print) void renderSheet(host, app, filtersFromQuery(query), print, query.seed, () => disposed);
+    if (query.print === 'progress') renderProgressSummary(host, app);
+    else if (print) void renderSheet(host, app, filtersFromQuery(query), print, query.seed, () => disposed);
     else renderList(host, app, filtersFromQuery(query));
   };
   show(route);
@@ -188,6 +190,7 @@ function renderList(host: HTMLElement, app: AppContext, filters: ListFilters): v
       filterBox,
       count,
       printLinks,
+      renderProgressTransfer(() => renderList(host, app, filters)),
       ...(sections.length ? sections : [h('p', { class: 'empty' }, 'No exercise matches these filters.')]),
     ),
   );

@@ -134,3 +134,6 @@ export const progressStore = new ProgressStore();
 export function readProgress(id: string): Progress {
   return progressStore.get(id).progress;
 }
+
+/** The key prefix of each exercise's progress entry (for the progress export, which copies entries whole). */
+export const PROGRESS_KEY_PREFIX = PREFIX;
