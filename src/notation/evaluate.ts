@@ -6,8 +6,10 @@
 import type { Node } from './ast';
 import { CONSTANTS } from './ast';
 import { ExprError, LIMITS } from './errors';
+import { formatNumber, type NumberStyle } from './print';
 import * as Qm from './quat';
 import type { Q } from './quat';
+import { DEG_PER_RAD, RAD_PER_DEG } from '../math';
 
 /** Values of the variables, by name. */
 export type Env = Readonly<Record<string, number>>;
@@ -22,8 +24,6 @@ export interface EvaluateOptions {
 
 /** The result: a value, or a positioned error. */
 export type EvalResult = { readonly ok: true; readonly value: Q } | { readonly ok: false; readonly error: ExprError };
-
-const DEG = Math.PI / 180;
 
 /** Evaluates a tree; never throws. */
 export function evaluate(node: Node, env: Env = {}, options: EvaluateOptions = {}): EvalResult {
@@ -77,7 +77,7 @@ export function evaluateOrThrow(node: Node, env: Env = {}, options: EvaluateOpti
       return ev(node.arg);
     case 'deg': {
       const v = ev(node.arg);
-      return checked(Qm.scale(v, DEG), node);
+      return checked(Qm.scale(v, RAD_PER_DEG), node);
     }
     case 'tuple': {
       const vals = node.items.map((item) => {
@@ -158,7 +158,7 @@ function call(node: Node & { type: 'call' }, args: Q[], options: EvaluateOptions
   const argNode = node.args[0];
   const trig = (f: (x: number) => number) => {
     let x = realArg(fn, a, node);
-    if (options.trigInDegrees && argNode.type !== 'deg' && !containsDeg(argNode)) x *= DEG;
+    if (options.trigInDegrees && argNode.type !== 'deg' && !containsDeg(argNode)) x *= RAD_PER_DEG;
     return Qm.real(f(x));
   };
   switch (fn) {
@@ -199,6 +199,10 @@ function call(node: Node & { type: 'call' }, args: Q[], options: EvaluateOptions
       }
       return l;
     }
+    case 'radians':
+      return Qm.real(realArg(fn, a, node) * RAD_PER_DEG);
+    case 'degrees':
+      return Qm.real(realArg(fn, a, node) * DEG_PER_RAD);
     case 'abs':
     case 'norm':
       return Qm.real(Qm.norm(a));
@@ -242,7 +246,8 @@ export function usesDegrees(n: Node): boolean {
 
 /** A number for a message: few digits, no exponent noise. */
 export function formatShort(v: number): string {
-  if (!Number.isFinite(v)) return String(v);
-  if (Math.abs(v) >= 1e6 || (Math.abs(v) < 1e-4 && v !== 0)) return v.toExponential(3);
-  return String(Number(v.toPrecision(6)));
+  return formatNumber(v, SHORT);
 }
+
+// ASCII minus: these messages quote the student's own input, typed with '-'.
+const SHORT: NumberStyle = { significant: 6, exponent: { below: 1e-4, above: 1e6, digits: 3 }, minus: 'ascii' };

@@ -7,7 +7,9 @@
  *
  * @module
  */
+import { AXIS_COLOR } from '../../ui/palette';
 import { Mat3, Quaternion, Vec3, degToRad, radToDeg, type EulerSequence, type QuaternionLike, type Vec3Like } from '../../math';
+import { formatNumber as printNumber } from '../../notation/print';
 
 /** The three gizmos of slides 69–71. */
 export const GIZMO_MODES = ['rotate', 'translate', 'scale'] as const;
@@ -29,11 +31,7 @@ export type AxisName = 'x' | 'y' | 'z';
 export const AXES: readonly AxisName[] = ['x', 'y', 'z'];
 
 /** The axis colours (Red = X, Green = Y, Blue = Z), as CSS hex and three.js numbers. */
-export const AXIS_COLORS: Readonly<Record<AxisName, { css: string; hex: number }>> = {
-  x: { css: '#c62828', hex: 0xc62828 },
-  y: { css: '#2e7d32', hex: 0x2e7d32 },
-  z: { css: '#1565c0', hex: 0x1565c0 },
-};
+export const AXIS_COLORS: Readonly<Record<AxisName, { css: string; hex: number }>> = AXIS_COLOR;
 
 /** The world or the model's own axes: the gizmo's "space" (three.js TransformControls `space`). */
 export type Space = 'world' | 'local';
@@ -187,9 +185,7 @@ export function rotationFromEulerDeg(anglesDeg: readonly number[], sequence: Eul
 
 /** A number for the readouts: fixed decimals, a real minus sign, no "−0". */
 export function formatNumber(v: number, digits = 3): string {
-  const s = v.toFixed(digits);
-  const zero = Number(s) === 0;
-  return (zero ? (0).toFixed(digits) : s).replace('-', '−');
+  return printNumber(v, { digits, fixed: true });
 }
 
 /** What a key pressed on the 3D view asks for (see `keyAction`). */

@@ -3,8 +3,9 @@
  * exercise's own misconceptions (`equals` an answer, or `pattern` on the input without spaces).
  */
 import { parse, type Env, type Node, type Q } from '../../notation';
+import { formatNumber, formatQuaternion, type NumberStyle } from '../../notation/print';
 import type { FeedbackItem, GradeContext, Misconception, QuaternionPart, Tolerance, VectorPart, Verdict } from '../types';
-import { DEFAULT_TOLERANCE, instructorNames, instructorValues, samplePoints, valuesAt } from './sample';
+import { instructorNames, instructorValues, partTolerance, samplePoints, valuesAt } from './sample';
 
 /** The student's answer read at every point, or the `unreadable` verdict that says why not. */
 export type StudentRead = { ok: true; node: Node; values: Q[]; text: string } | { ok: false; verdict: Verdict };
@@ -52,6 +53,18 @@ export function exerciseMisconceptions(
   points: readonly Env[],
   same: (values: Q[]) => boolean,
 ): FeedbackItem[] {
+  return ownMisconceptions(misconceptions, text, (equals) => {
+    const r = instructorValues(equals, instructorNames(variables, ctx), points);
+    return r.ok && same(r.values);
+  });
+}
+
+/**
+ * The exercise's own misconceptions that fit an answer of a kind with its own reader (matrix, Euler
+ * angles, axis-angle), in file order: `pattern` on the input without white space, or `equals`
+ * judged by `equalsFits` (which reads the misconception's value the way the kind reads answers).
+ */
+export function ownMisconceptions(misconceptions: readonly Misconception[], text: string, equalsFits: (equals: string) => boolean): FeedbackItem[] {
   const compact = text.replace(/\s+/g, '');
   const out: FeedbackItem[] = [];
   for (const m of misconceptions) {
@@ -63,10 +76,7 @@ export function exerciseMisconceptions(
         fits = false;
       }
     }
-    if (!fits && m.equals !== undefined) {
-      const r = instructorValues(m.equals, instructorNames(variables, ctx), points);
-      fits = r.ok && same(r.values);
-    }
+    if (!fits && m.equals !== undefined) fits = equalsFits(m.equals);
     if (fits && !out.some((f) => f.html === m.feedbackHtml)) out.push({ rule: 'exercise', html: m.feedbackHtml });
   }
   return out;
@@ -74,25 +84,14 @@ export function exerciseMisconceptions(
 
 /** Formats a number for feedback: up to 4 significant decimals, no float noise. */
 export function fmt(v: number): string {
-  if (Math.abs(v) < 5e-13) return '0';
-  if (Math.abs(v) >= 1e5 || Math.abs(v) < 1e-3) return v.toExponential(2);
-  return String(Number(v.toFixed(4)));
+  return formatNumber(v, FEEDBACK);
 }
+
+const FEEDBACK: NumberStyle = { digits: 4, zeroBelow: 5e-13, exponent: { below: 1e-3, above: 1e5, digits: 2 }, minus: 'ascii' };
 
 /** A quaternion for feedback, labelled and real part last: `0.7071 j + 0.7071`. */
 export function fmtQ(a: Q): string {
-  const terms: string[] = [];
-  const push = (v: number, unit: string) => {
-    if (Math.abs(v) < 5e-13) return;
-    const s = fmt(Math.abs(v));
-    const body = unit ? (s === '1' ? unit : `${s} ${unit}`) : s;
-    terms.push(terms.length === 0 ? (v < 0 ? `−${body}` : body) : `${v < 0 ? '− ' : '+ '}${body}`);
-  };
-  push(a.x, 'i');
-  push(a.y, 'j');
-  push(a.z, 'k');
-  push(a.w, '');
-  return terms.length ? terms.join(' ') : '0';
+  return formatQuaternion(a, { ...FEEDBACK, minus: 'true' });
 }
 
 /** What the quaternion and vector graders compare: both sides at the same sample points. */
@@ -105,7 +104,7 @@ export type SampledAnswer =
  * variant), with the part's tolerance or the default one; an unreadable answer gives its verdict.
  */
 export function sampleAnswer(part: QuaternionPart | VectorPart, text: string, ctx: GradeContext): SampledAnswer {
-  const tolerance = part.tolerance && (part.tolerance.abs !== undefined || part.tolerance.rel !== undefined) ? part.tolerance : DEFAULT_TOLERANCE;
+  const tolerance = partTolerance(part.tolerance);
   const points = samplePoints(part.variables, ctx, part.id);
   const expected = expectedValues(part.expected, part.variables, ctx, points, `${part.id}: the expected answer`);
   const student = readStudent(text, part.variables, points);

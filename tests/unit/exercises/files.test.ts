@@ -52,7 +52,7 @@ describe('the exercise set', () => {
 
   test('uses every answer kind at least once', () => {
     const kinds = new Set(shipped.flatMap((e) => e.parsed!.exercise.variants[0].parts.map((p) => p.kind)));
-    expect([...kinds].sort()).toEqual(['choice', 'explain', 'number', 'orientation', 'quaternion', 'vector']);
+    expect([...kinds].sort()).toEqual(['axis-angle', 'choice', 'euler', 'explain', 'matrix', 'number', 'orientation', 'quaternion', 'vector']);
   });
 
   test('ids are unique', () => {
@@ -116,8 +116,8 @@ describe('the authoring guide exercises/README.md', () => {
   const examples = [...guide.matchAll(/```markdown\n(---\n[\s\S]*?)```/g)].map((m) => m[1]);
 
   test('has a complete example for every answer kind', () => {
-    const kinds = examples.map((text) => /^\s*kind: (\w+)/m.exec(text)?.[1]);
-    expect(new Set(kinds)).toEqual(new Set(['quaternion', 'vector', 'number', 'choice', 'orientation']));
+    const kinds = examples.map((text) => /^\s*kind: ([\w-]+)/m.exec(text)?.[1]);
+    expect(new Set(kinds)).toEqual(new Set(['quaternion', 'vector', 'number', 'choice', 'orientation', 'matrix', 'euler', 'axis-angle']));
     expect(examples.some((text) => text.includes('kind: explain'))).toBe(true);
   });
 
