@@ -1,9 +1,12 @@
 /**
  * Custom grader for x-to-z.md: any rotation that turns +X onto +Z is right, and there are
  * infinitely many, so instead of comparing with one expected value this grader applies the
- * student's rotation to +X (q·i·q̄, slide 53) and looks where it lands.
+ * student's rotation to +X (q·i·q̄, slide 53) and looks where it lands. Typed decimals count to the
+ * precision typed, for the length check and the landing point alike (`0.7071 - 0.7071 j` is right).
  */
-import { quat, read } from '../../src/exercises/expr';
+import { quat, type Q } from '../../src/exercises/expr';
+import { closeVerdict, fmtApart, readStudent } from '../../src/exercises/grading/common';
+import { judgePrecision } from '../../src/exercises/grading/precision';
 import type { CustomGrader, Verdict } from '../../src/exercises/types';
 
 const TOLERANCE = 1e-6;
@@ -13,20 +16,30 @@ const show = (v: number) => {
   return String(Object.is(r, -0) ? 0 : r).replace('-', '−');
 };
 const wrong = (text: string): Verdict => ({ status: 'incorrect', feedback: [{ rule: 'x-to-z', text }] });
+/** Where the rotation of q (normalized) takes +X. */
+const imageOfX = (q: Q): Q => {
+  const n = quat.normalize(q) ?? quat.ZERO;
+  return quat.mul(quat.mul(n, quat.q(1, 0, 0, 0)), quat.conj(n));
+};
 
 const grader: CustomGrader = (part, answer, ctx, builtin) => {
   if (part.kind !== 'quaternion' || answer.kind !== 'text') return undefined;
-  const parsed = read(answer.text);
+  const points = [{ ...ctx.params }];
+  const student = readStudent(answer.text, [], points);
   // Unreadable input: the built-in grader says what and where, and counts no attempt.
-  if (!parsed.ok) return builtin(part, answer, ctx);
-  const q = parsed.value;
+  if (!student.ok) return builtin(part, answer, ctx);
+  const q = student.values[0];
   const length = quat.norm(q);
   if (length < 1e-9) return wrong('Your answer is 0, which is not a rotation.');
-  if (Math.abs(length - 1) > TOLERANCE)
-    return wrong(`|q| = ${show(length)}, but a rotation needs length 1 (slide 53): divide by the norm, e.g. normalize(…).`);
-  const x = quat.mul(quat.mul(q, quat.q(1, 0, 0, 0)), quat.conj(q));
-  const off = Math.hypot(x.x, x.y, x.z - 1);
-  if (off <= TOLERANCE) return { status: 'correct', feedback: [] };
+  const unit = judgePrecision(student.node, points, (v) => [quat.norm(v[0]) - 1], TOLERANCE, part.digits);
+  if (unit.kind === 'off') return wrong(`|q| = ${fmtApart(length, 1)}, but a rotation needs length 1 (slide 53): divide by the norm, e.g. normalize(…).`);
+  const x = imageOfX(q);
+  const lands = judgePrecision(student.node, points, (v) => {
+    const p = imageOfX(v[0]);
+    return [p.x, p.y, p.z - 1, quat.norm(v[0]) - 1];
+  }, TOLERANCE, part.digits);
+  if (lands.kind === 'within') return { status: 'correct', feedback: [] };
+  if (lands.kind === 'coarse') return closeVerdict(lands);
   const where = `(${show(x.x)}, ${show(x.y)}, ${show(x.z)})`;
   const hint = Math.hypot(x.x, x.y, x.z + 1) < 1e-3 ? ': that is −Z, so turn the other way' : '';
   return wrong(`Your rotation takes +X to ${where}, not to +Z = (0, 0, 1)${hint}.`);

@@ -24,6 +24,26 @@ export interface Misconception {
   readonly pattern?: string;
   /** Markdown feedback, rendered at build time. */
   readonly feedbackHtml: string;
+  /**
+   * What the feedback claims the student did, so check-exercises can hold the text to its value:
+   * a built-in rule's name (`full-angle`, `sign`, …) that must fit `equals`, or an expression in the
+   * answer language (the mistaken computation, e.g. the sum `q0 + q1`) that must evaluate to `equals`.
+   */
+  readonly because?: string;
+}
+
+/** Rules on how a typed answer may be written, shared by the text-answer kinds. */
+export interface AnswerForm {
+  /**
+   * The fewest significant digits a typed decimal needs (default 3); `exact` refuses rounded
+   * decimals. An answer right to the precision typed but with fewer digits is "close" (no attempt).
+   */
+  readonly digits?: number | 'exact';
+  /**
+   * Forms that restate the question instead of answering it: a function name (`inv`, `conj`), `/`
+   * (division by a non-real number), or a product of given quantities (`q0 * q1` written out).
+   */
+  readonly forbid?: readonly string[];
 }
 
 interface PartBase {
@@ -35,7 +55,7 @@ interface PartBase {
 }
 
 /** A quaternion typed in quaternion algebra (`(1 + j)/sqrt(2)`) or as labelled components. */
-export interface QuaternionPart extends PartBase {
+export interface QuaternionPart extends PartBase, AnswerForm {
   readonly kind: 'quaternion';
   /** The expected value, in the answer language; may use the exercise's parameters and variables. */
   readonly expected: string;
@@ -50,15 +70,17 @@ export interface QuaternionPart extends PartBase {
 }
 
 /** A 3D vector `(a, b, c)` (or a pure quaternion `a i + b j + c k`), numeric or symbolic in `variables`. */
-export interface VectorPart extends PartBase {
+export interface VectorPart extends PartBase, AnswerForm {
   readonly kind: 'vector';
   readonly expected: string;
   readonly tolerance: Tolerance;
   readonly variables: readonly string[];
+  /** For a numeric vector: the point before the rotation, so "you left it unrotated" can be said. */
+  readonly point?: string;
 }
 
 /** A number, optionally an angle with a unit. */
-export interface NumberPart extends PartBase {
+export interface NumberPart extends PartBase, AnswerForm {
   readonly kind: 'number';
   readonly expected: string;
   readonly tolerance: Tolerance;
@@ -131,7 +153,16 @@ export interface FeedbackItem {
 export type Verdict =
   | { readonly status: 'correct'; readonly feedback: readonly FeedbackItem[] }
   | { readonly status: 'incorrect'; readonly feedback: readonly FeedbackItem[] }
-  | { readonly status: 'unreadable'; readonly message: string; readonly position?: number }
+  | {
+      readonly status: 'unreadable';
+      readonly message: string;
+      readonly position?: number;
+      /**
+       * Replaces "Could not read …" when the answer was read but must be written another way: `Close`
+       * for a value rounded too coarsely, `Write it another way` for an ambiguous or restated form.
+       */
+      readonly lead?: string;
+    }
   | { readonly status: 'self-assessed' };
 
 /**

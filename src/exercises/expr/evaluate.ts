@@ -89,8 +89,8 @@ export function evaluateOrThrow(node: Node, env: Env = {}, options: EvaluateOpti
         const get = (l: string) => vals[node.labels!.indexOf(l as 'x')] ?? 0;
         return Qm.q(get('x'), get('y'), get('z'), vals.length === 4 ? get('w') : 0);
       }
-      // Unlabelled four numbers are read in this site's order (x, y, z, w), as the field says.
-      return vals.length === 3 ? Qm.q(vals[0], vals[1], vals[2], 0) : Qm.q(vals[0], vals[1], vals[2], vals[3]);
+      // The parser refuses four unlabelled numbers, so an unlabelled tuple is a vector (x, y, z).
+      return Qm.q(vals[0], vals[1], vals[2], 0);
     }
     case 'bin': {
       const a = ev(node.left);
@@ -111,7 +111,11 @@ export function evaluateOrThrow(node: Node, env: Env = {}, options: EvaluateOpti
           return checked(Qm.mul(a, Qm.inv(b)!), node, node.opAt);
         }
         case '^': {
-          if (!Qm.isReal(b)) fail(`the exponent at character ${at(node.right)} must be a real number`, node.right);
+          if (!Qm.isReal(b)) {
+            // e^(j pi/2) is the exponential map (slide 64); a^q = exp(q ln a) for any positive real base.
+            if (Qm.isReal(a) && a.w > 0) return checked(Qm.exp(Qm.scale(b, Math.log(a.w))), node, node.opAt);
+            fail(`the exponent at character ${at(node.right)} has i, j or k parts: that needs a positive real base, as in e^(j pi/2)`, node.right);
+          }
           const n = b.w;
           if (Math.abs(n) > LIMITS.maxExponent) {
             fail(`the exponent ${formatShort(n)} at character ${at(node.right)} is too large (at most ${LIMITS.maxExponent})`, node.right);

@@ -41,6 +41,10 @@ export function parseOrThrow(input: string, options: ParseOptions = {}): Node {
 }
 
 const FUNCTION_NAMES = Object.keys(FUNCTIONS) as FunctionName[];
+
+/** Why four unlabelled numbers are not read, and the forms that are. */
+export const BARE_FOUR_MESSAGE = (at: number): string =>
+  `four numbers without labels (at character ${at}) could be (x, y, z, w) or (w, x, y, z): label them, as in x: …, y: …, z: …, w: … (any order, brackets optional), or write … i + … j + … k + …`;
 const LABELS: readonly ComponentLabel[] = ['x', 'y', 'z', 'w'];
 
 /** Describes a token for a message: `")"`, `the end`, `the number 2`. */
@@ -85,7 +89,10 @@ class Parser {
   }
 
   parseAll(): Node {
-    const node = this.parseSum();
+    // Components without brackets: `x: 0, y: 1, z: 0, w: 0` or `-x, y, -z`.
+    const first = this.peek();
+    const node = first.type === 'label' ? this.parseComponents(undefined) : this.parseSum();
+    if (first.type !== 'label' && this.peek().type === 'comma') return this.parseComponents(undefined, node);
     const t = this.peek();
     if (t.type !== 'end') {
       if (t.type === 'rparen') throw this.error(`unexpected ${quote(t.text)} at character ${t.start + 1}: there is no matching opening bracket`, t);
@@ -148,6 +155,13 @@ class Parser {
         }
         const right = this.parseUnary();
         left = { type: 'bin', op: t.text, left, right, start: left.start, end: right.end, opAt: t.start };
+      } else if (t.type === 'num' && this.tokens[this.pos - 1]?.type === 'num') {
+        // `0 1 0 0` is four components typed without commas, not the product 0·1·0·0.
+        const prev = this.tokens[this.pos - 1];
+        throw this.error(
+          `two numbers side by side at character ${t.start + 1} ("${prev.text} ${t.text}"): put an operator between them, or give components with labels, as in x: …, y: …, z: …, w: …`,
+          t,
+        );
       } else if (this.startsOperand(t)) {
         // Implicit multiplication binds like '*' (left to right): 1/2 j = (1/2)·j.
         const right = this.parsePower();
@@ -330,14 +344,26 @@ class Parser {
     throw this.error(`unexpected ${describeToken(close)} at character ${close.start + 1}: expected "," or ${quote(open.bracket === '(' ? ')' : ']')}`, close);
   }
 
-  /** `( … )`: a group, a vector (3 items), a quaternion's components (4 items), or a labelled tuple. */
+  /** `( … )`: a group, a vector (3 items), or a quaternion's labelled components. */
   private parseBracket(): Node {
     const open = this.next();
     this.enter(open);
     if (this.peek().type === 'rparen') throw this.error(`empty brackets at character ${open.start + 1}`, open);
-    const items: Node[] = [];
+    const node = this.parseComponents(open);
+    this.leave();
+    return node;
+  }
+
+  /**
+   * Comma-separated components, labelled or not, inside the bracket `open` or (without one) the whole
+   * answer; `first` is an item already read. Four unlabelled numbers are refused: (x, y, z, w) and
+   * (w, x, y, z) are both common, so the order is never guessed (DESIGN.md).
+   */
+  private parseComponents(open: Token | undefined, first?: Node): Node {
+    const items: Node[] = first ? [first] : [];
     const labels: ComponentLabel[] = [];
-    const labelTokens: Token[] = [];
+    const at = open ? open.start + 1 : 1;
+    if (first && this.peek().type === 'comma') this.next();
     for (;;) {
       const maybeLabel = this.peek();
       if (maybeLabel.type === 'label') {
@@ -350,7 +376,6 @@ class Parser {
           throw this.error(`the component ${label} is given twice (at character ${maybeLabel.start + 1})`, maybeLabel);
         }
         labels.push(label as ComponentLabel);
-        labelTokens.push(maybeLabel);
       }
       items.push(this.parseSum());
       if (this.peek().type === 'comma') {
@@ -359,25 +384,29 @@ class Parser {
       }
       break;
     }
-    const close = this.expectClose(open);
-    this.leave();
-    const span = { start: open.start, end: close.end };
+    const close = open ? this.expectClose(open) : this.expectEnd();
+    const span = { start: open ? open.start : items[0].start, end: close.end };
     if (labels.length > 0) {
       if (labels.length !== items.length) {
-        throw this.error(`label every component or none (at character ${open.start + 1}), e.g. (x: 0, y: 1, z: 0, w: 0)`, open);
+        throw new ExprError(`label every component or none (at character ${at}), e.g. x: 0, y: 1, z: 0, w: 0`, at);
       }
       const wanted = items.length === 3 ? ['x', 'y', 'z'] : ['x', 'y', 'z', 'w'];
       const missing = wanted.filter((l) => !labels.includes(l as ComponentLabel));
       if ((items.length !== 3 && items.length !== 4) || missing.length > 0) {
-        throw this.error(`the components at character ${open.start + 1} need ${items.length === 3 ? 'x, y and z' : 'x, y, z and w'}${missing.length ? ` (missing ${missing.join(', ')})` : ''}`, open);
+        throw new ExprError(`the components at character ${at} need ${items.length === 3 ? 'x, y and z' : 'x, y, z and w'}${missing.length ? ` (missing ${missing.join(', ')})` : ''}`, at);
       }
       return { type: 'tuple', items, labels, ...span };
     }
     if (items.length === 1) return { type: 'group', arg: items[0], ...span };
-    if (items.length === 3 || items.length === 4) return { type: 'tuple', items, ...span };
-    throw this.error(
-      `the brackets at character ${open.start + 1} hold ${items.length} components: a vector has 3 (x, y, z), a quaternion 4 (x, y, z, w)`,
-      open,
-    );
+    if (items.length === 3) return { type: 'tuple', items, ...span };
+    if (items.length === 4) throw new ExprError(BARE_FOUR_MESSAGE(at), at);
+    throw new ExprError(`the ${open ? `brackets at character ${at} hold` : 'answer has'} ${items.length} components: a vector has 3 (x, y, z), a quaternion 4 (x, y, z, w) with labels`, at);
+  }
+
+  /** The end of the answer after unbracketed components. */
+  private expectEnd(): Token {
+    const t = this.peek();
+    if (t.type !== 'end') throw this.error(`unexpected ${describeToken(t)} at character ${t.start + 1}`, t);
+    return this.tokens[this.pos - 1];
   }
 }

@@ -81,12 +81,12 @@ export function tokenize(input: string): Token[] {
     if (isIdentStart(c)) {
       while (isIdentPart(input[i])) i++;
       const text = input.slice(start, i);
-      // A label inside a tuple, `(w: 1, x: 0, …)` or `(w = 1, …)`.
+      // A label of a component, `(w: 1, x: 0, …)`, `(w = 1, …)` or without brackets `w: 1, x: 0, …`.
       let j = i;
       while (input[j] === ' ' || input[j] === '\t') j++;
-      if ((input[j] === ':' || input[j] === '=') && tokens.length > 0) {
+      if (input[j] === ':' || (input[j] === '=' && tokens.length > 0)) {
         const prev = tokens[tokens.length - 1];
-        if (prev.type === 'lparen' || prev.type === 'comma') {
+        if (prev === undefined || prev.type === 'lparen' || prev.type === 'comma') {
           tokens.push({ type: 'label', text, start, end: j + 1 });
           i = j + 1;
           continue;

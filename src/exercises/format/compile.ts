@@ -368,12 +368,18 @@ export const DEFAULT_ORIENTATION_TOLERANCE_DEG = 5;
 
 function buildPart(raw: RawPart, id: string, where: string, p: Params, render: Render, fill: Fill): AnswerPart {
   const label = raw.label === undefined ? undefined : fill(raw.label, `${where}.label`, p);
-  const misconceptions = (list: readonly { equals?: string; pattern?: string; feedback: string }[] | undefined): Misconception[] =>
+  const misconceptions = (list: readonly { equals?: string; pattern?: string; feedback: string; because?: string }[] | undefined): Misconception[] =>
     (list ?? []).map((m, k) => ({
       equals: m.equals === undefined ? undefined : fill(m.equals, `${where}.misconceptions[${k}].equals`, p),
       pattern: m.pattern,
       feedbackHtml: render(m.feedback, `${where}.misconceptions[${k}].feedback`, p, 'auto'),
+      ...(m.because === undefined ? {} : { because: fill(m.because, `${where}.misconceptions[${k}].because`, p) }),
     }));
+  // Optional fields are left out when absent, so a part without them is the same object as before.
+  const form = (r: { digits?: number | 'exact'; forbid?: readonly string[] }) => ({
+    ...(r.digits === undefined ? {} : { digits: r.digits }),
+    ...(r.forbid === undefined ? {} : { forbid: r.forbid.map((f, k) => fill(f, `${where}.forbid[${k}]`, p)) }),
+  });
   switch (raw.kind) {
     case 'quaternion': {
       const equivalence = raw.equivalence ?? 'rotation';
@@ -388,6 +394,7 @@ function buildPart(raw: RawPart, id: string, where: string, p: Params, render: R
         variables: raw.variables ?? [],
         // A rotation answer must be unit length unless the file says otherwise.
         unit: raw.unit ?? equivalence === 'rotation',
+        ...form(raw),
       };
     }
     case 'vector':
@@ -399,6 +406,8 @@ function buildPart(raw: RawPart, id: string, where: string, p: Params, render: R
         expected: fill(raw.expected, `${where}.expected`, p),
         tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
         variables: raw.variables ?? [],
+        ...form(raw),
+        ...(raw.point === undefined ? {} : { point: fill(raw.point, `${where}.point`, p) }),
       };
     case 'number':
       return {
@@ -409,6 +418,7 @@ function buildPart(raw: RawPart, id: string, where: string, p: Params, render: R
         expected: fill(raw.expected, `${where}.expected`, p),
         tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
         unit: raw.unit,
+        ...form(raw),
       };
     case 'choice':
       return {

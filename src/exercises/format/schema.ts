@@ -87,6 +87,7 @@ const misconception = () =>
         ),
       ),
       feedback: nonEmptyText('Markdown text'),
+      because: v.optional(answerText()),
     }),
     v.check((m) => (m.equals === undefined) !== (m.pattern === undefined), 'needs exactly one of "equals:" (an answer) or "pattern:" (a regular expression)'),
   );
@@ -102,11 +103,22 @@ const partBase = {
   ),
 };
 const misconceptions = { misconceptions: v.optional(list(misconception())) };
+/** How a typed answer may be written: digits (a floor, or exact) and forms that restate the question. */
+const answerForm = {
+  digits: v.optional(
+    v.union(
+      [v.pipe(num(), v.integer('must be a whole number'), v.minValue(1, 'must be at least 1'), v.maxValue(15, 'must be at most 15')), v.literal('exact')],
+      (i) => `must be a number of significant digits (3) or "exact", got ${quote(i.input)}`,
+    ),
+  ),
+  forbid: v.optional(list(v.pipe(v.union([v.string(), v.number()], (i) => `must be a function name, "/" or an expression, got ${quote(i.input)}`), v.transform(String)))),
+};
 
 const quaternionPart = fields({
   kind: v.literal('quaternion'),
   ...partBase,
   ...misconceptions,
+  ...answerForm,
   expected: answerText(),
   equivalence: v.optional(pick(['exact', 'rotation'])),
   tolerance: v.optional(tolerance()),
@@ -117,6 +129,8 @@ const vectorPart = fields({
   kind: v.literal('vector'),
   ...partBase,
   ...misconceptions,
+  ...answerForm,
+  point: v.optional(answerText()),
   expected: answerText(),
   tolerance: v.optional(tolerance()),
   variables: v.optional(variables()),
@@ -125,6 +139,7 @@ const numberPart = fields({
   kind: v.literal('number'),
   ...partBase,
   ...misconceptions,
+  ...answerForm,
   expected: answerText(),
   tolerance: v.optional(tolerance()),
   unit: v.optional(pick(['deg', 'rad'])),
@@ -249,7 +264,7 @@ export type RawPart = v.InferOutput<ReturnType<typeof part>>;
 const KNOWN_FIELDS = [
   ...Object.keys(FrontMatterSchema.pipe[0].entries),
   'kind', 'label', 'misconceptions', 'expected', 'equivalence', 'tolerance', 'variables', 'unit', 'multiple', 'choices',
-  'model', 'start', 'equals', 'pattern', 'feedback', 'correct', 'abs', 'rel', 'min', 'max', 'step', 'answer', 'part', 'rule',
+  'model', 'start', 'equals', 'pattern', 'feedback', 'because', 'digits', 'forbid', 'point', 'correct', 'abs', 'rel', 'min', 'max', 'step', 'answer', 'part', 'rule',
 ];
 
 /** Edit distance, for suggesting the field an author probably meant. */

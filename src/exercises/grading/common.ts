@@ -3,7 +3,9 @@
  * exercise's own misconceptions (`equals` an answer, or `pattern` on the input without spaces).
  */
 import { parse, type Env, type Node, type Q } from '../expr';
-import type { FeedbackItem, GradeContext, Misconception, QuaternionPart, Tolerance, VectorPart, Verdict } from '../types';
+import type { AnswerForm, FeedbackItem, GradeContext, Misconception, QuaternionPart, Tolerance, VectorPart, Verdict } from '../types';
+import { forbiddenForm, forbiddenVerdict } from './forbid';
+import { coarseMessage, type PrecisionJudgement } from './precision';
 import { DEFAULT_TOLERANCE, instructorNames, instructorValues, samplePoints, valuesAt } from './sample';
 
 /** The student's answer read at every point, or the `unreadable` verdict that says why not. */
@@ -79,6 +81,19 @@ export function fmt(v: number): string {
   return String(Number(v.toFixed(4)));
 }
 
+/**
+ * A number for a message that compares it with `other` (a norm with 1): as `fmt`, but with as many
+ * more digits as it takes not to print `other` itself, so "|q| = 1, but a rotation needs length 1"
+ * cannot happen.
+ */
+export function fmtApart(v: number, other: number): string {
+  for (let digits = 4; digits <= 12; digits++) {
+    const s = String(Number(v.toFixed(digits)));
+    if (Number(s) !== other || v === other) return s;
+  }
+  return String(v);
+}
+
 /** A quaternion for feedback, labelled and real part last: `0.7071 j + 0.7071`. */
 export function fmtQ(a: Q): string {
   const terms: string[] = [];
@@ -110,5 +125,39 @@ export function sampleAnswer(part: QuaternionPart | VectorPart, text: string, ct
   const expected = expectedValues(part.expected, part.variables, ctx, points, `${part.id}: the expected answer`);
   const student = readStudent(text, part.variables, points);
   if (!student.ok) return { ok: false, verdict: student.verdict };
+  const restated = restatedForm(part, student.node, points, ctx);
+  if (restated) return { ok: false, verdict: restated };
   return { ok: true, tolerance, points, expected, student };
+}
+
+/** The `forbidden` verdict if the answer restates the question (the part's `forbid:`), else undefined. */
+export function restatedForm(part: AnswerForm & { variables?: readonly string[] }, node: Node, points: readonly Env[], ctx: GradeContext): Verdict | undefined {
+  if (!part.forbid?.length) return undefined;
+  const names = instructorNames(part.variables ?? [], ctx);
+  const items = part.forbid.map((text) => {
+    const parsed = text === '/' ? undefined : parse(text, { variables: names });
+    return { text, node: parsed?.ok ? parsed.node : undefined };
+  });
+  const what = forbiddenForm(node, points, items);
+  return what === undefined ? undefined : forbiddenVerdict(what);
+}
+
+/** The part's absolute tolerance at the expected values (a relative one scaled by their size). */
+export function absoluteTolerance(tolerance: Tolerance, expected: readonly Q[]): number {
+  const size = Math.max(0, ...expected.flatMap((e) => [e.x, e.y, e.z, e.w].map(Math.abs)));
+  const abs = tolerance.abs ?? (tolerance.rel === undefined ? DEFAULT_TOLERANCE.abs : 0);
+  return Math.max(abs, (tolerance.rel ?? 0) * size);
+}
+
+/** The verdict for an answer that is right to the digits typed, but with too few of them. */
+export function closeVerdict(judgement: Extract<PrecisionJudgement, { kind: 'coarse' }>): Verdict {
+  return { status: 'unreadable', lead: CLOSE_LEAD, message: coarseMessage(judgement) };
+}
+
+/** The lead of a "close" verdict. */
+export const CLOSE_LEAD = 'Close:';
+
+/** Component differences of two quaternion lists, flattened (the residual a precision check compares with 0). */
+export function differences(as: readonly Q[], bs: readonly Q[]): number[] {
+  return as.flatMap((a, i) => [a.x - bs[i].x, a.y - bs[i].y, a.z - bs[i].z, a.w - bs[i].w]);
 }

@@ -15,7 +15,7 @@ import { gradeVector } from './vector';
 
 export { ExerciseError } from './common';
 export { describeRotation } from './rules';
-export { DEFAULT_TOLERANCE, SAMPLE_POINTS, mulberry32, samplePoints } from './sample';
+export { DEFAULT_TOLERANCE, PREVIEW_POINT, SAMPLE_POINTS, mulberry32, previewEnv, samplePoints } from './sample';
 
 /**
  * Grades one part. Never throws for anything a student can give: input that cannot be read is

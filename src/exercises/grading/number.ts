@@ -2,9 +2,10 @@
  * Grader of `number` parts: a real number, optionally an angle in the part's unit. An angle typed
  * with its unit (`22.5°`, `22.5 deg`) always counts as degrees, whatever the part's unit.
  */
-import { usesDegrees } from '../expr';
+import { quat as Qm, usesDegrees, type Q } from '../expr';
 import type { FeedbackItem, GradeContext, NumberPart, Verdict } from '../types';
-import { expectedValues, exerciseMisconceptions, readStudent, unreadable } from './common';
+import { absoluteTolerance, closeVerdict, expectedValues, exerciseMisconceptions, readStudent, restatedForm, unreadable } from './common';
+import { judgePrecision } from './precision';
 import { numberRules } from './rules';
 import { closeTo, DEFAULT_TOLERANCE, instructorNames, samplePoints } from './sample';
 import { parse } from '../expr';
@@ -26,9 +27,15 @@ export function gradeNumber(part: NumberPart, text: string, ctx: GradeContext): 
   if (!(s.x === 0 && s.y === 0 && s.z === 0)) {
     if (Math.hypot(s.x, s.y, s.z) > 1e-12) return unreadable('this answer is a single number, but yours has i, j or k parts');
   }
+  const restated = restatedForm(part, student.node, points, ctx);
+  if (restated) return restated;
   const explicitDegrees = usesDegrees(student.node);
-  const value = part.unit === 'deg' && explicitDegrees ? s.w * RAD_TO_DEG : s.w;
+  const inUnit = (q: Q) => (part.unit === 'deg' && explicitDegrees ? q.w * RAD_TO_DEG : q.w);
+  const value = inUnit(s);
   if (closeTo(value, expected, tolerance)) return { status: 'correct', feedback: [] };
+  const judgement = judgePrecision(student.node, points, (values) => [inUnit(values[0]) - expected], absoluteTolerance(tolerance, [Qm.real(expected)]), part.digits);
+  if (judgement.kind === 'within') return { status: 'correct', feedback: [] };
+  if (judgement.kind === 'coarse') return closeVerdict(judgement);
 
   const feedback: FeedbackItem[] = exerciseMisconceptions(part.misconceptions, text, [], ctx, points, (values) => closeTo(value, values[0].w, tolerance));
   for (const item of numberRules(value, expected, part.unit, explicitDegrees, tolerance)) {

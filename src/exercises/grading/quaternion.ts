@@ -1,12 +1,14 @@
 /**
  * Grader of `quaternion` parts: the student's expression (quaternion algebra or labelled components)
- * against the expected one, at the sample points; `rotation` equivalence accepts q and −q.
+ * against the expected one, at the sample points; `rotation` equivalence accepts q and −q. Typed
+ * decimals count to the precision typed (./precision), with the part's floor of digits.
  */
-import { quat as Qm } from '../expr';
+import { parse, quat as Qm } from '../expr';
 import type { FeedbackItem, GradeContext, QuaternionPart, Verdict } from '../types';
-import { exerciseMisconceptions, sampleAnswer } from './common';
-import { describeAnswer, isBareTuple4, pointRules, roundedRule, rotationRules, type RuleInput } from './rules';
-import { allClose } from './sample';
+import { absoluteTolerance, closeVerdict, differences, exerciseMisconceptions, sampleAnswer } from './common';
+import { judgePrecision } from './precision';
+import { describeAnswer, pointRules, roundedRule, rotationRules, type RuleInput } from './rules';
+import { allClose, instructorNames } from './sample';
 
 const DOUBLE_COVER_NOTE =
   'You gave the negative of the reference answer. q and −q are the same rotation (every rotation has two quaternions, the double cover, slides 56–57), so this is right.';
@@ -18,12 +20,19 @@ export function gradeQuaternion(part: QuaternionPart, text: string, ctx: GradeCo
   const { tolerance, points, expected, student } = sampled;
   const s = student.values;
   const negated = s.map(Qm.neg);
+  const rotation = part.equivalence === 'rotation';
 
   if (allClose(s, expected, tolerance)) return { status: 'correct', feedback: [] };
   const isNegated = allClose(negated, expected, tolerance);
-  if (isNegated && part.equivalence === 'rotation') return { status: 'correct', feedback: [{ rule: 'negated', text: DOUBLE_COVER_NOTE }] };
+  if (isNegated && rotation) return { status: 'correct', feedback: [{ rule: 'negated', text: DOUBLE_COVER_NOTE }] };
 
-  const rotation = part.equivalence === 'rotation';
+  // Rounded decimals: right to the precision typed? Compare with whichever of ±expected is nearer.
+  const nearerNegative = rotation && Qm.norm(Qm.add(s[0], expected[0])) < Qm.norm(Qm.sub(s[0], expected[0]));
+  const target = nearerNegative ? expected.map(Qm.neg) : expected;
+  const judgement = judgePrecision(student.node, points, (values) => differences(values, target), absoluteTolerance(tolerance, expected), part.digits);
+  if (judgement.kind === 'within') return { status: 'correct', feedback: nearerNegative ? [{ rule: 'negated', text: DOUBLE_COVER_NOTE }] : [] };
+  if (judgement.kind === 'coarse') return closeVerdict(judgement);
+
   const same = (values: typeof s) => allClose(s, values, tolerance) || (rotation && allClose(negated, values, tolerance));
   const feedback: FeedbackItem[] = exerciseMisconceptions(part.misconceptions, text, part.variables, ctx, points, same);
   if (isNegated) {
@@ -32,8 +41,9 @@ export function gradeQuaternion(part: QuaternionPart, text: string, ctx: GradeCo
       text: 'This is the negative of the expected quaternion: as a rotation it is the same (q and −q, slides 56–57), but this part asks for the quaternion itself, not just the rotation.',
     });
   }
-  const input: RuleInput = { node: student.node, student: s, expected, points, tolerance, rotation };
-  const builtin = rotationRules(input, { unit: part.unit, tuple: isBareTuple4(student.node) });
+  const expectedNode = parse(part.expected, { variables: instructorNames(part.variables, ctx) });
+  const input: RuleInput = { node: student.node, student: s, expected, points, tolerance, rotation, expectedNode: expectedNode.ok ? expectedNode.node : undefined };
+  const builtin = rotationRules(input, { unit: part.unit });
   // A part whose answer is a point written as a quaternion (variables x, y, z) gets the point rules too.
   if (part.variables.length === 3 && !part.unit) builtin.push(...pointRules({ ...input, rotation: false }, part.variables));
   builtin.push(...roundedRule(input));

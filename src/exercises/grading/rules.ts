@@ -5,13 +5,13 @@
  * exercise where they fit (issue: "the engine also knows the general ones").
  *
  * Rule names (FeedbackItem.rule), as listed in exercises/README.md: identity, not-unit, full-angle,
- * half-angle, sign, w-first, degrees-for-radians, radians-for-degrees, product-not-sandwich,
+ * half-angle, sign, axis-not-unit, degrees-for-radians, radians-for-degrees, product-not-sandwich,
  * sandwich-reversed, unrotated, not-a-point, length, rounded, negated (on an accepted −q),
  * negated-exact, orientation-off, describe; the graders add choice, choice-count and exercise.
  */
 import { productFactors, quat as Qm, ungroup, walk, type Env, type Node, type Q } from '../expr';
 import type { FeedbackItem, Tolerance } from '../types';
-import { fmt, fmtQ } from './common';
+import { fmt, fmtApart, fmtQ } from './common';
 import { allClose, closeQ, closeTo, valuesAt } from './sample';
 
 const DEG = 180 / Math.PI;
@@ -25,6 +25,25 @@ export interface RuleInput {
   readonly tolerance: Tolerance;
   /** True when q and −q count as the same answer. */
   readonly rotation: boolean;
+  /** The expected answer as written, to read the angle the exercise states (270°, not its reduced 90°). */
+  readonly expectedNode?: Node;
+}
+
+/**
+ * The rotation angle of `e` as its expression states it: for `cos(135°) + sin(135°) k` that is 270°
+ * (cos(α/2) with α/2 = 135°), where the quaternion's own angle is the reduced 90°. Falls back to the
+ * reduced angle when the expression has no cos(…) of a number.
+ */
+function statedAngle(e: Q, node: Node | undefined): number {
+  const reduced = Qm.toAxisAngle(e).angle;
+  if (!node) return reduced;
+  let half: number | undefined;
+  walk(node, (n) => {
+    if (half !== undefined || n.type !== 'call' || n.fn !== 'cos') return;
+    const v = valuesAt(n.args[0], [{}]);
+    if (v.ok && Qm.isReal(v.values[0]) && Math.abs(Math.cos(v.values[0].w) - e.w) < 1e-9) half = v.values[0].w;
+  });
+  return half !== undefined && Math.abs(half) > 1e-9 ? Math.abs(2 * half) : reduced;
 }
 
 /** Loose comparison used to recognize a mistake (rounded decimals in a mistaken answer still count). */
@@ -67,7 +86,7 @@ function namedAxis(axis: { x: number; y: number; z: number }): string | undefine
 }
 
 /** The rules for answers that are rotations (quaternion parts with `unit`, orientation parts). */
-export function rotationRules(input: RuleInput, options: { unit: boolean; tuple: boolean }): FeedbackItem[] {
+export function rotationRules(input: RuleInput, options: { unit: boolean }): FeedbackItem[] {
   const out: FeedbackItem[] = [];
   const { student, expected } = input;
   const constant = input.points.length === 1;
@@ -88,7 +107,7 @@ export function rotationRules(input: RuleInput, options: { unit: boolean; tuple:
     if (sameRotationValues(normalized, expected, input.tolerance) || sameRotationValues(normalized, expected, LOOSE)) {
       out.push({
         rule: 'not-unit',
-        text: `Right direction, but |q| = ${fmt(norms[0])}: a quaternion is a rotation only when its length is 1 (slide 53). Divide by its norm, e.g. normalize(…).`,
+        text: `Right direction, but |q| = ${fmtApart(norms[0], 1)}: a quaternion is a rotation only when its length is 1 (slide 53). Divide by its norm, e.g. normalize(…).`,
       });
     }
   }
@@ -100,9 +119,24 @@ export function rotationRules(input: RuleInput, options: { unit: boolean; tuple:
       // The full angle α put in where the formula needs α/2: (sin α â, cos α).
       const full = Qm.fromAxisAngle(axis, 2 * angle);
       if (matches(input, [full])) {
+        // The asked angle as the exercise states it (270°, not the 90° the other way it equals), doubled.
+        const asked = statedAngle(e, input.expectedNode);
         out.push({
           rule: 'full-angle',
-          text: `This rotates by ${fmt(2 * angle * DEG)}°, twice the asked angle: the formula uses half the angle, q = (sin(α/2) â, cos(α/2)) (slide 55).`,
+          text: `You put the whole angle ${fmt(asked * DEG)}° where the formula has half of it, so this rotates by ${fmt(2 * asked * DEG)}°, twice the asked angle: q = (sin(α/2) â, cos(α/2)) (slide 55).`,
+        });
+      }
+      // An axis that is not a unit vector: sin(α/2)·v + cos(α/2) with |v| ≠ 1.
+      const v = { x: student[0].x, y: student[0].y, z: student[0].z };
+      const vn = Math.hypot(v.x, v.y, v.z);
+      const ev = Math.hypot(e.x, e.y, e.z);
+      const parallel = vn > 1e-9 && ev > 1e-9 && Math.abs((v.x * e.x + v.y * e.y + v.z * e.z) / (vn * ev)) > 1 - 1e-9;
+      const sameW = Math.abs(Math.abs(student[0].w) - Math.abs(e.w)) < 1e-3;
+      if (options.unit && parallel && sameW && Math.abs(vn / ev - 1) > 1e-3) {
+        const len = vn / ev;
+        out.push({
+          rule: 'axis-not-unit',
+          text: `The axis you used has length ${fmtApart(len, 1)}, not 1: in q = (sin(α/2) â, cos(α/2)) the axis â must be a unit vector. Divide the axis by its length first${Math.abs(len - Math.sqrt(3)) < 1e-6 ? ' (for (1, 1, 1), by √3)' : ''}.`,
         });
       }
       // The opposite turn: conjugate (= inverse). For 180° it is the same rotation, so it says nothing.
@@ -116,17 +150,6 @@ export function rotationRules(input: RuleInput, options: { unit: boolean; tuple:
             : 'This turns the same amount the other way (it is the inverse rotation, the conjugate): check the sign of the angle or of the axis.';
         out.push({ rule: 'sign', text });
       }
-    }
-  }
-
-  // Four numbers typed real part first (w, x, y, z) into a field that reads (x, y, z, w).
-  if (options.tuple) {
-    const shifted = student.map((s) => Qm.q(s.y, s.z, s.w, s.x));
-    if (!matches(input, expected) && matches({ ...input, student: shifted }, expected)) {
-      out.push({
-        rule: 'w-first',
-        text: 'Those look like the components in w-first order (w, x, y, z). This field reads four numbers as (x, y, z, w), real part last; or label them: (w: …, x: …, y: …, z: …).',
-      });
     }
   }
 
@@ -154,10 +177,12 @@ function degreesRule(input: RuleInput, out: FeedbackItem[]): void {
 }
 
 /** The rules for rotated points (vector parts). `point` are the variables that name the point, if three. */
-export function pointRules(input: RuleInput, point: readonly string[] | undefined): FeedbackItem[] {
+export function pointRules(input: RuleInput, point: readonly string[] | readonly Q[] | undefined): FeedbackItem[] {
   const out: FeedbackItem[] = [];
   const { student, expected, points } = input;
-  const pointAt = (env: Env): Q | undefined => (point ? Qm.q(env[point[0]], env[point[1]], env[point[2]], 0) : undefined);
+  // The point before the rotation at each sample point: the variables x, y, z, or a numeric point.
+  const before = point === undefined ? undefined : points.map((env, i) => (typeof point[0] === 'string' ? Qm.q(env[point[0] as string], env[point[1] as string], env[point[2] as string], 0) : (point as readonly Q[])[i]));
+  const pointAt = (env: Env): Q | undefined => before?.[points.indexOf(env)];
   const factors = productFactors(input.node);
 
   // q·p instead of q·p·q̄: from the way the answer is built (two factors) …
@@ -207,6 +232,14 @@ export function pointRules(input: RuleInput, point: readonly string[] | undefine
     out.push({ rule: 'unrotated', text: 'That is the point itself, not rotated (what the identity would give). Apply the rotation: q·p·q̄.' });
   }
 
+  // Every component with the wrong sign: the point turned the other way round (or through 180° too many).
+  if (!allClose(student, expected, LOOSE) && expected.some((e) => Qm.norm(e) > 1e-6) && allClose(student, expected.map(Qm.neg), LOOSE)) {
+    out.push({
+      rule: 'sign',
+      text: 'Every component has the wrong sign: this is the point reflected through the origin. Check the direction of the turn (with Y up, a positive angle about +Y turns to the left) and the signs in q·p·q̄.',
+    });
+  }
+
   // Any real part left over means the result is not a point.
   if (!productFits && student.some((s) => Math.abs(s.w) > 1e-6)) {
     out.push({
@@ -219,16 +252,15 @@ export function pointRules(input: RuleInput, point: readonly string[] | undefine
   return out;
 }
 
-/** Close but outside the tolerance: the student rounded. */
+/** Close but not right even to the digits typed: the last digits are off (a slip, or rounding too early). */
 export function roundedRule(input: RuleInput): FeedbackItem[] {
   if (matches(input, input.expected, input.tolerance)) return [];
   const loose: Tolerance = { abs: 5e-3, rel: 5e-3 };
   if (!matches(input, input.expected, loose)) return [];
-  const tol = input.tolerance.abs ?? (input.tolerance.rel === undefined ? 1e-6 : undefined);
   return [
     {
       rule: 'rounded',
-      text: `Very close, but not within the tolerance${tol !== undefined ? ` (${tol})` : ''}: rounded decimals such as 0.7071 are too coarse here. Type exact values, e.g. sqrt(2)/2 or cos(22.5°).`,
+      text: 'Very close, but not this value even to the digits you typed: check the last digits (rounding in the middle of a calculation adds up), or type an exact expression such as sqrt(2)/2 or cos(22.5°).',
     },
   ];
 }
@@ -254,19 +286,12 @@ export function numberRules(student: number, expected: number, unit: 'deg' | 'ra
     out.push({ rule: 'sign', text: 'Right size, wrong sign: check the direction (with Y up, a positive angle about +Y is a turn to the left).' });
   }
   if (!closeTo(student, expected, tolerance) && closeTo(student, expected, { abs: 5e-3, rel: 5e-3 }) && out.length === 0) {
-    const tol = tolerance.abs ?? (tolerance.rel === undefined ? 1e-6 : undefined);
     out.push({
       rule: 'rounded',
-      text: `Very close, but not within the tolerance${tol !== undefined ? ` (${tol})` : ` (${(tolerance.rel ?? 0) * 100} %)`}: give more digits or an exact expression, e.g. cos(22.5°).`,
+      text: 'Very close, but not this value even to the digits you typed: check the last digits, or type an exact expression such as cos(22.5°).',
     });
   }
   return out;
-}
-
-/** True if the top of the answer is an unlabelled 4-tuple `(a, b, c, d)`. */
-export function isBareTuple4(node: Node): boolean {
-  const n = ungroup(node);
-  return n.type === 'tuple' && n.items.length === 4 && !n.labels;
 }
 
 /** Helpful text when nothing else fits: what the student's quaternion does. */
@@ -274,7 +299,7 @@ export function describeAnswer(s: Q, unit: boolean): FeedbackItem {
   const n = Qm.norm(s);
   if (n === 0) return { rule: 'describe', text: 'Your answer is 0, which is not a rotation.' };
   const what = describeRotation(s);
-  const lengthNote = unit && Math.abs(n - 1) > 1e-3 ? ` (after normalizing; its length is ${fmt(n)}, and a rotation needs length 1)` : '';
+  const lengthNote = unit && Math.abs(n - 1) > 1e-3 ? ` (after normalizing; its length is ${fmtApart(n, 1)}, and a rotation needs length 1)` : '';
   return { rule: 'describe', text: `Your quaternion ${fmtQ(s)} is ${what}${lengthNote}.` };
 }
 

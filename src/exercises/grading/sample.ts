@@ -38,6 +38,16 @@ export function samplePoints(variables: readonly string[], ctx: GradeContext, sa
   return points;
 }
 
+/** The point the live preview shows a symbolic answer at (x = 1, y = 2, z = 3); feedback uses the same one. */
+export const PREVIEW_POINT: readonly number[] = [1, 2, 3];
+
+/** The preview's environment: the variant's parameters and the variables at `PREVIEW_POINT`. */
+export function previewEnv(variables: readonly string[], params: Readonly<Record<string, number>> = {}): Env {
+  const env: Record<string, number> = { ...params };
+  variables.forEach((v, i) => (env[v] = PREVIEW_POINT[i % PREVIEW_POINT.length] + Math.floor(i / PREVIEW_POINT.length)));
+  return env;
+}
+
 /** Values of `node` at every point, or the first error. */
 export function valuesAt(node: Node, points: readonly Env[], options: EvaluateOptions = {}): { ok: true; values: Q[] } | { ok: false; error: ExprError } {
   const values: Q[] = [];

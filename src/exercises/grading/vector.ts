@@ -1,13 +1,15 @@
 /**
  * Grader of `vector` parts: a 3D vector typed as `(a, b, c)` or as a pure quaternion `a i + b j + c k`
  * (the student may also type the product itself, `j*(x i + y j + z k)*conj(j)`), numeric or symbolic
- * in the exercise's variables, compared component-wise at the sample points.
+ * in the exercise's variables, compared component-wise at the sample points. Typed decimals count
+ * to the precision typed (./precision).
  */
-import { quat as Qm } from '../expr';
+import { evaluate, quat as Qm, type Node, type Q } from '../expr';
 import type { FeedbackItem, GradeContext, VectorPart, Verdict } from '../types';
-import { exerciseMisconceptions, fmt, fmtQ, sampleAnswer } from './common';
+import { absoluteTolerance, closeVerdict, differences, exerciseMisconceptions, expectedValues, fmt, fmtQ, sampleAnswer } from './common';
+import { judgePrecision } from './precision';
 import { pointRules, roundedRule, type RuleInput } from './rules';
-import { allClose } from './sample';
+import { allClose, closeTo, previewEnv } from './sample';
 
 /** Grades a vector typed as text. */
 export function gradeVector(part: VectorPart, text: string, ctx: GradeContext): Verdict {
@@ -17,24 +19,44 @@ export function gradeVector(part: VectorPart, text: string, ctx: GradeContext): 
   const s = student.values;
   // A vector has no real part: compare all four components, so a leftover real part is wrong.
   if (allClose(s, expected, tolerance)) return { status: 'correct', feedback: [] };
+  const judgement = judgePrecision(student.node, points, (values) => differences(values, expected), absoluteTolerance(tolerance, expected), part.digits);
+  if (judgement.kind === 'within') return { status: 'correct', feedback: [] };
+  if (judgement.kind === 'coarse') return closeVerdict(judgement);
 
   const same = (values: typeof s) => allClose(s, values, tolerance);
   const feedback: FeedbackItem[] = exerciseMisconceptions(part.misconceptions, text, part.variables, ctx, points, same);
   const input: RuleInput = { node: student.node, student: s, expected, points, tolerance, rotation: false };
-  const point = part.variables.length === 3 ? part.variables : undefined;
+  const point = part.variables.length === 3 ? part.variables : part.point ? expectedValues(part.point, part.variables, ctx, points, `${part.id}: the point`) : undefined;
   const builtin = [...pointRules(input, point), ...roundedRule(input)];
   for (const item of builtin) if (!feedback.some((f) => f.rule === item.rule)) feedback.push(item);
   if (feedback.length === 0 && s.every((v) => Math.abs(v.w) < 1e-9) && expected.every((e, i) => Math.abs(Qm.norm(e) - Qm.norm(s[i])) > 1e-6)) {
     feedback.push({ rule: 'length', text: 'Your vector has a different length from the expected one: a rotation never changes lengths.' });
   }
-  if (feedback.length === 0 && part.variables.length > 0) {
-    // Nothing recognized: show what the answer gives at one sample point, so the student can check it by hand.
-    const at = part.variables.map((v) => `${v} = ${fmt(points[0][v])}`).join(', ');
-    feedback.push({ rule: 'describe', text: `At the sample point ${at} your answer is ${fmtVector(s[0])}, which is not the expected point there.` });
-  }
+  if (feedback.length === 0) feedback.push(whatIsOff(part, student.node, ctx));
   return { status: 'incorrect', feedback };
 }
 
-function fmtVector(v: { x: number; y: number; z: number; w: number }): string {
-  return Math.abs(v.w) > 1e-12 ? fmtQ(v) : `(${fmt(v.x)}, ${fmt(v.y)}, ${fmt(v.z)})`;
+/**
+ * Nothing recognized: the answer at the preview's point (x = 1, y = 2, z = 3, the one the student
+ * sees under the field) and which components are off there, without giving the right values.
+ */
+function whatIsOff(part: VectorPart, node: Node, ctx: GradeContext): FeedbackItem {
+  const env = previewEnv(part.variables, ctx.params);
+  const mine = evaluate(node, env);
+  const [want] = expectedValues(part.expected, part.variables, ctx, [env], `${part.id}: the expected answer`);
+  if (!mine.ok) return { rule: 'describe', text: 'That is not the expected point.' };
+  const v = mine.value;
+  const at = part.variables.length ? `At the preview's point ${part.variables.map((name) => `${name} = ${signed(env[name])}`).join(', ')} your answer is ` : 'Your answer is ';
+  const off = (['x', 'y', 'z'] as const).filter((c) => !closeTo(v[c], want[c], part.tolerance));
+  const realPart = Math.abs(v.w) > 1e-9 ? ` It also has a real part, ${signed(v.w)}, which a point does not have.` : '';
+  const which =
+    off.length === 0 ? '' : off.length === 3 ? ': all three components are off.' : `: the ${off.join(' and ')} component${off.length > 1 ? 's are' : ' is'} off (${(['x', 'y', 'z'] as const).filter((c) => !off.includes(c)).join(' and ')} ${off.length === 2 ? 'is' : 'are'} right).`;
+  return { rule: 'describe', text: `${at}${fmtVector(v)}${which || '.'}${realPart}` };
+}
+
+/** A number with a true minus sign (−2, not -2), for feedback. */
+const signed = (v: number): string => fmt(v).replace(/^-/, '−');
+
+function fmtVector(v: Q): string {
+  return Math.abs(v.w) > 1e-12 ? fmtQ(v) : `(${signed(v.x)}, ${signed(v.y)}, ${signed(v.z)})`;
 }

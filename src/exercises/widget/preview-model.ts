@@ -4,11 +4,9 @@
  * the rotation to draw beside the target. Unreadable input gives the message and the position.
  */
 import { formatShort, parse, quat as Qm, toLatex, usesDegrees, evaluate, type Q } from '../expr';
-import { describeRotation } from '../grading';
+import { describeRotation, previewEnv } from '../grading';
 import type { AnswerPart, Params } from '../types';
 
-/** A friendly point for showing a symbolic value (the grader uses random points; this is only for display). */
-const DISPLAY_POINT = [1, 2, 3];
 
 export type PreviewModel =
   | { readonly kind: 'empty' }
@@ -37,8 +35,8 @@ export function previewModel(part: AnswerPart, text: string, params: Params = {}
   const variables = 'variables' in part ? part.variables : [];
   const parsed = parse(text, { variables });
   if (!parsed.ok) return { kind: 'error', message: parsed.error.message, position: parsed.error.position, text };
-  const env: Record<string, number> = { ...params };
-  variables.forEach((v, i) => (env[v] = DISPLAY_POINT[i % DISPLAY_POINT.length] + Math.floor(i / 3)));
+  // A friendly point for a symbolic value (the grader compares at random points; its feedback uses this one too).
+  const env = previewEnv(variables, params);
   const value = evaluate(parsed.node, env);
   const latex = toLatex(parsed.node);
   if (!value.ok) return { kind: 'error', message: value.error.message, position: value.error.position, text };

@@ -214,8 +214,12 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
       const first = blocking[0];
       const v = first.verdict as Extract<Verdict, { status: 'unreadable' }>;
       setStatus('unreadable', [
-        h('p', { class: 'exercise-verdict' }, h('strong', {}, `Could not read ${first.ui.name}: `), `${v.message}.`),
-        ...blocking.slice(1).map((b) => h('p', {}, `Could not read ${b.ui.name} either: ${(b.verdict as { message: string }).message}.`)),
+        // A lead ("Close:", "Write the result, not the expression:") when the answer was read but must be written otherwise.
+        h('p', { class: 'exercise-verdict' }, h('strong', {}, v.lead ? `${v.lead} ` : `Could not read ${first.ui.name}: `), `${v.message}${v.lead && blocking.length > 1 ? ` (${first.ui.name})` : ''}.`),
+        ...blocking.slice(1).map((b) => {
+          const other = b.verdict as Extract<Verdict, { status: 'unreadable' }>;
+          return h('p', {}, other.lead ? `${other.lead} ${other.message} (${b.ui.name}).` : `Could not read ${b.ui.name} either: ${other.message}.`);
+        }),
         h('p', { class: 'exercise-no-attempt' }, 'Nothing was counted: fix it and press Check again.'),
       ]);
       first.ui.markInvalid(true);

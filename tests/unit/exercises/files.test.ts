@@ -90,7 +90,7 @@ describe('the self-test itself', () => {
     const result = await selfTest(entry);
     expect(result.ok).toBe(false);
     expect(result.failures).toEqual([
-      expect.stringMatching(/^correct\[1\] "j" grades not correct \("This rotates by 180°, twice the asked angle/),
+      expect.stringMatching(/^correct\[1\] "j" grades not correct \("You put the whole angle 90° where the formula has half of it, so this rotates by 180°, twice the asked angle/),
       'wrong[0] "(1 + j)/sqrt(2)" should be graded wrong but grades correct',
       'wrong[1] "(1 + k)/sqrt(2)": the feedback should contain "pitch" but is "That is a roll about Z."',
       'wrong[2] "(1 + k)/sqrt(2)": the feedback should come from rule "full-angle" but comes from "exercise"',

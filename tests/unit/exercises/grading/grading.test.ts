@@ -8,7 +8,7 @@ const text = (t: string): StudentAnswer => ({ kind: 'text', text: t });
 describe('quaternion grader', () => {
   const left90 = quaternionPart('sqrt(2)/2 (j + 1)');
 
-  test.each(['(1 + j)/sqrt(2)', 'sqrt(2)/2 + sqrt(2)/2 j', 'cos(45°) + sin(45°) j', 'exp(pi/4 j)', '(x: 0, y: sqrt(2)/2, z: 0, w: sqrt(2)/2)', '(0, sqrt(0.5), 0, sqrt(0.5))', 'normalize(1 + j)'])(
+  test.each(['(1 + j)/sqrt(2)', 'sqrt(2)/2 + sqrt(2)/2 j', 'cos(45°) + sin(45°) j', 'exp(pi/4 j)', '(x: 0, y: sqrt(2)/2, z: 0, w: sqrt(2)/2)', 'w: sqrt(0.5), x: 0, y: sqrt(0.5), z: 0', 'normalize(1 + j)'])(
     'accepts an equivalent form: %s',
     (answer) => {
       expect(gradePart(left90, text(answer), CTX)).toEqual({ status: 'correct', feedback: [] });
@@ -35,7 +35,9 @@ describe('quaternion grader', () => {
 
   test('default tolerance is 1e-6 absolute; a part may loosen it', () => {
     expect(gradePart(left90, text('0.7071068 + 0.7071068 j'), CTX).status).toBe('correct');
-    expect(gradePart(left90, text('0.70711 + 0.70711 j'), CTX).status).toBe('incorrect');
+    // Typed decimals count to the precision typed; a part that asks for exact values refuses them (no attempt).
+    expect(gradePart(left90, text('0.70711 + 0.70711 j'), CTX).status).toBe('correct');
+    expect(gradePart(quaternionPart('sqrt(2)/2 (j + 1)', { digits: 'exact' }), text('0.70711 + 0.70711 j'), CTX)).toMatchObject({ status: 'unreadable', lead: 'Close:' });
     expect(gradePart(quaternionPart('sqrt(2)/2 (j + 1)', { tolerance: { abs: 1e-4 } }), text('0.70711 + 0.70711 j'), CTX).status).toBe('correct');
     expect(gradePart(quaternionPart('sqrt(2)/2 (j + 1)', { tolerance: { rel: 1e-3 } }), text('0.7075 + 0.7075 j'), CTX).status).toBe('correct');
   });
@@ -92,10 +94,10 @@ describe('quaternion grader', () => {
       expect(rules(gradePart(quaternionPart('sqrt(2)/2 (j + 1)', { unit: false }), text('1 + j'), CTX))).not.toContain('not-unit');
     });
 
-    test('components in w-first order', () => {
-      expect(rules(gradePart(quaternionPart('cos(22.5°) + sin(22.5°) j'), text('(cos(22.5°), 0, sin(22.5°), 0)'), CTX))).toEqual(['w-first']);
-      // Labelled components are read as labelled: no w-first guess.
-      expect(rules(gradePart(quaternionPart('cos(22.5°) + sin(22.5°) j'), text('(x: cos(22.5°), y: 0, z: sin(22.5°), w: 0)'), CTX))).not.toContain('w-first');
+    test('four bare numbers are never guessed as w-first or w-last: unreadable, asking for labels', () => {
+      const v = gradePart(quaternionPart('cos(22.5°) + sin(22.5°) j'), text('(cos(22.5°), 0, sin(22.5°), 0)'), CTX);
+      expect(v).toMatchObject({ status: 'unreadable', message: expect.stringContaining('label them') });
+      expect(gradePart(quaternionPart('cos(22.5°) + sin(22.5°) j'), text('(w: cos(22.5°), x: 0, y: sin(22.5°), z: 0)'), CTX).status).toBe('correct');
     });
 
     test('degrees typed where radians were expected', () => {
@@ -110,7 +112,7 @@ describe('quaternion grader', () => {
     });
 
     test('rounded decimals outside the tight tolerance', () => {
-      expect(rules(gradePart(left90, text('0.7071 + 0.7071 j'), CTX))).toEqual(['rounded']);
+      expect(rules(gradePart(left90, text('0.7074 + 0.7074 j'), CTX))).toEqual(['rounded']);
     });
 
     test('when nothing fits, the feedback says what the answer does instead', () => {
@@ -151,7 +153,7 @@ describe('vector grader', () => {
   });
 
   test('a real part left over means not a point', () => {
-    expect(rules(gradePart(turnaboutApply, text('(-x, y, -z, 1)'), CTX))).toEqual(['not-a-point']);
+    expect(rules(gradePart(turnaboutApply, text('-x i + y j - z k + 1'), CTX))).toEqual(['not-a-point']);
   });
 
   test('degrees for radians inside a numeric vector', () => {
@@ -159,17 +161,17 @@ describe('vector grader', () => {
   });
 
   test('rounded components', () => {
-    expect(rules(gradePart(vectorPart('(sqrt(2)/2, 0, 0)', { variables: [] }), text('(0.7071, 0, 0)'), CTX))).toEqual(['rounded']);
+    expect(rules(gradePart(vectorPart('(sqrt(2)/2, 0, 0)', { variables: [] }), text('(0.7074, 0, 0)'), CTX))).toEqual(['rounded']);
   });
 
   test('a different length: rotations keep lengths', () => {
     expect(rules(gradePart(vectorPart('(0, 1, 0)', { variables: [] }), text('(0, 2, 0)'), CTX))).toEqual(['length']);
   });
 
-  test('otherwise the value at a sample point, to check by hand', () => {
-    const v = gradePart(turnaboutApply, text('(x, -y, z)'), CTX);
+  test("otherwise the value at the preview's point, naming the components that are off", () => {
+    const v = gradePart(turnaboutApply, text('(-x, -y, -z)'), CTX);
     expect(rules(v)).toEqual(['describe']);
-    expect(v.status === 'incorrect' && v.feedback[0].text).toMatch(/^At the sample point x = -?[\d.]+, y = -?[\d.]+, z = -?[\d.]+ your answer is \(/);
+    expect(v.status === 'incorrect' && v.feedback[0].text).toBe("At the preview's point x = 1, y = 2, z = 3 your answer is (−1, −2, −3): the y component is off (x and z are right).");
   });
 
   test('a variable the part does not have is unreadable, not wrong', () => {
@@ -212,7 +214,7 @@ describe('number grader', () => {
   });
 
   test('rounded', () => {
-    expect(rules(gradePart(numberPart('cos(22.5°)'), text('0.9239'), CTX))).toEqual(['rounded']);
+    expect(rules(gradePart(numberPart('cos(22.5°)'), text('0.9242'), CTX))).toEqual(['rounded']);
   });
 
   test('exercise misconception by value', () => {

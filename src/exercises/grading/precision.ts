@@ -1,0 +1,137 @@
+/**
+ * Precision-aware comparison of typed decimals, as STACK's significant-figure tests and Numbas'
+ * precision do: `0.7071 + 0.7071 j` is right for (1 + j)/√2 because it is that value to the
+ * precision typed. Each decimal the student typed may be off by one unit in its last place; how far
+ * that moves the compared quantity is measured by re-evaluating the answer with the decimal nudged
+ * (so `0.7071(1 + j)`, `2·0.3827` and a norm all get their own bound, with no error algebra).
+ * A floor (default 3 significant digits) keeps `0.7 + 0.7 j` from passing: it is "close", and
+ * the student is asked for more digits without losing an attempt.
+ */
+import { ungroup, type Env, type Node } from '../expr';
+import type { Q } from '../expr';
+import { valuesAt } from './sample';
+
+/** The default floor: a typed decimal needs at least this many significant digits. */
+export const DEFAULT_DIGITS = 3;
+
+/** A decimal number typed in the answer, with what its digits say. */
+export interface TypedDecimal {
+  readonly node: Extract<Node, { type: 'num' }>;
+  /** Digits after the point, counting an exponent (`7.071e-1` has 4). */
+  readonly decimals: number;
+  /** Significant digits (`0.0707` has 3, `1.0` has 2). */
+  readonly significant: number;
+}
+
+/** How an answer compares with its target once the typed precision is taken into account. */
+export type PrecisionJudgement =
+  /** Right within the part's tolerance, or to the precision typed with enough digits. */
+  | { readonly kind: 'within' }
+  /** Right to the precision typed, but some decimals have fewer digits than the floor. */
+  | { readonly kind: 'coarse'; readonly digits: number | 'exact'; readonly coarsest: TypedDecimal }
+  /** Not right, even allowing for the digits typed. */
+  | { readonly kind: 'off' };
+
+/**
+ * The decimals that carry the answer's precision. Angles in degrees (`cos(22.4°)`) are left out: a
+ * student who types an angle states it, and 22.4° is not a rounding of 22.5°.
+ */
+export function typedDecimals(node: Node): TypedDecimal[] {
+  const out: TypedDecimal[] = [];
+  const visit = (n: Node): void => {
+    switch (n.type) {
+      case 'num': {
+        const m = /^(\d*)\.(\d*)(?:[eE]([+-]?\d+))?$/.exec(n.text);
+        if (!m) return;
+        const exponent = m[3] ? Number(m[3]) : 0;
+        const digits = (m[1] + m[2]).replace(/^0+/, '');
+        out.push({ node: n, decimals: m[2].length - exponent, significant: Math.max(digits.length, 1) });
+        return;
+      }
+      case 'deg':
+        return;
+      case 'neg':
+      case 'group':
+        return visit(n.arg);
+      case 'bin':
+        visit(n.left);
+        return visit(n.right);
+      case 'call':
+        return n.args.forEach(visit);
+      case 'tuple':
+        return n.items.forEach(visit);
+      default:
+        return;
+    }
+  };
+  visit(node);
+  return out;
+}
+
+/** A copy of `root` with the number node `target` holding `value` instead. */
+function withValue(root: Node, target: Node, value: number): Node {
+  const go = (n: Node): Node => {
+    if (n === target) return { ...n, value } as Node;
+    switch (n.type) {
+      case 'neg':
+      case 'group':
+      case 'deg':
+        return { ...n, arg: go(n.arg) };
+      case 'bin':
+        return { ...n, left: go(n.left), right: go(n.right) };
+      case 'call':
+        return { ...n, args: n.args.map(go) };
+      case 'tuple':
+        return { ...n, items: n.items.map(go) };
+      default:
+        return n;
+    }
+  };
+  return go(root);
+}
+
+/**
+ * Compares `residual(values)` with zero: `residual` maps the answer's values (one per sample point)
+ * to the numbers that must vanish for a right answer (the difference from the expected value, a
+ * norm minus 1, …). `tolerance` is the part's own absolute tolerance, `digits` its floor.
+ */
+export function judgePrecision(
+  node: Node,
+  points: readonly Env[],
+  residual: (values: readonly Q[]) => readonly number[],
+  tolerance: number,
+  digits: number | 'exact' = DEFAULT_DIGITS,
+): PrecisionJudgement {
+  const base = valuesAt(node, points);
+  if (!base.ok) return { kind: 'off' };
+  const r0 = residual(base.values);
+  const fits = (bound: readonly number[]) => r0.every((r, c) => Math.abs(r) <= bound[c] * (1 + 1e-9) + tolerance);
+  if (fits(r0.map(() => 0))) return { kind: 'within' };
+  const decimals = typedDecimals(ungroup(node));
+  if (decimals.length === 0) return { kind: 'off' };
+  // How far each typed decimal, nudged by one unit in its last place, moves the residual.
+  const reach = decimals.map((d) => {
+    const unit = 10 ** -d.decimals;
+    const moved = [d.node.value + unit, d.node.value - unit].map((v) => valuesAt(withValue(node, d.node, v), points));
+    return r0.map((r, c) => Math.max(...moved.map((m) => (m.ok ? Math.abs(residual(m.values)[c] - r) : Infinity))));
+  });
+  const sum = (which: readonly number[][]) => r0.map((_, c) => which.reduce((s, b) => s + b[c], 0));
+  if (!fits(sum(reach))) return { kind: 'off' };
+  const floor = digits === 'exact' ? Infinity : digits;
+  // Decimals with enough digits set the bound alone: then `1.0` or `0.5` meant exactly are not "coarse".
+  const fine = reach.filter((_, k) => decimals[k].significant >= floor);
+  if (fine.length === reach.length || fits(sum(fine))) return { kind: 'within' };
+  const coarsest = [...decimals].sort((a, b) => a.significant - b.significant)[0];
+  return { kind: 'coarse', digits, coarsest };
+}
+
+/** The student-facing message for a `coarse` answer (no attempt is counted for it). */
+export function coarseMessage(judgement: Extract<PrecisionJudgement, { kind: 'coarse' }>): string {
+  if (judgement.digits === 'exact') {
+    return 'this part asks for an exact value, such as sqrt(2)/2 or cos(22.5°), not rounded decimals';
+  }
+  const d = judgement.digits;
+  const typed = judgement.coarsest.node.text;
+  const need = Math.max(judgement.coarsest.decimals + (d - judgement.coarsest.significant), 1);
+  return `give at least ${need} decimals (${d} significant digits) where you typed ${typed}, or an exact value such as sqrt(2)/2`;
+}
