@@ -7,6 +7,7 @@
 import { parseDocument } from 'yaml';
 import { MathRenderError, renderMarkdown, renderMarkdownInline } from '../../../build/markdown';
 import { validatePart } from '../grading';
+import { needsConvention } from '../widget/help';
 import type { AnswerPart, Choice, Exercise, ExerciseVariant, Misconception, Params, Tolerance } from '../types';
 import { drawParams, interpolate, InterpolationError, paramValues, type ParamSpec } from './params';
 import { DEFAULT_VARIANTS, ID_PATTERN, validateFrontMatter, type FrontMatter, type RawPart } from './schema';
@@ -186,7 +187,8 @@ export function parseExerciseSource(text: string, file: string, expectedId: stri
       variants.push({
         seed,
         params: p,
-        promptHtml: render(layout.prompt, 'the prompt', p, 'block') + conventionHtml,
+        // The convention goes with rotations, points and orientations; plain algebra needs none (unless the file asks).
+        promptHtml: render(layout.prompt, 'the prompt', p, 'block') + (fm.convention === true || needsConvention(parts) ? conventionHtml : ''),
         hintsHtml: layout.hints.map((hint, i) => render(hint, `hint ${i + 1}`, p, 'block')),
         solutionHtml: render(layout.solution ?? '', 'the solution', p, 'block'),
         parts,

@@ -9,6 +9,10 @@ import { answerFromString, gradeUnsafe, validatePart } from '../grading';
 import type { AnswerPart, CustomGrader, FeedbackItem, Verdict } from '../types';
 import type { TestValue } from './compile';
 import type { DiscoveredExercise } from './discover';
+import { parse } from '../expr';
+import { forbidProblems } from '../grading/forbid';
+import { instructorNames } from '../grading/sample';
+import { claimProblems, leakProblems } from './answer-checks';
 import { gradeAnswer } from './grade';
 
 /** The outcome for one exercise file. */
@@ -35,7 +39,8 @@ export function feedbackText(items: readonly FeedbackItem[]): string {
   return items.map((f) => f.text ?? htmlToText(f.html ?? '')).join(' ');
 }
 
-function htmlToText(html: string): string {
+/** Rendered HTML as text, each KaTeX formula kept as its TeX source. */
+export function htmlToText(html: string): string {
   // KaTeX writes each formula twice (MathML for screen readers, HTML for the eye); keep its TeX.
   let out = html.replace(
     /<span class="katex-mathml">[\s\S]*?<annotation encoding="application\/x-tex">([\s\S]*?)<\/annotation>[\s\S]*?<\/math><\/span>/g,
@@ -128,8 +133,14 @@ export async function selfTest(entry: DiscoveredExercise): Promise<SelfTestResul
     };
     const parts = new Map(variant.parts.map((p) => [p.id, p]));
 
+    for (const problem of leakProblems(variant, ctx, htmlToText)) fail(problem);
     for (const part of variant.parts) {
       for (const problem of validatePart(part, ctx)) fail(problem);
+      for (const problem of claimProblems(part, ctx)) fail(problem);
+      if ('forbid' in part && part.forbid) {
+        const names = instructorNames('variables' in part ? part.variables : [], ctx);
+        for (const problem of forbidProblems(part, (text) => { const r = parse(text, { variables: names }); return r.ok ? r.node : undefined; })) fail(`${part.id}: ${problem}`);
+      }
       // The file's own expected answer must grade correct (this catches a typo in expected:).
       const reference: TestValue | undefined =
         part.kind === 'choice' ? part.choices.filter((c) => c.correct).map((c) => c.id) : 'expected' in part ? part.expected : undefined;

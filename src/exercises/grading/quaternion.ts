@@ -13,6 +13,9 @@ import { allClose, instructorNames } from './sample';
 const DOUBLE_COVER_NOTE =
   'You gave the negative of the reference answer. q and −q are the same rotation (every rotation has two quaternions, the double cover, slides 56–57), so this is right.';
 
+/** Built-in rules that name a mistake from the value alone; an exercise's own misconception replaces them. */
+const VALUE_DIAGNOSES = new Set(['full-angle', 'half-angle', 'sign', 'identity']);
+
 /** Grades a quaternion typed as text. */
 export function gradeQuaternion(part: QuaternionPart, text: string, ctx: GradeContext): Verdict {
   const sampled = sampleAnswer(part, text, ctx);
@@ -47,7 +50,10 @@ export function gradeQuaternion(part: QuaternionPart, text: string, ctx: GradeCo
   // A part whose answer is a point written as a quaternion (variables x, y, z) gets the point rules too.
   if (part.variables.length === 3 && !part.unit) builtin.push(...pointRules({ ...input, rotation: false }, part.variables));
   builtin.push(...roundedRule(input));
-  for (const item of builtin) if (!feedback.some((f) => f.rule === item.rule)) feedback.push(item);
+  // The exercise's own diagnosis of this answer beats the engine's generic reading of its value
+  // (normalize((1 + j)/2) "interpolated toward j", not "the full angle"); rules about the form stay.
+  const diagnosed = feedback.some((f) => f.rule === 'exercise');
+  for (const item of builtin) if (!feedback.some((f) => f.rule === item.rule) && !(diagnosed && VALUE_DIAGNOSES.has(item.rule))) feedback.push(item);
   if (feedback.length === 0 && part.unit && part.variables.length === 0) feedback.push(describeAnswer(s[0], true));
   return { status: 'incorrect', feedback };
 }

@@ -7,6 +7,7 @@
 import { h, setTrustedHtml } from '../../ui/dom';
 import { quat as Qm, type Q } from '../expr';
 import type { AnswerPart, ChoicePart, ExplainPart, OrientationPart, Params, StudentAnswer } from '../types';
+import { partHelp } from './help';
 import { labelledQuaternion, previewModel, startRotation, targetRotation, type PreviewModel } from './preview-model';
 
 /** What the widget needs from each part's controls. */
@@ -37,6 +38,8 @@ export interface PartEnv {
   readonly views: () => Promise<typeof import('./rotation-view')>;
   /** True when the page may create WebGL views (the stage itself copes when WebGL is missing). */
   readonly allow3d: boolean;
+  /** Help texts already shown in this widget, with the id of their element: repeated help is shown once. */
+  readonly helpShown?: Map<string, string>;
 }
 
 const PREVIEW_DELAY_MS = 250;
@@ -113,27 +116,6 @@ function fieldName(part: AnswerPart, count: number, suffix = ''): string {
   return `Answer${joined}${suffix}`;
 }
 
-function formatHelp(part: AnswerPart): string {
-  switch (part.kind) {
-    case 'quaternion': {
-      const vars = part.variables.length ? ` You can use ${part.variables.join(', ')}.` : '';
-      return `A quaternion in quaternion algebra, e.g. (1 + j)/sqrt(2) or cos(45°) + sin(45°) j, or its components labelled (x: …, y: …, z: …, w: …); four bare numbers are read as (x, y, z, w), real part last.${vars}`;
-    }
-    case 'vector': {
-      const vars = part.variables.length ? ` You can use ${part.variables.join(', ')}, and type the product itself, e.g. q*(x i + y j + z k)*conj(q).` : '';
-      return `A vector (a, b, c), or a i + b j + c k.${vars}`;
-    }
-    case 'number':
-      return part.unit === 'deg'
-        ? 'A number or an expression, in degrees (45 or 45°).'
-        : part.unit === 'rad'
-          ? 'A number or an expression, in radians (pi/4); type 45° if you mean degrees.'
-          : 'A number or an expression, e.g. cos(22.5°) or sqrt(2)/2.';
-    default:
-      return '';
-  }
-}
-
 /** Builds the controls of one part. */
 export function createPartUI(part: AnswerPart, count: number, env: PartEnv): PartUI {
   switch (part.kind) {
@@ -160,15 +142,20 @@ function textPart(part: AnswerPart, count: number, env: PartEnv): PartUI {
     autocomplete: 'off',
     autocapitalize: 'off',
     spellcheck: 'false',
-    'aria-describedby': `${id}-help ${id}-preview`,
     'data-part': part.id,
   });
+  // The same help under every part of a multi-part exercise says nothing new: show it once, and
+  // let later fields point to the first one for screen readers.
+  const help = partHelp(part, env.params)?.text ?? '';
+  const shownAt = env.helpShown?.get(help);
+  if (shownAt === undefined) env.helpShown?.set(help, `${id}-help`);
+  input.setAttribute('aria-describedby', `${shownAt ?? `${id}-help`} ${id}-preview`);
   const preview = h('div', { class: 'exercise-preview', id: `${id}-preview`, 'data-state': 'empty' });
   const element = h(
     'div',
     { class: `exercise-part exercise-part--${part.kind}`, 'data-part': part.id },
     h('label', { for: id, class: 'exercise-label' }, name),
-    h('p', { class: 'exercise-help', id: `${id}-help` }, formatHelp(part)),
+    shownAt === undefined ? h('p', { class: 'exercise-help', id: `${id}-help` }, help) : null,
     input,
     preview,
   );

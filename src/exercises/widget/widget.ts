@@ -10,6 +10,7 @@ import { h, setTrustedHtml } from '../../ui/dom';
 import { gradePart } from '../grading';
 import { NOT_SAVED_MESSAGE, progressStore, type ProgressResult, type ProgressStore } from '../progress';
 import type { AnswerPart, CustomGrader, Exercise, ExerciseVariant, GradeContext, StudentAnswer, Verdict } from '../types';
+import { needsConvention } from './help';
 import { createPartUI, type PartEnv, type PartUI } from './parts';
 
 /** Options of `mountExerciseWidget`. */
@@ -72,6 +73,7 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
     katex: () => (katexPromise ??= import('katex').then((m) => m.default)),
     views: () => (viewsPromise ??= import('./rotation-view')),
     allow3d: options.allow3d !== false,
+    helpShown: new Map(),
   };
 
   const headingTag = options.embedded ? 'h2' : 'h1';
@@ -115,7 +117,7 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
     { class: `exercise ${options.embedded ? 'exercise--embedded' : 'exercise--page'}`, 'data-exercise': exercise.id, 'data-seed': variant.seed, 'aria-labelledby': `${uid}-title` },
     h('header', { class: 'exercise-header' }, heading, metaLine),
     // The exercise format appends the convention to the prompt; state it here only if it did not.
-    variant.promptHtml.includes('exercise-convention') ? null : h('p', { class: 'exercise-convention' }, CONVENTION_TEXT),
+    variant.promptHtml.includes('exercise-convention') || !needsConvention(variant.parts) ? null : h('p', { class: 'exercise-convention' }, CONVENTION_TEXT),
     prompt,
     form,
     status,
@@ -174,6 +176,8 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
     if (variant.verifyDemo) solution.append(h('p', { class: 'exercise-verify' }, h('a', { href: variant.verifyDemo }, 'Verify it in the demo')));
     solution.hidden = false;
     solutionButton.hidden = true;
+    // Asking for the solution also shows every model answer still held back.
+    parts.filter((p) => p.part.kind === 'explain').forEach((p) => revealExplain(p, false));
   };
   solutionButton.addEventListener('click', showSolution);
 
@@ -194,6 +198,22 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
   };
 
   let explainJudged = new Map<string, boolean>();
+  const revealed = new Set<PartUI>();
+  /** The choice part an explain part explains: the nearest one before it, if any. */
+  const gateOf = (ui: PartUI): PartUI | undefined => parts.slice(0, parts.indexOf(ui)).reverse().find((p) => p.part.kind === 'choice');
+  /** Shows an explain part's model answer (once) and lets the student judge their text. */
+  function revealExplain(ui: PartUI, solvesExercise: boolean): void {
+    if (revealed.has(ui)) return;
+    revealed.add(ui);
+    ui.reveal?.((ok) => {
+      explainJudged.set(ui.part.id, ok);
+      if (solvesExercise && ok) {
+        showProgress(store.markSolved(exercise.id));
+        solvedNow = true;
+        showSolution();
+      }
+    });
+  }
 
   function check(): void {
     parts.forEach((p) => p.flush?.());
@@ -225,17 +245,13 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
       first.ui.markInvalid(true);
       return;
     }
+    // An explain part's model answer would give away the choice before it: it waits for that choice to be right.
+    const held: PartUI[] = [];
     for (const e of explains) {
-      if (e.verdict.status === 'self-assessed') {
-        e.ui.reveal?.((ok) => {
-          explainJudged.set(e.ui.part.id, ok);
-          if (graded.length === 0 && ok) {
-            showProgress(store.markSolved(exercise.id));
-            solvedNow = true;
-            showSolution();
-          }
-        });
-      }
+      if (e.verdict.status !== 'self-assessed') continue;
+      const gate = gateOf(e.ui);
+      if (gate && results.find((r) => r.ui === gate)?.verdict.status !== 'correct') held.push(e.ui);
+      else revealExplain(e.ui, graded.length === 0);
     }
     if (graded.length === 0) {
       setStatus('self-assessed', [h('p', { class: 'exercise-verdict' }, h('strong', {}, 'Compare: '), 'the model answer is below your explanation. Judge for yourself whether you had the main point.')]);
@@ -259,7 +275,8 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
         );
       }
     }
-    if (explains.some((e) => e.verdict.status === 'self-assessed')) children.push(h('p', {}, 'Compare your explanation with the model answer shown below it.'));
+    if (explains.some((e) => e.verdict.status === 'self-assessed' && !held.includes(e.ui))) children.push(h('p', {}, 'Compare your explanation with the model answer shown below it.'));
+    for (const e of held) children.push(h('p', { class: 'exercise-model-held' }, `The model answer for ${e.name} appears once ${gateOf(e)!.name} is right, or with the worked solution.`));
     if (!progress.saved) children.push(h('p', { class: 'exercise-storage-inline' }, 'Progress could not be saved.'));
     setStatus(allCorrect ? 'correct' : 'incorrect', children);
     if (allCorrect) {

@@ -29,8 +29,10 @@ describe('every shipped exercise file', () => {
         expect(result.graded).toBeGreaterThan(0);
       });
 
-      test('states the convention (right-handed, Y up, left is positive about +Y) in every variant', () => {
-        for (const v of entry.parsed!.exercise.variants) expect(v.promptHtml).toContain('class="exercise-convention"');
+      test('states the convention (right-handed, Y up, left is positive about +Y) in every variant where an answer is a rotation, a point or an orientation, and only there', () => {
+        // Plain algebra (complex numbers, the unit product table) has no rotation to orient.
+        const algebraOnly = ['complex-inverse', 'product-table'].includes(entry.id);
+        for (const v of entry.parsed!.exercise.variants) expect(v.promptHtml.includes('class="exercise-convention"')).toBe(!algebraOnly);
       });
     });
   }

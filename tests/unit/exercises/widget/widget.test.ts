@@ -179,11 +179,25 @@ describe('exercise widget', () => {
     button('Check').click();
     expect(statusText()).toMatch(/^Not yet\. 1 of 2 parts are right\./);
     expect(statusText()).toContain('Not at the midpoint.');
-    expect(host.querySelector('.exercise-model')!.textContent).toContain('Model answer text.');
+    // The model answer would give the choice away: it waits until (a) is right.
+    expect(host.querySelector<HTMLElement>('.exercise-model')!.hidden).toBe(true);
+    expect(statusText()).toContain('The model answer for Answer (b) appears once Answer (a) is right, or with the worked solution.');
     radios[0].checked = true;
     radios[1].checked = false;
     button('Check').click();
     expect(statusText()).toMatch(/^Correct\. Every part is right\./);
+    expect(host.querySelector('.exercise-model')!.textContent).toContain('Model answer text.');
+  });
+
+  test('asking for the solution shows a held-back model answer too', () => {
+    mount(TWO_PARTS, 3);
+    host.querySelectorAll<HTMLInputElement>('input[type="radio"]')[1].checked = true;
+    type(fieldByName(/^Answer \(b\)$/), 'because of symmetry');
+    type(fieldByName(/^Answer \(c\)$/), '30°');
+    for (let k = 0; k < 3; k++) button('Check').click();
+    expect(host.querySelector<HTMLElement>('.exercise-model')!.hidden).toBe(true);
+    button('Show the worked solution').click();
+    expect(host.querySelector<HTMLElement>('.exercise-model')!.hidden).toBe(false);
   });
 
   test('an empty explanation does not block the graded parts; nothing chosen is unreadable', () => {
