@@ -4,7 +4,7 @@
  * student's rotation to +X (q·i·q̄, slide 53) and looks where it lands. Typed decimals count to the
  * precision typed, for the length check and the landing point alike (`0.7071 - 0.7071 j` is right).
  */
-import { quat, type Q } from '../../src/exercises/expr';
+import { quat, type Q } from '../../src/notation';
 import { closeVerdict, fmtApart, readStudent } from '../../src/exercises/grading/common';
 import { judgePrecision } from '../../src/exercises/grading/precision';
 import type { CustomGrader, Verdict } from '../../src/exercises/types';

@@ -8,7 +8,7 @@
  * then any product in the answer with at least as many factors (and as many non-real ones) whose
  * value is that product's, up to a real factor, restates it.
  */
-import { FUNCTIONS, productFactors, walk, type Env, type Node, type Q } from '../expr';
+import { FUNCTIONS, productFactors, walk, type Env, type Node, type Q } from '../../notation';
 import type { AnswerForm, Verdict } from '../types';
 import { valuesAt } from './sample';
 

@@ -2,13 +2,13 @@
  * Grader of `number` parts: a real number, optionally an angle in the part's unit. An angle typed
  * with its unit (`22.5°`, `22.5 deg`) always counts as degrees, whatever the part's unit.
  */
-import { quat as Qm, usesDegrees, type Q } from '../expr';
+import { quat as Qm, usesDegrees, type Q } from '../../notation';
 import type { FeedbackItem, GradeContext, NumberPart, Verdict } from '../types';
 import { absoluteTolerance, closeVerdict, expectedValues, exerciseMisconceptions, readStudent, restatedForm, unreadable } from './common';
 import { judgePrecision } from './precision';
 import { numberRules } from './rules';
 import { closeTo, DEFAULT_TOLERANCE, instructorNames, samplePoints } from './sample';
-import { parse } from '../expr';
+import { parse } from '../../notation';
 
 const RAD_TO_DEG = 180 / Math.PI;
 

@@ -3,7 +3,7 @@
  * against the expected one, at the sample points; `rotation` equivalence accepts q and −q. Typed
  * decimals count to the precision typed (./precision), with the part's floor of digits.
  */
-import { parse, quat as Qm } from '../expr';
+import { parse, quat as Qm } from '../../notation';
 import type { FeedbackItem, GradeContext, QuaternionPart, Verdict } from '../types';
 import { absoluteTolerance, closeVerdict, differences, exerciseMisconceptions, sampleAnswer } from './common';
 import { judgePrecision } from './precision';

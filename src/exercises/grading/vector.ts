@@ -4,7 +4,7 @@
  * in the exercise's variables, compared component-wise at the sample points. Typed decimals count
  * to the precision typed (./precision).
  */
-import { evaluate, quat as Qm, type Node, type Q } from '../expr';
+import { evaluate, quat as Qm, type Node, type Q } from '../../notation';
 import type { FeedbackItem, GradeContext, VectorPart, Verdict } from '../types';
 import { absoluteTolerance, closeVerdict, differences, exerciseMisconceptions, expectedValues, fmt, fmtQ, sampleAnswer } from './common';
 import { judgePrecision } from './precision';

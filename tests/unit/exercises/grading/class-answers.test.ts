@@ -4,9 +4,9 @@
  * (an attempt), `close` (no attempt, asks for more digits) or `ask` (no attempt, asks for another form).
  */
 import { describe, expect, test } from 'vitest';
-import { discoverExercises, exerciseDirs } from '../../../../src/exercises/format/discover';
-import { gradeAnswer } from '../../../../src/exercises/format/grade';
-import { loadGrader } from '../../../../src/exercises/format/self-test';
+import { discoverExercises, exerciseDirs } from '../../../../build/exercises/discover';
+import { gradeAnswer } from '../../../../src/exercises/custom-grader';
+import { loadGrader } from '../../../../build/exercises/self-test';
 import { answerFromString, gradeUnsafe } from '../../../../src/exercises/grading';
 import type { CustomGrader, Verdict } from '../../../../src/exercises/types';
 import { CLASS_ANSWERS, type FairVerdict } from './class-answers.data';
