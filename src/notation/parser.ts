@@ -9,7 +9,7 @@
  *   postfix := primary ('°' | 'deg')*
  *   primary := number | name | function '(' args ')' | '(' sum ')' | '(' sum ',' … ')' | '(' label ':' sum ',' … ')'
  */
-import { CONSTANTS, FUNCTIONS, UNITS, type ComponentLabel, type FunctionName, type Node } from './ast';
+import { CONSTANTS, FUNCTIONS, UNITS, walk, type ComponentLabel, type FunctionName, type Node } from './ast';
 import { ExprError, LIMITS, quote } from './errors';
 import { tokenize, type Token } from './tokenizer';
 
@@ -385,6 +385,13 @@ class Parser {
       break;
     }
     const close = open ? this.expectClose(open) : this.expectEnd();
+    // Without brackets, `22,5` or `0,7071 + 0,7071 j` is a decimal comma, not components.
+    const hasUnit = (n: Node) => {
+      let found = false;
+      walk(n, (m) => (found ||= m.type === 'unit'));
+      return found;
+    };
+    if (!open && labels.length === 0 && (items.length !== 3 || items.some(hasUnit))) this.refuseDecimalComma();
     const span = { start: open ? open.start : items[0].start, end: close.end };
     if (labels.length > 0) {
       if (labels.length !== items.length) {
@@ -401,6 +408,18 @@ class Parser {
     if (items.length === 3) return { type: 'tuple', items, ...span };
     if (items.length === 4) throw new ExprError(BARE_FOUR_MESSAGE(at), at);
     throw new ExprError(`the ${open ? `brackets at character ${at} hold` : 'answer has'} ${items.length} components: a vector has 3 (x, y, z), a quaternion 4 (x, y, z, w) with labels`, at);
+  }
+
+  /** `22,5`: a comma between two digits, in an answer that is not a vector, is a decimal comma. */
+  private refuseDecimalComma(): void {
+    for (let k = 1; k < this.tokens.length; k++) {
+      const t = this.tokens[k];
+      const before = this.tokens[k - 1];
+      const after = this.tokens[k + 1];
+      if (t.type === 'comma' && before?.type === 'num' && after?.type === 'num' && before.end === t.start && after.start === t.end) {
+        throw this.error(`a decimal comma at character ${t.start + 1}: write ${before.text}.${after.text} with a point (a comma separates components)`, t);
+      }
+    }
   }
 
   /** The end of the answer after unbracketed components. */

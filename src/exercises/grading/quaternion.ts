@@ -16,6 +16,14 @@ const DOUBLE_COVER_NOTE =
 /** Built-in rules that name a mistake from the value alone; an exercise's own misconception replaces them. */
 const VALUE_DIAGNOSES = new Set(['full-angle', 'half-angle', 'sign', 'identity']);
 
+const safeTest = (pattern: string, text: string): boolean => {
+  try {
+    return new RegExp(pattern).test(text);
+  } catch {
+    return false;
+  }
+};
+
 /** Grades a quaternion typed as text. */
 export function gradeQuaternion(part: QuaternionPart, text: string, ctx: GradeContext): Verdict {
   const sampled = sampleAnswer(part, text, ctx);
@@ -50,9 +58,10 @@ export function gradeQuaternion(part: QuaternionPart, text: string, ctx: GradeCo
   // A part whose answer is a point written as a quaternion (variables x, y, z) gets the point rules too.
   if (part.variables.length === 3 && !part.unit) builtin.push(...pointRules({ ...input, rotation: false }, part.variables));
   builtin.push(...roundedRule(input));
-  // The exercise's own diagnosis of this answer beats the engine's generic reading of its value
-  // (normalize((1 + j)/2) "interpolated toward j", not "the full angle"); rules about the form stay.
-  const diagnosed = feedback.some((f) => f.rule === 'exercise');
+  // An exercise's diagnosis of how the answer was typed (a pattern) beats the engine's generic reading
+  // of its value (normalize((1 + j)/2) "interpolated toward j", not "the full angle"); form rules stay.
+  const compact = text.replace(/\s+/g, '');
+  const diagnosed = part.misconceptions.some((m) => m.pattern !== undefined && safeTest(m.pattern, compact));
   for (const item of builtin) if (!feedback.some((f) => f.rule === item.rule) && !(diagnosed && VALUE_DIAGNOSES.has(item.rule))) feedback.push(item);
   if (feedback.length === 0 && part.unit && part.variables.length === 0) feedback.push(describeAnswer(s[0], true));
   return { status: 'incorrect', feedback };

@@ -45,8 +45,8 @@ export function partHelp(part: AnswerPart, params: Params = {}): PartHelp | unde
         };
       }
       return {
-        text: `A unit quaternion in quaternion algebra, e.g. (1 + k)/sqrt(2), cos(30°) + sin(30°) i or e^(k pi/3), or its components labelled ${LABELLED}, e.g. w: 0.8, x: 0.6, y: 0, z: 0.${vars} ${LOG_BRANCH}.`,
-        examples: ['(1 + k)/sqrt(2)', 'cos(30°) + sin(30°) i', 'e^(k pi/3)', 'w: 0.8, x: 0.6, y: 0, z: 0'],
+        text: `A unit quaternion in quaternion algebra, e.g. (3 + 4 i)/5, cos(10°) + sin(10°) k or e^(i pi/10), or its components labelled ${LABELLED}, e.g. w: 0.6, x: 0, y: 0, z: 0.8.${vars} ${LOG_BRANCH}.`,
+        examples: ['(3 + 4 i)/5', 'cos(10°) + sin(10°) k', 'e^(i pi/10)', 'w: 0.6, x: 0, y: 0, z: 0.8'],
       };
     }
     case 'vector': {

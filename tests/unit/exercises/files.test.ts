@@ -6,6 +6,7 @@
 import { describe, expect, test } from 'vitest';
 import { discoverExercises, exerciseDirs, REPO_ROOT } from '../../../build/exercises/discover';
 import { parseExerciseSource } from '../../../build/exercises/compile';
+import { needsConvention } from '../../../src/exercises/widget/help';
 import { selfTest } from '../../../build/exercises/self-test';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -30,12 +31,21 @@ describe('every shipped exercise file', () => {
       });
 
       test('states the convention (right-handed, Y up, left is positive about +Y) in every variant where an answer is a rotation, a point or an orientation, and only there', () => {
-        // Plain algebra (complex numbers, the unit product table) has no rotation to orient.
-        const algebraOnly = ['complex-inverse', 'product-table'].includes(entry.id);
-        for (const v of entry.parsed!.exercise.variants) expect(v.promptHtml.includes('class="exercise-convention"')).toBe(!algebraOnly);
+        for (const v of entry.parsed!.exercise.variants) expect(v.promptHtml.includes('class="exercise-convention"')).toBe(needsConvention(v.parts));
       });
     });
   }
+});
+
+describe('the convention line', () => {
+  const shows = (id: string) => shipped.find((e) => e.id === id)!.parsed!.exercise.variants[0].promptHtml.includes('class="exercise-convention"');
+  test('is left out of plain algebra: complex numbers, the product table', () => {
+    expect(shows('complex-inverse')).toBe(false);
+    expect(shows('product-table')).toBe(false);
+  });
+  test('is kept where a rotation, a point or a choice about them is asked', () => {
+    for (const id of ['turnabout', 'turnabout-apply', 'left-45-verify', 'left-45-nlerp', 'compose-order']) expect(shows(id), id).toBe(true);
+  });
 });
 
 describe('the exercise set', () => {
