@@ -38,7 +38,9 @@ function containsStandalone(hay: string, needle: string): boolean {
     const before = hay[at - 1];
     const after = hay[at + needle.length];
     const gluedBefore = before !== undefined && glued.test(before) && glued.test(needle[0]);
-    const gluedAfter = after !== undefined && glued.test(after) && glued.test(needle[needle.length - 1]);
+    // A full stop ends a sentence unless a digit follows (then it is a decimal point: 0.71 is not 0.7).
+    const decimalAfter = after === '.' && /[0-9]/.test(hay[at + needle.length + 1] ?? '');
+    const gluedAfter = after !== undefined && (after === '.' ? decimalAfter : glued.test(after)) && glued.test(needle[needle.length - 1]);
     if (!gluedBefore && !gluedAfter) return true;
   }
   return false;

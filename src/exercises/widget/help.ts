@@ -27,7 +27,8 @@ export function isComplexPart(part: AnswerPart, params: Params = {}): boolean {
   const parsed = parse(part.expected, { variables: Object.keys(params) });
   if (!parsed.ok) return false;
   const value = evaluate(parsed.node, params);
-  return value.ok && value.value.y === 0 && value.value.z === 0 && value.value.x !== 0;
+  // A real and an imaginary part: a lone −i belongs to the quaternion units, not to complex numbers.
+  return value.ok && value.value.y === 0 && value.value.z === 0 && value.value.x !== 0 && value.value.w !== 0;
 }
 
 /** The help of a text-answer part, or undefined for parts with their own controls. */
