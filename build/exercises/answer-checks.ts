@@ -58,8 +58,9 @@ export function leakProblems(variant: ExerciseVariant, ctx: GradeContext, plain:
   const texts = [
     ...variant.hintsHtml.map((html, i) => ({ where: `hint ${i + 1}`, text: comparable(plain(html)) })),
     ...variant.parts.flatMap((p) => (p.label ? [{ where: `${p.id}: the label`, text: comparable(p.label) }] : [])),
+    ...variant.parts.flatMap((p) => (p.help ? [{ where: `${p.id}: the help`, text: comparable(p.help) }] : [])),
   ];
-  const examples = variant.parts.flatMap((p) => (partHelp(p, variant.params)?.examples ?? []).map((example) => ({ where: `${p.id}: the help example "${example}"`, example })));
+  const examples = variant.parts.flatMap((p) => (p.help ? [] : (partHelp(p, variant.params)?.examples ?? [])).map((example) => ({ where: `${p.id}: the help example "${example}"`, example })));
   for (const part of variant.parts) {
     if (!('expected' in part) || part.kind === 'orientation') continue;
     const variables = 'variables' in part ? part.variables : [];

@@ -7,19 +7,18 @@ import type { FeedbackItem, GradeContext, NumberPart, Verdict } from '../types';
 import { absoluteTolerance, closeVerdict, expectedValues, exerciseMisconceptions, readStudent, restatedForm, unreadable } from './common';
 import { judgePrecision } from './precision';
 import { numberRules } from './rules';
-import { closeTo, DEFAULT_TOLERANCE, instructorNames, samplePoints } from './sample';
+import { closeTo, instructorNames, partTolerance, samplePoints } from './sample';
 import { parse } from '../../notation';
-
-const RAD_TO_DEG = 180 / Math.PI;
+import { DEG_PER_RAD } from '../../math';
 
 /** Grades a number typed as text. */
 export function gradeNumber(part: NumberPart, text: string, ctx: GradeContext): Verdict {
-  const tolerance = part.tolerance && (part.tolerance.abs !== undefined || part.tolerance.rel !== undefined) ? part.tolerance : DEFAULT_TOLERANCE;
+  const tolerance = partTolerance(part.tolerance);
   const points = samplePoints([], ctx, part.id);
   const [e] = expectedValues(part.expected, [], ctx, points, `${part.id}: the expected answer`);
   // The expected value is in the part's unit; written with ° it evaluates to radians, so convert back.
   const expectedParsed = parse(part.expected, { variables: instructorNames([], ctx) });
-  const expected = part.unit === 'deg' && expectedParsed.ok && usesDegrees(expectedParsed.node) ? e.w * RAD_TO_DEG : e.w;
+  const expected = part.unit === 'deg' && expectedParsed.ok && usesDegrees(expectedParsed.node) ? e.w * DEG_PER_RAD : e.w;
 
   const student = readStudent(text, [], points);
   if (!student.ok) return student.verdict;
@@ -30,7 +29,7 @@ export function gradeNumber(part: NumberPart, text: string, ctx: GradeContext): 
   const restated = restatedForm(part, student.node, points, ctx);
   if (restated) return restated;
   const explicitDegrees = usesDegrees(student.node);
-  const inUnit = (q: Q) => (part.unit === 'deg' && explicitDegrees ? q.w * RAD_TO_DEG : q.w);
+  const inUnit = (q: Q) => (part.unit === 'deg' && explicitDegrees ? q.w * DEG_PER_RAD : q.w);
   const value = inUnit(s);
   if (closeTo(value, expected, tolerance)) return { status: 'correct', feedback: [] };
   const judgement = judgePrecision(student.node, points, (values) => [inUnit(values[0]) - expected], absoluteTolerance(tolerance, [Qm.real(expected)]), part.digits);
