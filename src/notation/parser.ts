@@ -424,7 +424,7 @@ class Parser {
       const before = this.tokens[k - 1];
       const after = this.tokens[k + 1];
       if (t.type === 'comma' && before?.type === 'num' && after?.type === 'num' && before.end === t.start && after.start === t.end) {
-        throw this.error(`a decimal comma at character ${t.start + 1}: write ${before.text}.${after.text} with a point (a comma separates components)`, t);
+        throw this.error(`a decimal comma at character ${t.start + 1}: use a point, not a comma: ${before.text}.${after.text} (a comma separates components)`, t);
       }
     }
   }

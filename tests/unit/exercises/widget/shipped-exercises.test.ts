@@ -247,7 +247,7 @@ describe('left-45-verify', () => {
   test('unreadable', () => {
     open('left-45-verify');
     answer([/^Answer \(a\)/, '22,5'], [/^Answer \(b\)/, 'cos(22.5°)'], [/^Answer \(c\)/, 'sin(22.5°)']);
-    expect(status()).toMatch(/^Could not read Answer \(a\).*: a decimal comma at character 3: write 22\.5 with a point/);
+    expect(status()).toMatch(/^Could not read Answer \(a\).*: a decimal comma at character 3: use a point, not a comma: 22\.5/);
     expect(attempts()).toBe(NOTHING_COUNTED);
   });
 });
