@@ -7,6 +7,7 @@
 import { parseDocument } from 'yaml';
 import { MathRenderError, renderMarkdown, renderMarkdownInline } from '../markdown';
 import { RULE_NAMES, validatePart } from '../../src/exercises/grading';
+import { needsConvention } from '../../src/exercises/widget/help';
 import type { AnswerPart, Choice, Exercise, ExerciseVariant, Misconception, Params, Tolerance } from '../../src/exercises/types';
 import { drawParams, interpolate, InterpolationError, paramValues, type ParamSpec } from './params';
 import { closestName, DEFAULT_VARIANTS, ID_PATTERN, listText, validateFrontMatter, type FrontMatter, type RawPart } from './schema';
@@ -190,7 +191,8 @@ export function parseExerciseSource(text: string, file: string, expectedId: stri
         seed,
         title: fill(fm.title, 'title', p),
         params: p,
-        promptHtml: render(layout.prompt, 'the prompt', p, 'block') + conventionHtml,
+        // The convention goes with rotations, points and orientations; plain algebra needs none (unless the file asks).
+        promptHtml: render(layout.prompt, 'the prompt', p, 'block') + (fm.convention === true || needsConvention(parts) ? conventionHtml : ''),
         hintsHtml: layout.hints.map((hint, i) => render(hint, `hint ${i + 1}`, p, 'block')),
         solutionHtml: render(layout.solution ?? '', 'the solution', p, 'block'),
         parts,
@@ -387,12 +389,18 @@ function buildPart(raw: RawPart, id: string, where: string, p: Params, render: R
 
 function buildKindPart(raw: RawPart, id: string, where: string, p: Params, render: Render, fill: Fill): AnswerPart {
   const label = raw.label === undefined ? undefined : fill(raw.label, `${where}.label`, p);
-  const misconceptions = (list: readonly { equals?: string; pattern?: string; feedback: string }[] | undefined): Misconception[] =>
+  const misconceptions = (list: readonly { equals?: string; pattern?: string; feedback: string; because?: string }[] | undefined): Misconception[] =>
     (list ?? []).map((m, k) => ({
       equals: m.equals === undefined ? undefined : fill(m.equals, `${where}.misconceptions[${k}].equals`, p),
       pattern: m.pattern,
       feedbackHtml: render(m.feedback, `${where}.misconceptions[${k}].feedback`, p, 'auto'),
+      ...(m.because === undefined ? {} : { because: fill(m.because, `${where}.misconceptions[${k}].because`, p) }),
     }));
+  // Optional fields are left out when absent, so a part without them is the same object as before.
+  const form = (r: { digits?: number | 'exact'; forbid?: readonly string[] }) => ({
+    ...(r.digits === undefined ? {} : { digits: r.digits }),
+    ...(r.forbid === undefined ? {} : { forbid: r.forbid.map((f, k) => fill(f, `${where}.forbid[${k}]`, p)) }),
+  });
   switch (raw.kind) {
     case 'quaternion': {
       const equivalence = raw.equivalence ?? 'rotation';
@@ -407,6 +415,7 @@ function buildKindPart(raw: RawPart, id: string, where: string, p: Params, rende
         variables: raw.variables ?? [],
         // A rotation answer must be unit length unless the file says otherwise.
         unit: raw.unit ?? equivalence === 'rotation',
+        ...form(raw),
       };
     }
     case 'vector':
@@ -418,6 +427,8 @@ function buildKindPart(raw: RawPart, id: string, where: string, p: Params, rende
         expected: fill(raw.expected, `${where}.expected`, p),
         tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
         variables: raw.variables ?? [],
+        ...form(raw),
+        ...(raw.point === undefined ? {} : { point: fill(raw.point, `${where}.point`, p) }),
       };
     case 'number':
       return {
@@ -428,6 +439,7 @@ function buildKindPart(raw: RawPart, id: string, where: string, p: Params, rende
         expected: fill(raw.expected, `${where}.expected`, p),
         tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
         unit: raw.unit,
+        ...form(raw),
       };
     case 'choice':
       return {

@@ -22,7 +22,7 @@ export { eulerRotation, readEuler } from './euler';
 export { matrixLatex, readMatrix, rotationOfMatrix, toMat3, worstColumn, type Rows } from './matrix';
 export { degrees } from './pieces';
 export { describeRotation, RULE_NAMES } from './rules';
-export { DEFAULT_TOLERANCE, SAMPLE_POINTS, mulberry32, samplePoints } from './sample';
+export { DEFAULT_TOLERANCE, PREVIEW_POINT, SAMPLE_POINTS, mulberry32, previewEnv, samplePoints } from './sample';
 
 /**
  * Grades one part. Never throws for anything a student can give: input that cannot be read is

@@ -6,6 +6,7 @@
 import { describe, expect, test } from 'vitest';
 import { discoverExercises, exerciseDirs, REPO_ROOT } from '../../../build/exercises/discover';
 import { parseExerciseSource } from '../../../build/exercises/compile';
+import { needsConvention } from '../../../src/exercises/widget/help';
 import { selfTest } from '../../../build/exercises/self-test';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -29,11 +30,22 @@ describe('every shipped exercise file', () => {
         expect(result.graded).toBeGreaterThan(0);
       });
 
-      test('states the convention (right-handed, Y up, left is positive about +Y) in every variant', () => {
-        for (const v of entry.parsed!.exercise.variants) expect(v.promptHtml).toContain('class="exercise-convention"');
+      test('states the convention (right-handed, Y up, left is positive about +Y) in every variant where an answer is a rotation, a point or an orientation, and only there', () => {
+        for (const v of entry.parsed!.exercise.variants) expect(v.promptHtml.includes('class="exercise-convention"')).toBe(needsConvention(v.parts));
       });
     });
   }
+});
+
+describe('the convention line', () => {
+  const shows = (id: string) => shipped.find((e) => e.id === id)!.parsed!.exercise.variants[0].promptHtml.includes('class="exercise-convention"');
+  test('is left out of plain algebra: complex numbers, the product table', () => {
+    expect(shows('complex-inverse')).toBe(false);
+    expect(shows('product-table')).toBe(false);
+  });
+  test('is kept where a rotation, a point or a choice about them is asked', () => {
+    for (const id of ['turnabout', 'turnabout-apply', 'left-45-verify', 'left-45-nlerp', 'compose-order']) expect(shows(id), id).toBe(true);
+  });
 });
 
 describe('the exercise set', () => {
@@ -90,7 +102,7 @@ describe('the self-test itself', () => {
     const result = await selfTest(entry);
     expect(result.ok).toBe(false);
     expect(result.failures).toEqual([
-      expect.stringMatching(/^correct\[1\] "j" grades not correct \("This rotates by 180°, twice the asked angle/),
+      expect.stringMatching(/^correct\[1\] "j" grades not correct \("You put the whole angle 90° where the formula has half of it, so this rotates by 180°, twice the asked angle/),
       'wrong[0] "(1 + j)/sqrt(2)" should be graded wrong but grades correct',
       'wrong[1] "(1 + k)/sqrt(2)": the feedback should contain "pitch" but is "That is a roll about Z."',
       'wrong[2] "(1 + k)/sqrt(2)": the feedback should come from rule "full-angle" but comes from "exercise"',
