@@ -30,7 +30,12 @@ describe('reading a quaternion typed into the slide-52 calculator', () => {
     expect(left.z).toBe(0);
     expect(ok('j*i')).toEqual({ x: 0, y: 0, z: -1, w: 0 });
     expect(ok('ij')).toEqual({ x: 0, y: 0, z: 1, w: 0 });
-    expect(ok('(0, 1, 0, 0)')).toEqual({ x: 0, y: 1, z: 0, w: 0 });
+    expect(ok('(x: 0, y: 1, z: 0, w: 0)')).toEqual({ x: 0, y: 1, z: 0, w: 0 });
+    expect(ok('w: 0, x: 0, y: 1, z: 0')).toEqual({ x: 0, y: 1, z: 0, w: 0 });
+    // As in the exercises, four bare numbers are never guessed as (x, y, z, w) or (w, x, y, z).
+    const bare = readQuaternion('(0, 1, 0, 0)');
+    expect(bare.ok).toBe(false);
+    if (!bare.ok) expect(bare.error.message).toMatch(/label them/);
   });
   test('unreadable input says what and where', () => {
     const cases: [string, RegExp, number][] = [

@@ -92,7 +92,7 @@ describe('the quaternion calculator', () => {
     p.value = '2x';
     p.dispatchEvent(new Event('input'));
     expect(p.getAttribute('aria-invalid')).toBe('true');
-    expect(host.querySelector('.qcalc-msg')!.textContent).toMatch(/Cannot read this: cannot read "x".*character 2/);
+    expect(host.querySelector('.qcalc-msg')!.textContent).toMatch(/Cannot read this: unknown name "x" at character 2/);
     expect(host.querySelector('[data-testid="pq"]')).toBeNull();
   });
 });

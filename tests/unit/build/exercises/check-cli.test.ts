@@ -18,11 +18,12 @@ describe('check-exercises', () => {
   test('passes on the shipped exercises, one line each, and ends with the count', () => {
     const { code, out } = run(['left-90', 'turnabout']);
     expect(out.split('\n').filter(Boolean)).toEqual([
+      expect.stringMatching(/^ok {4}matrix-left-90 /),
       expect.stringMatching(/^ok {4}left-90-apply /),
       expect.stringMatching(/^ok {4}left-90 {2}\(exercises\/slide-59\/left-90\.md, \d+ answers graded\)$/),
       expect.stringMatching(/^ok {4}turnabout-apply /),
       expect.stringMatching(/^ok {4}turnabout /),
-      'check-exercises: 4 passed, 0 failed',
+      'check-exercises: 5 passed, 0 failed',
     ]);
     expect(code).toBe(0);
   });

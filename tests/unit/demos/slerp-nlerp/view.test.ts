@@ -27,11 +27,11 @@ describe('the SVG plot', () => {
     });
     plot.setSeries(0, [[0, 0], [1, 1]]);
     const line = plot.element.querySelector('polyline')!;
-    expect(line.getAttribute('points')).toBe('34.0,124.0 310.0,8.0');
+    expect(line.getAttribute('points')).toBe('40.0,122.0 308.0,8.0');
     plot.setMarker(0.5, [0.5]);
-    expect(plot.element.querySelector('.plot-marker')!.getAttribute('x1')).toBe('172');
+    expect(plot.element.querySelector('.plot-marker')!.getAttribute('x1')).toBe('174');
     plot.setYRange(0, 2, [0, 1, 2]);
-    expect(line.getAttribute('points')).toBe('34.0,124.0 310.0,66.0');
+    expect(line.getAttribute('points')).toBe('40.0,122.0 308.0,65.0');
     expect(plot.element.querySelector('svg')!.getAttribute('aria-label')).toBe('Test plot');
   });
 });
