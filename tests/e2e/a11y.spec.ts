@@ -29,6 +29,10 @@ async function audit(page: Page, label: string, onlyRules?: string[]): Promise<v
 async function auditBothThemes(page: Page, label: string, darkRules?: string[]): Promise<void> {
   for (const colorScheme of THEMES) {
     await page.emulateMedia({ colorScheme });
+    // Buttons ease their background into the new theme; audit the colours the student ends up seeing.
+    await page.waitForFunction(() =>
+      document.getAnimations().every((a) => !(a instanceof CSSTransition) || a.playState !== 'running'),
+    );
     await audit(page, `${label} (${colorScheme})`, colorScheme === 'dark' ? darkRules : undefined);
   }
   await page.emulateMedia({ colorScheme: 'light' });

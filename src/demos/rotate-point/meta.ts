@@ -8,7 +8,7 @@ export const meta = defineMeta({
   label: 'Rotating a point with a quaternion demo',
   description:
     'A point p and a rotation q (axis and angle); the demo shows q·p·q̄ as the rotated point, and composes two rotations q₀·q₁ (first q₁, then q₀) to show that the order matters.',
-  placeholder: { wide: 40, medium: 61.4, narrow: 70.2 },
+  placeholder: { wide: 43.1, medium: 61.4, narrow: 70.2 },
   keys: [
     { key: 'p', doc: '`x,y,z` (each in ±1.5)' },
     { key: 'axis', doc: '`X` \\| `Y` \\| `Z` or `x,y,z`' },
