@@ -31,8 +31,9 @@ for (const name of demoFolderNames()) {
       const before = await describe();
       const tag = await control.evaluate((el) => `${el.tagName}:${(el as HTMLInputElement).type ?? ''}`);
       if (tag === 'INPUT:range') {
-        for (let i = 0; i < 5; i++) await page.keyboard.press('ArrowRight');
-        for (let i = 0; i < 10; i++) await page.keyboard.press('ArrowLeft');
+        // Step away from the end the slider starts at (double-cover's α starts at its minimum, 0°).
+        const atMax = await control.evaluate((el) => Number((el as HTMLInputElement).value) >= Number((el as HTMLInputElement).max));
+        for (let i = 0; i < 5; i++) await page.keyboard.press(atMax ? 'ArrowLeft' : 'ArrowRight');
       } else if (tag.startsWith('SELECT')) await page.keyboard.press('ArrowDown');
       else await page.keyboard.press(tag === 'INPUT:text' ? 'End' : 'Enter');
       if (tag === 'INPUT:range' || tag.startsWith('SELECT') || tag.startsWith('BUTTON')) await expect.poll(describe).not.toBe(before);
