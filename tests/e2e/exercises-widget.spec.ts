@@ -41,11 +41,15 @@ test('turnabout: unreadable input says what and where, marks the field, and coun
   await expect(page.getByRole('textbox', { name: /^Answer/ })).toHaveAttribute('aria-invalid', 'true');
 });
 
-test('identity-other: three parts right (a choice, −1, and the sandwich typed as a product)', async ({ page }) => {
+test('identity-other: the sandwich typed as the product restates the question (no attempt); its value makes three parts right', async ({ page }) => {
   await open(page, 'identity-other');
   await page.getByRole('radio', { name: 'No, there is another one' }).check();
   await page.getByRole('textbox', { name: /^Answer \(b\)/ }).fill('-1');
   await page.getByRole('textbox', { name: /^Answer \(c\)/ }).fill('(-1)*(x i + y j + z k)*conj(-1)');
+  await page.getByRole('button', { name: 'Check' }).click();
+  await expect(status(page)).toContainText('Write the result, not the expression');
+  await expect(status(page)).toContainText('Nothing was counted');
+  await page.getByRole('textbox', { name: /^Answer \(c\)/ }).fill('(x, y, z)');
   await page.getByRole('button', { name: 'Check' }).click();
   await expect(status(page)).toHaveText(/^Correct\. Every part is right\./);
 });
