@@ -190,6 +190,8 @@ test('every "verify it in the demo" link of the shipped exercises opens its demo
       .filter((l): l is string => l !== undefined),
   );
   expect(links.size).toBeGreaterThanOrEqual(8);
+  // Each link opens a demo page (a WebGL start): the budget grows with the number of links.
+  test.setTimeout(30_000 + 5_000 * links.size);
   for (const link of links) {
     await open(page, link);
     await expect(page.locator('.not-found')).toHaveCount(0);
