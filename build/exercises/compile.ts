@@ -12,6 +12,7 @@ import type { AnswerPart, Choice, Exercise, ExerciseVariant, Misconception, Para
 import { drawParams, interpolate, InterpolationError, paramValues, type ParamSpec } from './params';
 import { closestName, DEFAULT_VARIANTS, ID_PATTERN, listText, validateFrontMatter, type FrontMatter, type RawPart } from './schema';
 import { SourceLayoutError, splitSource } from './source';
+import { unclosedMathLines } from './math-delimiters';
 
 /** One malformed exercise file; `messages` are the problems, each without the file name. */
 export class ExerciseFormatError extends Error {
@@ -120,6 +121,12 @@ export function parseExerciseSource(text: string, file: string, expectedId: stri
   }
   const validated = validateFrontMatter(doc.toJS());
   if (!validated.ok) throw new ExerciseFormatError(file, validated.messages);
+  const unclosed = unclosedMathLines(layout.bodyLines, layout.bodyLine);
+  if (unclosed.length)
+    throw new ExerciseFormatError(
+      file,
+      unclosed.map((n) => `line ${n}: a formula opened with "$" is never closed: add the closing "$" (or write \\$ for a dollar sign)`),
+    );
   const fm = validated.value;
 
   const problems: string[] = [];

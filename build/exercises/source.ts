@@ -9,6 +9,10 @@ export interface SourceParts {
   readonly frontMatter: string;
   /** 1-based line number in the file where the YAML starts (for messages). */
   readonly frontMatterLine: number;
+  /** The body lines after the closing `---`, as written (for checks that report file lines). */
+  readonly bodyLines: readonly string[];
+  /** 1-based line number in the file of `bodyLines[0]`. */
+  readonly bodyLine: number;
   readonly prompt: string;
   readonly hints: readonly string[];
   readonly solution?: string;
@@ -60,6 +64,8 @@ export function splitSource(text: string): SourceParts {
   return {
     frontMatter,
     frontMatterLine: 2,
+    bodyLines: body,
+    bodyLine: end + 2,
     prompt: join(prompt),
     hints: hints.map(join),
     solution: solution ? join(solution) : undefined,

@@ -36,6 +36,9 @@ const EXPECTED: Record<string, string[]> = {
   'bad-math': [
     `${F}/bad-math.md: the prompt: cannot render formula $\\frac{1}{2$: KaTeX parse error: Unexpected end of input in a macro argument, expected '}' at end of input: \\frac{1}{2`,
   ],
+  'unclosed-dollar': [
+    `${F}/unclosed-dollar.md: line 10: a formula opened with "$" is never closed: add the closing "$" (or write \\$ for a dollar sign)`,
+  ],
   'unknown-choice-id': [`${F}/unknown-choice-id.md: correct[0]: "lerp" is not a choice id (the choices are slerp, nlerp)`],
   'no-wrong-answers': [`${F}/no-wrong-answers.md: wrong: list at least one wrong answer (the self-test grades it and expects "not correct" with its feedback)`],
   'duplicate-part-id': [`${F}/duplicate-part-id.md: parts[1].id "a" is used by another part`],
