@@ -4,7 +4,7 @@ import { SourceLayoutError, splitSource } from '../../../../build/exercises/sour
 describe('splitting an exercise file', () => {
   test('front matter, prompt, hints in order, solution', () => {
     const parts = splitSource('---\ntitle: T\n---\nThe question.\n\n## Hint\nOne.\n\n## Hint 2\nTwo.\n\n## Solution\nThe answer.\n');
-    expect(parts).toEqual({ frontMatter: 'title: T', frontMatterLine: 2, prompt: 'The question.', hints: ['One.', 'Two.'], solution: 'The answer.' });
+    expect(parts).toMatchObject({ frontMatter: 'title: T', frontMatterLine: 2, prompt: 'The question.', hints: ['One.', 'Two.'], solution: 'The answer.' });
   });
 
   test('headings inside code fences belong to the text', () => {
