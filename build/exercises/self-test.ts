@@ -115,6 +115,8 @@ export async function selfTest(entry: DiscoveredExercise): Promise<SelfTestResul
   const { exercise, tests } = entry.parsed;
   const randomized = exercise.variants.length > 1;
   let graded = 0;
+  // When every correct: answer of a part grades wrong, the likely culprit is expected: say so once, first.
+  let wrongExpected: string | undefined;
   for (const variant of exercise.variants) {
     const ctx = { params: variant.params, seed: variant.seed };
     const where = randomized
@@ -150,12 +152,25 @@ export async function selfTest(entry: DiscoveredExercise): Promise<SelfTestResul
       }
     }
     const mine = tests.find((t) => t.seed === variant.seed);
+    const rightPerPart = new Map<string, { tried: number; passed: number; first?: string }>();
     for (const c of mine?.correct ?? []) {
       for (const [partId, value] of Object.entries(c.answers)) {
         const verdict = grade(parts.get(partId)!, value);
-        if (verdict.status !== 'correct') fail(`${c.where}${Object.keys(c.answers).length > 1 ? `.${partId}` : ''} "${answerText(parts.get(partId)!, value)}" grades ${describe(verdict)}`);
+        const tally = rightPerPart.get(partId) ?? { tried: 0, passed: 0 };
+        rightPerPart.set(partId, tally);
+        tally.tried++;
+        if (verdict.status === 'correct') {
+          tally.passed++;
+          continue;
+        }
+        const line = `${c.where}${Object.keys(c.answers).length > 1 ? `.${partId}` : ''} "${answerText(parts.get(partId)!, value)}" grades ${describe(verdict)}`;
+        tally.first ??= line;
+        fail(line);
       }
     }
+    for (const [partId, tally] of rightPerPart)
+      if (wrongExpected === undefined && tally.passed === 0 && tally.first)
+        wrongExpected = `${partId}: expected grades its own correct answers wrong: ${where}${tally.first} (check expected: first)`;
     for (const w of mine?.wrong ?? []) {
       const part = parts.get(w.part)!;
       const verdict = grade(part, w.answer);
@@ -170,5 +185,6 @@ export async function selfTest(entry: DiscoveredExercise): Promise<SelfTestResul
         fail(`${shown}: the feedback should come from rule "${w.rule}" but comes from ${verdict.feedback.map((f) => `"${f.rule}"`).join(', ') || 'no rule'}`);
     }
   }
+  if (wrongExpected) failures.unshift(wrongExpected);
   return { ...base, ok: failures.length === 0, failures, variants: exercise.variants.length, graded };
 }
