@@ -228,7 +228,9 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
 
   function draw(now: number): void {
     if (disposed) return;
-    const dt = lastTime ? Math.min(now - lastTime, 100) : 16;
+    // Animations follow the clock even when frames are slow (software WebGL, a weak phone: 2–4 fps);
+    // the cap only keeps a long pause (a hidden tab) from jumping to the end.
+    const dt = lastTime ? Math.min(now - lastTime, 250) : 16;
     lastTime = now;
     // Steps call requestRender(); frameRequest is still set here, so those calls schedule nothing and
     // this frame draws once. The next frame is asked for only while an animation runs.
