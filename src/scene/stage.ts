@@ -18,6 +18,7 @@
  * three.js only draws: orientations come from `src/math` quaternions (see `setQuaternion`).
  */
 import { placeLabels } from './labels';
+import { frameDt } from './timeline';
 import {
   Color,
   Mesh,
@@ -228,9 +229,8 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
 
   function draw(now: number): void {
     if (disposed) return;
-    // Animations follow the clock even when frames are slow (software WebGL, a weak phone: 2–4 fps);
-    // the cap only keeps a long pause (a hidden tab) from jumping to the end.
-    const dt = lastTime ? Math.min(now - lastTime, 250) : 16;
+    // The first frame of an animation has no previous one: count it as one frame at 60 fps.
+    const dt = lastTime ? frameDt(now, lastTime) : 16;
     lastTime = now;
     // Steps call requestRender(); frameRequest is still set here, so those calls schedule nothing and
     // this frame draws once. The next frame is asked for only while an animation runs.

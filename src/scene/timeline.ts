@@ -44,11 +44,24 @@ export function prefersReducedMotion(): boolean {
   return typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
 }
 
+/**
+ * The longest step one frame may take, in ms. Animations follow the clock even when frames are slow
+ * (software WebGL or a weak phone draws 1–4 frames a second, 250–1000 ms apart); a longer gap means the
+ * page was hidden or blocked (requestAnimationFrame stops in a background tab), and the animation goes
+ * on from where it was instead of jumping ahead by the time nobody saw.
+ */
+export const MAX_FRAME_DT_MS = 1000;
+
+/** The step of one frame: the clock's time since the last frame, at most `MAX_FRAME_DT_MS`. */
+export function frameDt(now: number, last: number): number {
+  return Math.min(Math.max(0, now - last), MAX_FRAME_DT_MS);
+}
+
 /** A frame loop on requestAnimationFrame, for demos without a 3D stage (SVG). */
 export const animationFrames: FrameLoop = (step) => {
   let last = performance.now();
   let request = requestAnimationFrame(function frame(now) {
-    const dt = Math.max(0, now - last);
+    const dt = frameDt(now, last);
     last = now;
     if (step(dt)) request = requestAnimationFrame(frame);
     else request = 0;

@@ -1,7 +1,7 @@
 // @vitest-environment happy-dom
 /** The one play/pause helper: button text and aria-pressed follow the state; reduced motion is passed on. */
 import { describe, expect, test } from 'vitest';
-import { createTimeline, type FrameLoop } from '../../../src/scene/timeline';
+import { createTimeline, frameDt, MAX_FRAME_DT_MS, type FrameLoop } from '../../../src/scene/timeline';
 
 /** A frame loop driven by the test: `tick(dt)` runs one frame. */
 function manualFrames() {
@@ -54,5 +54,27 @@ describe('createTimeline', () => {
     loop.tick(16);
     expect(seen).toEqual([true]);
     expect(button.getAttribute('aria-pressed')).toBe('false');
+  });
+});
+
+describe('frameDt', () => {
+  test('slow frames keep their real length, so a 4 s animation at 2 fps still ends after 4 s', () => {
+    expect(frameDt(1680, 1000)).toBe(680);
+    let clock = 0;
+    let elapsed = 0;
+    while (elapsed < 4000) {
+      const now = clock + 680;
+      elapsed += frameDt(now, clock);
+      clock = now;
+    }
+    expect(clock).toBe(680 * Math.ceil(4000 / 680));
+  });
+
+  test('a gap longer than MAX_FRAME_DT_MS (a hidden tab) counts as MAX_FRAME_DT_MS', () => {
+    expect(frameDt(60_000, 1000)).toBe(MAX_FRAME_DT_MS);
+  });
+
+  test('a clock that goes backwards gives 0, not a negative step', () => {
+    expect(frameDt(900, 1000)).toBe(0);
   });
 });
