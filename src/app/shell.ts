@@ -61,14 +61,27 @@ export function startApp(root: HTMLElement): void {
   };
 
   async function show(): Promise<void> {
-    const route = parseRoute(location.hash, { slides: slideIndex.map((s) => s.n), demos: DEMO_NAMES });
+    const hash = location.hash;
+    const route = parseRoute(hash, { slides: slideIndex.map((s) => s.n), demos: DEMO_NAMES });
     const mine = ++generation;
+    // aria-busy while a view loads (screen readers wait for it); data-route names the view shown once
+    // it is in place, so a script or test that changed the hash knows when the new page stands.
+    main.setAttribute('aria-busy', 'true');
+    const settled = (): void => {
+      if (mine !== generation) return;
+      main.dataset.route = hash;
+      main.removeAttribute('aria-busy');
+    };
     markCurrentNav(route);
     if (route.kind === 'notFound') {
       app.showNotFound(route.path, route.reason);
+      settled();
       return;
     }
-    if (current?.kind === route.kind && current.handle.update?.(route)) return;
+    if (current?.kind === route.kind && current.handle.update?.(route)) {
+      settled();
+      return;
+    }
     current?.handle.dispose();
     current = undefined;
     main.replaceChildren(h('p', { class: 'loading', role: 'status' }, 'Loading…'));
@@ -82,6 +95,7 @@ export function startApp(root: HTMLElement): void {
         return;
       }
       current = { kind: route.kind, handle };
+      settled();
     } catch (error) {
       if (mine !== generation) return;
       main.replaceChildren(
@@ -94,6 +108,7 @@ export function startApp(root: HTMLElement): void {
         ),
       );
       console.warn('view failed to load', error);
+      settled();
     }
   }
 

@@ -33,9 +33,28 @@ export const test = base.extend<{ consoleWatch: ConsoleWatch }>({
 
 export { expect };
 
-/** Opens a hash route of the built site and waits for the shell to render it. */
+const asHash = (hash: string): string => (hash.startsWith('#') ? hash : '#' + hash);
+
+/** Opens a hash route of the built site (a fresh page load) and waits for the shell to render it. */
 export async function openRoute(page: Page, hash: string): Promise<void> {
-  await page.goto(`./${hash.startsWith('#') ? hash : '#' + hash}`);
-  await page.locator('main#main').waitFor();
+  await page.goto(`./${asHash(hash)}`);
+  await page.locator('main#main[data-route]:not([aria-busy])').waitFor();
   await expect(page.locator('main#main .loading')).toHaveCount(0);
+}
+
+/**
+ * Goes to a hash route inside the open page, as a link click does (no reload: the shell disposes the
+ * old view and mounts the new one), and waits until the shell says the new view stands (`data-route`).
+ */
+export async function goToRoute(page: Page, hash: string): Promise<void> {
+  const target = await page.evaluate((h) => {
+    const before = location.hash;
+    location.hash = h;
+    return { now: location.hash, same: location.hash === before };
+  }, asHash(hash));
+  if (target.same) return;
+  await page.waitForFunction((h) => {
+    const main = document.querySelector<HTMLElement>('main#main');
+    return main?.dataset.route === h && !main.hasAttribute('aria-busy');
+  }, target.now);
 }

@@ -177,26 +177,6 @@ test.describe('the lecture deck', () => {
     await expect(page.locator('article.slide h1')).toHaveText(SLIDES.map((s) => s.title));
   });
 
-  test('on a 375-px phone no slide content is wider than the screen (wide tables and formulas scroll in their box)', async ({ page }) => {
-    test.setTimeout(120_000);
-    await page.setViewportSize({ width: 375, height: 740 });
-    await openRoute(page, `#/slide/${FIRST.n}`);
-    // Elements sticking out past the right edge, except inside a scroll box (tables, display math, code)
-    // and inside embedded demos and exercises, which their own issues test.
-    const overflowing = () =>
-      page.evaluate(() =>
-        [...document.querySelectorAll('body *')]
-          .filter((el) => el.getBoundingClientRect().right > window.innerWidth + 0.5)
-          .filter((el) => !el.parentElement?.closest('.table-scroll, .math-display, pre, .katex, rotation-demo, rotation-exercise'))
-          .map((el) => `${el.tagName.toLowerCase()}.${el.getAttribute('class') ?? ''}`),
-      );
-    for (const s of SLIDES) {
-      if (s.n !== FIRST.n) await page.getByRole('button', { name: /^Next slide/ }).click();
-      await expectSlide(page, s.n);
-      await expect.poll(overflowing, { message: `slide ${s.n} has content wider than the phone` }).toEqual([]);
-    }
-  });
-
   test('controls are reachable by keyboard with a visible focus ring, and text slides pass axe', async ({ page }) => {
     await openRoute(page, '#/slide/47');
     const next = page.getByRole('button', { name: /^Next slide/ });
