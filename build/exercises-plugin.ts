@@ -12,8 +12,8 @@
  * adding or removing a file reloads the page.
  */
 import type { Plugin, ViteDevServer } from 'vite';
-import { discoverExercises, exerciseDirs, type DiscoveredExercise } from './exercises/discover';
-import type { Exercise } from '../src/exercises/types';
+import { discoverExercises, exerciseDirs, type DiscoveredExercise } from './exercises/discover.ts';
+import type { Exercise } from '../src/exercises/types.ts';
 
 const INDEX_ID = 'virtual:exercises-index';
 const EXERCISE_PREFIX = 'virtual:exercise/';

@@ -16,10 +16,10 @@ import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Plugin } from 'vite';
 import { parse as parseYaml } from 'yaml';
-import { demoFolderNames } from './demo-folders';
+import { demoFolderNames } from './demo-folders.ts';
 
 const DEMO_NAMES = demoFolderNames();
-import { renderMarkdown, renderMarkdownInline } from './markdown';
+import { renderMarkdown, renderMarkdownInline } from './markdown.ts';
 // Declared once, for the browser and for this plugin, in src/lecture/virtual-slides.d.ts.
 import type { RenderedSlide } from 'virtual:slides-content';
 

@@ -5,14 +5,14 @@
  * Node/TS only: it renders Markdown with build/markdown.ts, so the browser never imports it.
  */
 import { parseDocument } from 'yaml';
-import { MathRenderError, renderMarkdown, renderMarkdownInline } from '../markdown';
-import { RULE_NAMES, validatePart } from '../../src/exercises/grading';
-import { needsConvention } from '../../src/exercises/widget/help';
-import type { AnswerPart, Choice, Exercise, ExerciseVariant, Misconception, Params, Tolerance } from '../../src/exercises/types';
-import { drawParams, interpolate, InterpolationError, paramValues, type ParamSpec } from './params';
-import { closestName, DEFAULT_VARIANTS, ID_PATTERN, listText, validateFrontMatter, type FrontMatter, type RawPart } from './schema';
-import { SourceLayoutError, splitSource } from './source';
-import { unclosedMathLines } from './math-delimiters';
+import { MathRenderError, renderMarkdown, renderMarkdownInline } from '../markdown.ts';
+import { RULE_NAMES, validatePart } from '../../src/exercises/grading/index.ts';
+import { needsConvention } from '../../src/exercises/widget/help.ts';
+import type { AnswerPart, Choice, Exercise, ExerciseVariant, Misconception, Params, Tolerance } from '../../src/exercises/types.ts';
+import { drawParams, interpolate, InterpolationError, paramValues, type ParamSpec } from './params.ts';
+import { closestName, DEFAULT_VARIANTS, ID_PATTERN, listText, validateFrontMatter, type FrontMatter, type RawPart } from './schema.ts';
+import { SourceLayoutError, splitSource } from './source.ts';
+import { unclosedMathLines } from './math-delimiters.ts';
 
 /** One malformed exercise file; `messages` are the problems, each without the file name. */
 export class ExerciseFormatError extends Error {

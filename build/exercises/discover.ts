@@ -7,7 +7,7 @@
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { basename, dirname, join, relative, resolve, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { ExerciseFormatError, parseExerciseSource, type ParsedExercise } from './compile';
+import { ExerciseFormatError, parseExerciseSource, type ParsedExercise } from './compile.ts';
 
 /** The repository root (this file is build/exercises/discover.ts). */
 export const REPO_ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '../..');

@@ -2,9 +2,9 @@
  * Parameters of randomized exercises: how they are declared, drawn per seed, and interpolated into
  * the text of a variant as `{{theta}}` or `{{ cosd(theta/2) | 4 }}` before the Markdown is rendered.
  */
-import { hashString, mulberry32, shuffledIndices } from './random';
-import { DEG_PER_RAD, RAD_PER_DEG } from '../../src/math';
-import { formatNumber as printNumber } from '../../src/notation/print';
+import { hashString, mulberry32, shuffledIndices } from './random.ts';
+import { DEG_PER_RAD, RAD_PER_DEG } from '../../src/math/index.ts';
+import { formatNumber as printNumber } from '../../src/notation/print.ts';
 
 /** A parameter: one of a list of values, or a range `min..max` in steps of `step` (default 1). */
 export type ParamSpec = { readonly values: readonly number[] } | { readonly min: number; readonly max: number; readonly step: number };

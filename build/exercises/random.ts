@@ -5,7 +5,7 @@
  */
 
 // The PRNG and the seed hash live in src/math (shared with the graders and the benchmark).
-export { hashString, mulberry32 } from '../../src/math';
+export { hashString, mulberry32 } from '../../src/math/index.ts';
 
 /** A Fisher–Yates shuffle of 0..n-1 driven by `random`. */
 export function shuffledIndices(n: number, random: () => number): number[] {

@@ -4,8 +4,8 @@
  * says what was expected and what was found, so an instructor can fix the file without reading code.
  */
 import * as v from 'valibot';
-import { demoFolderNames } from '../demo-folders';
-import { EULER_SEQUENCES } from '../../src/math';
+import { demoFolderNames } from '../demo-folders.ts';
+import { EULER_SEQUENCES } from '../../src/math/index.ts';
 
 const DEMO_NAMES = demoFolderNames();
 

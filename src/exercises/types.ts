@@ -6,7 +6,7 @@
  * Text fields ending in `Html` were rendered at build time from the file's Markdown + KaTeX and are
  * trusted (they come from the repository, never from a student).
  */
-import type { EulerSequence } from '../math';
+import type { EulerSequence } from '../math/index.ts';
 
 /** Numeric tolerance: an answer is close if within `abs` OR within `rel` × |expected|. */
 export interface Tolerance {

@@ -1,4 +1,4 @@
-import { fmt } from './format';
+import { fmt } from './format.ts';
 
 /**
  * Complex numbers a + b i, the "flashback" of slides 41–43: the algebra

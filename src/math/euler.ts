@@ -1,4 +1,4 @@
-import { rangeFactor as rangeFactorImport } from './vec3';
+import { rangeFactor as rangeFactorImport } from './vec3.ts';
 
 // Module-local aliases of the imports used in hot paths. Vitest's module runner (Vite SSR) and
 // CommonJS interop reach an imported binding through a getter on an exports object on every use,

@@ -7,8 +7,8 @@
  * @module
  */
 
-export { DEG_PER_RAD, RAD_PER_DEG, degToRad, radToDeg, wrapAngle } from './angle';
-export { Complex } from './complex';
+export { DEG_PER_RAD, RAD_PER_DEG, degToRad, radToDeg, wrapAngle } from './angle.ts';
+export { Complex } from './complex.ts';
 export {
   EULER_SEQUENCES,
   GIMBAL_LOCK_TOLERANCE_RAD,
@@ -21,9 +21,9 @@ export {
   type EulerSequence,
   type ExtrinsicEulerSequence,
   type IntrinsicEulerSequence,
-} from './euler';
-export { lerp, nlerp, slerp, slerpAngle, slerpInto, type InterpolationOptions } from './interpolate';
-export { Mat3, ORTHONORMAL_TOLERANCE } from './mat3';
-export { Quaternion, type AxisAngle, type QuaternionLike } from './quaternion';
-export { length3, Vec3, type Vec3Like } from './vec3';
-export { hashString, mulberry32 } from './random';
+} from './euler.ts';
+export { lerp, nlerp, slerp, slerpAngle, slerpInto, type InterpolationOptions } from './interpolate.ts';
+export { Mat3, ORTHONORMAL_TOLERANCE } from './mat3.ts';
+export { Quaternion, type AxisAngle, type QuaternionLike } from './quaternion.ts';
+export { length3, Vec3, type Vec3Like } from './vec3.ts';
+export { hashString, mulberry32 } from './random.ts';

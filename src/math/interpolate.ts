@@ -1,6 +1,6 @@
-import { describe } from './format';
-import { Quaternion as QuaternionImport, type QuaternionLike } from './quaternion';
-import { rangeFactor as rangeFactorImport } from './vec3';
+import { describe } from './format.ts';
+import { Quaternion as QuaternionImport, type QuaternionLike } from './quaternion.ts';
+import { rangeFactor as rangeFactorImport } from './vec3.ts';
 
 // Module-local aliases of the imports used in hot paths. Vitest's module runner (Vite SSR) and
 // CommonJS interop reach an imported binding through a getter on an exports object on every use,

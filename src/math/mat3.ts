@@ -1,5 +1,5 @@
-import { describe, fmt } from './format';
-import { length3 as length3Import, rangeFactor as rangeFactorImport, Vec3 as Vec3Import, type Vec3Like } from './vec3';
+import { describe, fmt } from './format.ts';
+import { length3 as length3Import, rangeFactor as rangeFactorImport, Vec3 as Vec3Import, type Vec3Like } from './vec3.ts';
 
 // Module-local aliases of the imports used in hot paths. Vitest's module runner (Vite SSR) and
 // CommonJS interop reach an imported binding through a getter on an exports object on every use,

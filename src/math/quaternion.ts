@@ -3,10 +3,10 @@ import {
   quatToEuler as quatToEulerImport,
   type EulerResult,
   type EulerSequence,
-} from './euler';
-import { describe, fmt } from './format';
-import { Mat3 as Mat3Import, ORTHONORMAL_TOLERANCE as ORTHONORMAL_TOLERANCE_IMPORT } from './mat3';
-import { length3 as length3Import, rangeFactor as rangeFactorImport, Vec3 as Vec3Import, type Vec3Like } from './vec3';
+} from './euler.ts';
+import { describe, fmt } from './format.ts';
+import { Mat3 as Mat3Import, ORTHONORMAL_TOLERANCE as ORTHONORMAL_TOLERANCE_IMPORT } from './mat3.ts';
+import { length3 as length3Import, rangeFactor as rangeFactorImport, Vec3 as Vec3Import, type Vec3Like } from './vec3.ts';
 
 // Module-local aliases of the imports used in hot paths. Vitest's module runner (Vite SSR) and
 // CommonJS interop reach an imported binding through a getter on an exports object on every use,

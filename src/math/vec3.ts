@@ -1,4 +1,4 @@
-import { describe, fmt } from './format';
+import { describe, fmt } from './format.ts';
 
 /**
  * 3D vectors for the rotations lecture.

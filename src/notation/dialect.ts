@@ -3,7 +3,7 @@
  * (Unity, Unreal, three.js, glm, NumPy), for the playground's boxes and paste box. The tokenizer
  * maps each spelling onto a name of the notation, so the parser and the evaluator stay one.
  */
-import { DEG_PER_RAD, RAD_PER_DEG } from '../math';
+import { DEG_PER_RAD, RAD_PER_DEG } from '../math/index.ts';
 
 /** Library prefixes that may stand before a constant or function name (`Mathf.PI`, `glm::radians`). */
 const PREFIX = /^(?:THREE\.MathUtils|MathUtils|Mathf|Math|numpy|np|math|glm|std|FMath|UE)(?:\.|::)/;

@@ -3,13 +3,13 @@
  * too: a number is w, a point (x, y, z) is the pure quaternion x i + y j + z k, slide 53).
  * Every value is checked as it is made: overflow and NaN become positioned errors, never answers.
  */
-import type { Node } from './ast';
-import { CONSTANTS } from './ast';
-import { ExprError, LIMITS } from './errors';
-import { formatNumber, type NumberStyle } from './print';
-import * as Qm from './quat';
-import type { Q } from './quat';
-import { DEG_PER_RAD, RAD_PER_DEG } from '../math';
+import type { Node } from './ast.ts';
+import { CONSTANTS } from './ast.ts';
+import { ExprError, LIMITS } from './errors.ts';
+import { formatNumber, type NumberStyle } from './print.ts';
+import * as Qm from './quat.ts';
+import type { Q } from './quat.ts';
+import { DEG_PER_RAD, RAD_PER_DEG } from '../math/index.ts';
 
 /** Values of the variables, by name. */
 export type Env = Readonly<Record<string, number>>;

@@ -4,21 +4,21 @@
  * dialect: `0.5f`, `Mathf.PI`) and the slide widgets, and the printer of numbers, quaternions,
  * vectors, complex numbers and angles (./print). `read(text, variables)` parses and evaluates in one go.
  */
-import type { Node } from './ast';
-import { ExprError } from './errors';
-import { evaluate, type Env } from './evaluate';
-import { parse, type ParseOptions } from './parser';
-import type { Q } from './quat';
+import type { Node } from './ast.ts';
+import { ExprError } from './errors.ts';
+import { evaluate, type Env } from './evaluate.ts';
+import { parse, type ParseOptions } from './parser.ts';
+import type { Q } from './quat.ts';
 
-export { ExprError, LIMITS } from './errors';
-export { tokenize, type Token, type TokenizeOptions } from './tokenizer';
-export { parse, parseOrThrow, type ParseOptions, type ParseResult } from './parser';
-export { evaluate, evaluateOrThrow, usesDegrees, formatShort, type Env, type EvalResult, type EvaluateOptions } from './evaluate';
-export { toLatex } from './latex';
-export { formatNumber, formatQuaternion, formatVector, MINUS, type NumberStyle, type QuaternionParts } from './print';
-export { FUNCTIONS, CONSTANTS, UNITS, walk, variablesOf, productFactors, ungroup, type Node } from './ast';
-export * as quat from './quat';
-export type { Q } from './quat';
+export { ExprError, LIMITS } from './errors.ts';
+export { tokenize, type Token, type TokenizeOptions } from './tokenizer.ts';
+export { parse, parseOrThrow, type ParseOptions, type ParseResult } from './parser.ts';
+export { evaluate, evaluateOrThrow, usesDegrees, formatShort, type Env, type EvalResult, type EvaluateOptions } from './evaluate.ts';
+export { toLatex } from './latex.ts';
+export { formatNumber, formatQuaternion, formatVector, MINUS, type NumberStyle, type QuaternionParts } from './print.ts';
+export { FUNCTIONS, CONSTANTS, UNITS, walk, variablesOf, productFactors, ungroup, type Node } from './ast.ts';
+export * as quat from './quat.ts';
+export type { Q } from './quat.ts';
 
 /** A parsed answer with its value at `env` (or the first error, positioned). */
 export type ReadResult =

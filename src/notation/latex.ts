@@ -3,7 +3,7 @@
  * node types exist and names are [A-Za-z_][A-Za-z0-9_]*, so the output contains no student text
  * that KaTeX could misread as commands.
  */
-import type { Node } from './ast';
+import type { Node } from './ast.ts';
 
 const PREC = { sum: 1, product: 2, unary: 3, power: 4, atom: 5 } as const;
 

@@ -9,9 +9,9 @@
  *   postfix := primary ('°' | 'deg')*
  *   primary := number | name | function '(' args ')' | '(' sum ')' | '(' sum ',' … ')' | '(' label ':' sum ',' … ')'
  */
-import { CONSTANTS, FUNCTIONS, UNITS, walk, type ComponentLabel, type FunctionName, type Node } from './ast';
-import { ExprError, LIMITS, quote } from './errors';
-import { tokenize, type Token, type TokenizeOptions } from './tokenizer';
+import { CONSTANTS, FUNCTIONS, UNITS, walk, type ComponentLabel, type FunctionName, type Node } from './ast.ts';
+import { ExprError, LIMITS, quote } from './errors.ts';
+import { tokenize, type Token, type TokenizeOptions } from './tokenizer.ts';
 
 /** What the parser needs to know about the field. */
 export interface ParseOptions extends TokenizeOptions {

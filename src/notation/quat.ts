@@ -4,7 +4,7 @@
  * lecture's rotation math lives; this module only adapts it to the evaluator, which reports an
  * impossible operation (inverse of 0, …) as `undefined` rather than an exception.
  */
-import { Quaternion } from '../math';
+import { Quaternion } from '../math/index.ts';
 
 /** A quaternion value x i + y j + z k + w. Real numbers have x = y = z = 0. */
 export interface Q {

@@ -2,8 +2,8 @@
  * Tokenizer of the answer language. Positions are 0-based offsets here; errors convert them to the
  * 1-based "character N" a student reads.
  */
-import { engineName, isLiteralSuffix, QUALIFIED_NAME } from './dialect';
-import { ExprError, LIMITS, quote } from './errors';
+import { engineName, isLiteralSuffix, QUALIFIED_NAME } from './dialect.ts';
+import { ExprError, LIMITS, quote } from './errors.ts';
 
 export type TokenType = 'num' | 'ident' | 'op' | 'lparen' | 'rparen' | 'comma' | 'label' | 'deg' | 'end';
 

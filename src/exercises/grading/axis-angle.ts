@@ -4,13 +4,13 @@
  * `axis (1, 1, 1), angle 120°`). Graded as a rotation, so (−â, −α) and α + 360° are right too
  * (slide 55: q = (sin(α/2) â, cos(α/2))).
  */
-import { quat as Qm, type Env, type Q } from '../../notation';
-import type { AxisAnglePart, FeedbackItem, GradeContext, Tolerance, Verdict } from '../types';
-import { ExerciseError, fmt, ownMisconceptions } from './common';
-import { sameRotation } from './euler';
-import { degrees, readAngle, readExpression, readReal, splitTopLevel, trimPiece, type PieceResult, type ReadAngle } from './pieces';
-import { describeRotation } from './rules';
-import { instructorNames, partTolerance, samplePoints } from './sample';
+import { quat as Qm, type Env, type Q } from '../../notation/index.ts';
+import type { AxisAnglePart, FeedbackItem, GradeContext, Tolerance, Verdict } from '../types.ts';
+import { ExerciseError, fmt, ownMisconceptions } from './common.ts';
+import { sameRotation } from './euler.ts';
+import { degrees, readAngle, readExpression, readReal, splitTopLevel, trimPiece, type PieceResult, type ReadAngle } from './pieces.ts';
+import { describeRotation } from './rules.ts';
+import { instructorNames, partTolerance, samplePoints } from './sample.ts';
 
 /** An axis as typed (not normalized) and an angle. */
 export interface AxisAngle {

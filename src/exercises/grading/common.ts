@@ -2,12 +2,12 @@
  * Pieces every grader shares: reading the student's text at the sample points, and matching the
  * exercise's own misconceptions (`equals` an answer, or `pattern` on the input without spaces).
  */
-import { parse, type Env, type Node, type Q } from '../../notation';
-import { formatNumber, formatQuaternion, type NumberStyle } from '../../notation/print';
-import type { AnswerForm, FeedbackItem, GradeContext, Misconception, QuaternionPart, Tolerance, VectorPart, Verdict } from '../types';
-import { forbiddenForm, forbiddenVerdict } from './forbid';
-import { coarseMessage, type PrecisionJudgement } from './precision';
-import { DEFAULT_TOLERANCE, instructorNames, instructorValues, partTolerance, samplePoints, valuesAt } from './sample';
+import { parse, type Env, type Node, type Q } from '../../notation/index.ts';
+import { formatNumber, formatQuaternion, type NumberStyle } from '../../notation/print.ts';
+import type { AnswerForm, FeedbackItem, GradeContext, Misconception, QuaternionPart, Tolerance, VectorPart, Verdict } from '../types.ts';
+import { forbiddenForm, forbiddenVerdict } from './forbid.ts';
+import { coarseMessage, type PrecisionJudgement } from './precision.ts';
+import { DEFAULT_TOLERANCE, instructorNames, instructorValues, partTolerance, samplePoints, valuesAt } from './sample.ts';
 
 /** The student's answer read at every point, or the `unreadable` verdict that says why not. */
 export type StudentRead = { ok: true; node: Node; values: Q[]; text: string } | { ok: false; verdict: Verdict };

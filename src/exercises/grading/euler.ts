@@ -4,13 +4,13 @@
  * unit, degrees unless it says `rad`). Graded as the same orientation, so both solution branches
  * and, at gimbal lock, the whole family of equivalent triples are right (slide 62).
  */
-import { isProperEuler, Quaternion, type EulerSequence } from '../../math';
-import { quat as Qm, type Env, type Q } from '../../notation';
-import type { EulerPart, FeedbackItem, GradeContext, Tolerance, Verdict } from '../types';
-import { ExerciseError, fmt, ownMisconceptions } from './common';
-import { degrees, insideBrackets, readAngle, splitTopLevel, trimPiece, type PieceResult, type ReadAngle } from './pieces';
-import { describeRotation } from './rules';
-import { closeQ, instructorNames, partTolerance, samplePoints } from './sample';
+import { isProperEuler, Quaternion, type EulerSequence } from '../../math/index.ts';
+import { quat as Qm, type Env, type Q } from '../../notation/index.ts';
+import type { EulerPart, FeedbackItem, GradeContext, Tolerance, Verdict } from '../types.ts';
+import { ExerciseError, fmt, ownMisconceptions } from './common.ts';
+import { degrees, insideBrackets, readAngle, splitTopLevel, trimPiece, type PieceResult, type ReadAngle } from './pieces.ts';
+import { describeRotation } from './rules.ts';
+import { closeQ, instructorNames, partTolerance, samplePoints } from './sample.ts';
 
 /** Three angles as typed (radians, with how each was written). */
 export type EulerTriple = readonly [ReadAngle, ReadAngle, ReadAngle];

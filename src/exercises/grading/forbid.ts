@@ -8,9 +8,9 @@
  * then any product in the answer with at least as many factors (and as many non-real ones) whose
  * value is that product's, up to a real factor, restates it.
  */
-import { FUNCTIONS, productFactors, walk, type Env, type Node, type Q } from '../../notation';
-import type { AnswerForm, Verdict } from '../types';
-import { valuesAt } from './sample';
+import { FUNCTIONS, productFactors, walk, type Env, type Node, type Q } from '../../notation/index.ts';
+import type { AnswerForm, Verdict } from '../types.ts';
+import { valuesAt } from './sample.ts';
 
 /** The lead of the verdict for a forbidden form (the widget shows it instead of "Could not read"). */
 export const FORBIDDEN_LEAD = 'Write the result, not the expression:';

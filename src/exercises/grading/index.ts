@@ -3,26 +3,26 @@
  * exercise's own. `gradePart` is what the widget calls; `gradeTestAnswer` is what
  * `npm run check-exercises` calls for the `correct:`/`wrong:` answers written in an exercise file.
  */
-import { parse, read } from '../../notation';
-import type { AnswerPart, GradeContext, StudentAnswer, Verdict } from '../types';
-import { expectedAxisAngle, gradeAxisAngle, readAxisAngle } from './axis-angle';
-import { gradeChoice } from './choice';
-import { ExerciseError } from './common';
-import { expectedEuler, gradeEuler, readEuler } from './euler';
-import { expectedMatrix, gradeMatrix, readMatrix, toMat3 } from './matrix';
-import { gradeNumber } from './number';
-import { gradeOrientation } from './orientation';
-import { gradeQuaternion } from './quaternion';
-import { instructorNames, samplePoints, valuesAt } from './sample';
-import { gradeVector } from './vector';
+import { parse, read } from '../../notation/index.ts';
+import type { AnswerPart, GradeContext, StudentAnswer, Verdict } from '../types.ts';
+import { expectedAxisAngle, gradeAxisAngle, readAxisAngle } from './axis-angle.ts';
+import { gradeChoice } from './choice.ts';
+import { ExerciseError } from './common.ts';
+import { expectedEuler, gradeEuler, readEuler } from './euler.ts';
+import { expectedMatrix, gradeMatrix, readMatrix, toMat3 } from './matrix.ts';
+import { gradeNumber } from './number.ts';
+import { gradeOrientation } from './orientation.ts';
+import { gradeQuaternion } from './quaternion.ts';
+import { instructorNames, samplePoints, valuesAt } from './sample.ts';
+import { gradeVector } from './vector.ts';
 
-export { ExerciseError } from './common';
-export { axisAngleRotation, readAxisAngle } from './axis-angle';
-export { eulerRotation, readEuler } from './euler';
-export { matrixLatex, readMatrix, rotationOfMatrix, toMat3, worstColumn, type Rows } from './matrix';
-export { degrees } from './pieces';
-export { describeRotation, RULE_NAMES } from './rules';
-export { DEFAULT_TOLERANCE, PREVIEW_POINT, SAMPLE_POINTS, mulberry32, previewEnv, samplePoints } from './sample';
+export { ExerciseError } from './common.ts';
+export { axisAngleRotation, readAxisAngle } from './axis-angle.ts';
+export { eulerRotation, readEuler } from './euler.ts';
+export { matrixLatex, readMatrix, rotationOfMatrix, toMat3, worstColumn, type Rows } from './matrix.ts';
+export { degrees } from './pieces.ts';
+export { describeRotation, RULE_NAMES } from './rules.ts';
+export { DEFAULT_TOLERANCE, PREVIEW_POINT, SAMPLE_POINTS, mulberry32, previewEnv, samplePoints } from './sample.ts';
 
 /**
  * Grades one part. Never throws for anything a student can give: input that cannot be read is

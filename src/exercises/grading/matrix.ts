@@ -4,13 +4,13 @@
  * (`cos(30°)`, `sqrt(2)/2`). Graded entry by entry; a `rotation` part also names what makes a
  * matrix not a rotation (slides 60–62, 66: the columns are the images of the X, Y, Z axes).
  */
-import { Mat3, Quaternion } from '../../math';
-import type { Env, Q } from '../../notation';
-import type { FeedbackItem, GradeContext, MatrixPart, Tolerance, Verdict } from '../types';
-import { ExerciseError, fmt, ownMisconceptions } from './common';
-import { insideBrackets, readReal, splitTopLevel, type Piece, type PieceResult } from './pieces';
-import { describeRotation } from './rules';
-import { closeTo, instructorNames, partTolerance, samplePoints } from './sample';
+import { Mat3, Quaternion } from '../../math/index.ts';
+import type { Env, Q } from '../../notation/index.ts';
+import type { FeedbackItem, GradeContext, MatrixPart, Tolerance, Verdict } from '../types.ts';
+import { ExerciseError, fmt, ownMisconceptions } from './common.ts';
+import { insideBrackets, readReal, splitTopLevel, type Piece, type PieceResult } from './pieces.ts';
+import { describeRotation } from './rules.ts';
+import { closeTo, instructorNames, partTolerance, samplePoints } from './sample.ts';
 
 /** Rows of numbers, as written on paper. */
 export type Rows = readonly (readonly number[])[];

@@ -2,14 +2,14 @@
  * Grader of `number` parts: a real number, optionally an angle in the part's unit. An angle typed
  * with its unit (`22.5°`, `22.5 deg`) always counts as degrees, whatever the part's unit.
  */
-import { quat as Qm, usesDegrees, type Q } from '../../notation';
-import type { FeedbackItem, GradeContext, NumberPart, Verdict } from '../types';
-import { absoluteTolerance, closeVerdict, expectedValues, exerciseMisconceptions, readStudent, restatedForm, unreadable } from './common';
-import { judgePrecision } from './precision';
-import { numberRules } from './rules';
-import { closeTo, instructorNames, partTolerance, samplePoints } from './sample';
-import { parse } from '../../notation';
-import { DEG_PER_RAD } from '../../math';
+import { quat as Qm, usesDegrees, type Q } from '../../notation/index.ts';
+import type { FeedbackItem, GradeContext, NumberPart, Verdict } from '../types.ts';
+import { absoluteTolerance, closeVerdict, expectedValues, exerciseMisconceptions, readStudent, restatedForm, unreadable } from './common.ts';
+import { judgePrecision } from './precision.ts';
+import { numberRules } from './rules.ts';
+import { closeTo, instructorNames, partTolerance, samplePoints } from './sample.ts';
+import { parse } from '../../notation/index.ts';
+import { DEG_PER_RAD } from '../../math/index.ts';
 
 /** Grades a number typed as text. */
 export function gradeNumber(part: NumberPart, text: string, ctx: GradeContext): Verdict {

@@ -2,12 +2,12 @@
  * Grader of `orientation` parts: the student turned a model to match a ghost target; graded by the
  * angle between the two rotations (q and −q are the same), within `toleranceDeg`.
  */
-import { quat as Qm, type Q } from '../../notation';
-import type { FeedbackItem, GradeContext, OrientationPart, Verdict } from '../types';
-import { expectedValues, exerciseMisconceptions, fmt } from './common';
-import { describeRotation } from './rules';
-import { samplePoints } from './sample';
-import { DEG_PER_RAD } from '../../math';
+import { quat as Qm, type Q } from '../../notation/index.ts';
+import type { FeedbackItem, GradeContext, OrientationPart, Verdict } from '../types.ts';
+import { expectedValues, exerciseMisconceptions, fmt } from './common.ts';
+import { describeRotation } from './rules.ts';
+import { samplePoints } from './sample.ts';
+import { DEG_PER_RAD } from '../../math/index.ts';
 
 /** Grades the student's rotation (a quaternion, normalized here). */
 export function gradeOrientation(part: OrientationPart, student: Q, ctx: GradeContext): Verdict {

@@ -3,7 +3,7 @@
  * axis and an angle): the text is cut at its top-level separators, each piece is read in the answer
  * language, and every error keeps its position in the whole text, so the preview can mark it.
  */
-import { evaluate, parse, usesDegrees, type Env, type Node, type Q } from '../../notation';
+import { evaluate, parse, usesDegrees, type Env, type Node, type Q } from '../../notation/index.ts';
 
 /** A piece of the student's text and where it starts (0-based offset into the whole text). */
 export interface Piece {

@@ -7,9 +7,9 @@
  * A floor (default 3 significant digits) keeps `0.7 + 0.7 j` from passing: it is "close", and
  * the student is asked for more digits without losing an attempt.
  */
-import { ungroup, type Env, type Node } from '../../notation';
-import type { Q } from '../../notation';
-import { valuesAt } from './sample';
+import { ungroup, type Env, type Node } from '../../notation/index.ts';
+import type { Q } from '../../notation/index.ts';
+import { valuesAt } from './sample.ts';
 
 /** The default floor: a typed decimal needs at least this many significant digits. */
 export const DEFAULT_DIGITS = 3;

@@ -3,12 +3,12 @@
  * against the expected one, at the sample points; `rotation` equivalence accepts q and −q. Typed
  * decimals count to the precision typed (./precision), with the part's floor of digits.
  */
-import { parse, quat as Qm } from '../../notation';
-import type { FeedbackItem, GradeContext, QuaternionPart, Verdict } from '../types';
-import { absoluteTolerance, closeVerdict, differences, exerciseMisconceptions, sampleAnswer } from './common';
-import { judgePrecision } from './precision';
-import { describeAnswer, pointRules, roundedRule, rotationRules, type RuleInput } from './rules';
-import { allClose, instructorNames } from './sample';
+import { parse, quat as Qm } from '../../notation/index.ts';
+import type { FeedbackItem, GradeContext, QuaternionPart, Verdict } from '../types.ts';
+import { absoluteTolerance, closeVerdict, differences, exerciseMisconceptions, sampleAnswer } from './common.ts';
+import { judgePrecision } from './precision.ts';
+import { describeAnswer, pointRules, roundedRule, rotationRules, type RuleInput } from './rules.ts';
+import { allClose, instructorNames } from './sample.ts';
 
 const DOUBLE_COVER_NOTE =
   'You gave the negative of the reference answer. q and −q are the same rotation (every rotation has two quaternions, the double cover, slides 56–57), so this is right.';

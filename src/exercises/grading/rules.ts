@@ -9,11 +9,11 @@
  * sandwich-reversed, unrotated, not-a-point, length, rounded, negated (on an accepted −q),
  * negated-exact, orientation-off, describe; the graders add choice, choice-count and exercise.
  */
-import { productFactors, quat as Qm, ungroup, walk, type Env, type Node, type Q } from '../../notation';
-import type { FeedbackItem, Tolerance } from '../types';
-import { fmt, fmtApart, fmtQ } from './common';
-import { allClose, closeQ, closeTo, valuesAt } from './sample';
-import { DEG_PER_RAD, RAD_PER_DEG } from '../../math';
+import { productFactors, quat as Qm, ungroup, walk, type Env, type Node, type Q } from '../../notation/index.ts';
+import type { FeedbackItem, Tolerance } from '../types.ts';
+import { fmt, fmtApart, fmtQ } from './common.ts';
+import { allClose, closeQ, closeTo, valuesAt } from './sample.ts';
+import { DEG_PER_RAD, RAD_PER_DEG } from '../../math/index.ts';
 
 /** Every rule name a feedback item can carry (what `rule:` of a wrong test answer may name). */
 export const RULE_NAMES: readonly string[] = [

@@ -4,10 +4,10 @@
  * seed, so a verdict is the same on every machine and every reload (the idea of STACK's and
  * PrairieLearn's symbolic checks, without a computer algebra system).
  */
-import { evaluate, parse, type Env, type EvaluateOptions, type Node, type Q } from '../../notation';
-import type { ExprError } from '../../notation';
-import type { GradeContext, Tolerance } from '../types';
-import { hashString, mulberry32 } from '../../math';
+import { evaluate, parse, type Env, type EvaluateOptions, type Node, type Q } from '../../notation/index.ts';
+import type { ExprError } from '../../notation/index.ts';
+import type { GradeContext, Tolerance } from '../types.ts';
+import { hashString, mulberry32 } from '../../math/index.ts';
 
 export { mulberry32 };
 

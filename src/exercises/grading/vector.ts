@@ -4,12 +4,12 @@
  * in the exercise's variables, compared component-wise at the sample points. Typed decimals count
  * to the precision typed (./precision).
  */
-import { evaluate, quat as Qm, type Node, type Q } from '../../notation';
-import type { FeedbackItem, GradeContext, VectorPart, Verdict } from '../types';
-import { absoluteTolerance, closeVerdict, differences, exerciseMisconceptions, expectedValues, fmt, fmtQ, sampleAnswer } from './common';
-import { judgePrecision } from './precision';
-import { pointRules, roundedRule, type RuleInput } from './rules';
-import { allClose, closeTo, previewEnv } from './sample';
+import { evaluate, quat as Qm, type Node, type Q } from '../../notation/index.ts';
+import type { FeedbackItem, GradeContext, VectorPart, Verdict } from '../types.ts';
+import { absoluteTolerance, closeVerdict, differences, exerciseMisconceptions, expectedValues, fmt, fmtQ, sampleAnswer } from './common.ts';
+import { judgePrecision } from './precision.ts';
+import { pointRules, roundedRule, type RuleInput } from './rules.ts';
+import { allClose, closeTo, previewEnv } from './sample.ts';
 
 /** Grades a vector typed as text. */
 export function gradeVector(part: VectorPart, text: string, ctx: GradeContext): Verdict {

@@ -5,8 +5,8 @@
  * exercise. The convention line (Y up, left is positive) is only shown where an answer is a rotation,
  * a point or an orientation; plain algebra (complex numbers, the product table) does not need it.
  */
-import { evaluate, parse, quat as Qm } from '../../notation';
-import type { AnswerPart, Params } from '../types';
+import { evaluate, parse, quat as Qm } from '../../notation/index.ts';
+import type { AnswerPart, Params } from '../types.ts';
 
 /** The help of one part: what to type, with example forms. */
 export interface PartHelp {
