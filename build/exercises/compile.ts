@@ -10,8 +10,9 @@ import { RULE_NAMES, validatePart } from '../../src/exercises/grading/index.ts';
 import { needsConvention } from '../../src/exercises/widget/help.ts';
 import type { AnswerPart, Choice, Exercise, ExerciseVariant, Misconception, Params, Tolerance } from '../../src/exercises/types.ts';
 import { drawParams, interpolate, InterpolationError, paramValues, type ParamSpec } from './params.ts';
-import { closestName, DEFAULT_VARIANTS, ID_PATTERN, listText, validateFrontMatter, type FrontMatter, type RawPart } from './schema.ts';
+import { closestName, DEFAULT_VARIANTS, ID_PATTERN, listText, quoteList, validateFrontMatter, type FrontMatter, type RawPart } from './schema.ts';
 import { SourceLayoutError, splitSource } from './source.ts';
+import { yamlMessage } from './yaml-messages.ts';
 import { unclosedMathLines } from './math-delimiters.ts';
 
 /** One malformed exercise file; `messages` are the problems, each without the file name. */
@@ -103,22 +104,7 @@ export function parseExerciseSource(text: string, file: string, expectedId: stri
       braceLines.map(({ n }) => `line ${n}: a value that starts with "{{" must be put in quotes, like "{{theta}}" (in YAML an opening brace starts a mapping)`),
     );
   const doc = parseDocument(layout.frontMatter, { prettyErrors: true, uniqueKeys: true });
-  if (doc.errors.length) {
-    throw new ExerciseFormatError(
-      file,
-      doc.errors.slice(0, 3).map((e) => {
-        const line = e.linePos?.[0]?.line;
-        const reason = e.message.split('\n')[0].replace(/ at line \d+, column \d+:?$/, '');
-        // The usual cause for instructors: a colon followed by a space inside unquoted text.
-        const tip = /compact mappings|mapping values are not allowed|Implicit map keys/i.test(reason)
-          ? ' (text that contains ": " must be put in quotes, or written on the next lines after "feedback: |")'
-          : /flow|Unexpected scalar/i.test(reason) && layout.frontMatter.includes('{{')
-            ? ' (a value that starts with "{{" must be put in quotes, and lists of such values written as lines starting with "- ", not [ … ])'
-            : '';
-        return `${line ? `line ${line + layout.frontMatterLine - 1}: ` : ''}the front matter is not valid YAML: ${reason}${tip}`;
-      }),
-    );
-  }
+  if (doc.errors.length) throw new ExerciseFormatError(file, [yamlMessage(layout.frontMatter, layout.frontMatterLine, doc.errors)]);
   const validated = validateFrontMatter(doc.toJS());
   if (!validated.ok) throw new ExerciseFormatError(file, validated.messages);
   const unclosed = unclosedMathLines(layout.bodyLines, layout.bodyLine);
@@ -312,7 +298,7 @@ function checkTestShapes(
     }
     if (Array.isArray(value)) {
       if (LIST_KINDS.has(part.kind)) return listText(value);
-      problems.push(`${where}: a ${part.kind} answer is one piece of text, not a list: put it in quotes ("${listText(value)}")`);
+      problems.push(`${where}: a ${part.kind} answer is one piece of text, not a YAML list: ${quoteList(value)}`);
       return undefined;
     }
     return String(value);
@@ -361,13 +347,14 @@ function checkTestShapes(
       const best = closestName(w.rule, RULE_NAMES);
       problems.push(`${where}.rule "${w.rule}" is not a rule name${best ? ` (did you mean "${best}"?)` : ''}: the rules are listed in exercises/README.md`);
     }
-    const value = asValue(parts[k], w.answer, where);
+    const value = asValue(parts[k], w.answer, typeof entry === 'object' && !Array.isArray(entry) ? `${where}.answer` : where);
     if (value !== undefined) wrong.push({ part: partId, answer: value, feedback: w.feedback, rule: w.rule, where });
   });
 
   if (gradable.length > 0) {
     if (correct.length === 0) problems.push('correct: list at least one correct answer (the self-test grades it and expects "correct")');
-    if (wrong.length === 0) problems.push('wrong: list at least one wrong answer (the self-test grades it and expects "not correct" with its feedback)');
+    // A wrong answer that was listed but rejected above already has its message.
+    if (wrong.length === 0 && (fm.wrong ?? []).length === 0) problems.push('wrong: list at least one wrong answer (the self-test grades it and expects "not correct" with its feedback)');
   }
   return { correct, wrong };
 }

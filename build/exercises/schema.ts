@@ -55,7 +55,11 @@ const fields = <T extends v.ObjectEntries>(entries: T) =>
 /** An answer in the answer language: YAML may read `1` or `-1` as a number, which is fine. */
 const answerText = () =>
   v.pipe(
-    v.union([v.string(), v.number()], (i) => `must be an answer in the answer language (like "j" or "(1 + j)/sqrt(2)"), got ${quote(i.input)}`),
+    v.union([v.string(), v.number()], (i) =>
+      Array.isArray(i.input)
+        ? `is one piece of text in the answer language, not a YAML list: ${quoteList(i.input)}`
+        : `must be an answer in the answer language (like "j" or "(1 + j)/sqrt(2)"), got ${quote(i.input)}`,
+    ),
     v.transform((x) => String(x).trim()),
     v.minLength(1, 'must not be empty'),
   );
@@ -66,6 +70,17 @@ const answerText = () =>
  */
 export function listText(value: unknown): string {
   return Array.isArray(value) ? `[${value.map(listText).join(', ')}]` : String(value);
+}
+
+/**
+ * What to write instead of an unquoted YAML list (`[1, 2, 3]`) where one piece of text is expected:
+ * the same in quotes, and for three plain values the vector in round brackets the answer language reads.
+ */
+export function quoteList(value: readonly unknown[]): string {
+  const vector = value.length === 3 && value.every((x) => !Array.isArray(x) && (typeof x !== 'object' || x === null));
+  return vector
+    ? `put it in quotes, and write a vector in round brackets: "(${value.join(', ')})" (YAML reads [ … ] without quotes as a list)`
+    : `put it in quotes: "${listText(value)}" (YAML reads [ … ] without quotes as a list)`;
 }
 
 type Nested = string | number | readonly Nested[];
