@@ -2,8 +2,9 @@ import { defineConfig } from '@playwright/test';
 // @ts-expect-error plain ES module without types, shared with scripts/ensure-browser.mjs
 import { findChromium, CHROMIUM_ARGS } from './scripts/browser.mjs';
 
+import { BASE_URL, DEFAULT_VIEWPORT, E2E_PORT as PORT } from './tests/e2e/site-url';
+
 const browser = findChromium() as { path: string } | undefined;
-const PORT = Number(process.env.E2E_PORT ?? 4317);
 // E2E_DIST lets several working copies of the build be tested side by side (default: dist/).
 const DIST = process.env.E2E_DIST ?? 'dist';
 
@@ -16,7 +17,8 @@ export default defineConfig({
   expect: { timeout: 10_000 },
   reporter: process.env.CI ? [['list'], ['./tests/e2e/summary-reporter.ts']] : [['list'], ['./tests/e2e/summary-reporter.ts']],
   use: {
-    baseURL: `http://127.0.0.1:${PORT}/`,
+    baseURL: BASE_URL,
+    viewport: DEFAULT_VIEWPORT,
     browserName: 'chromium',
     launchOptions: {
       executablePath: browser?.path,

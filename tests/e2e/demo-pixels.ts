@@ -81,3 +81,27 @@ export async function waitForVisibleDemos(page: Page): Promise<void> {
     }),
   );
 }
+
+/**
+ * Waits until a demo's picture stands: a 3D figure has drawn a frame and draws no more over two
+ * animation frames (the stage renders on demand); an SVG figure is laid out after two frames.
+ */
+export async function pictureSettled(demo: Locator): Promise<void> {
+  const figure = demo.locator('.demo-figure');
+  if ((await figure.locator('canvas').count()) > 0) await figure.and(demo.page().locator('[data-frames]:not([data-frames="0"])')).waitFor();
+  await figure.evaluate(async (el) => {
+    const frame = () => new Promise((r) => requestAnimationFrame(r));
+    for (let last = el.getAttribute('data-frames'); ; ) {
+      await frame();
+      await frame();
+      const now = el.getAttribute('data-frames');
+      if (now === last) return;
+      last = now;
+    }
+  });
+}
+
+/** The text of all readouts and the status (what a student reads next to the picture). */
+export async function demoNumbers(demo: Locator): Promise<string> {
+  return (await demo.locator('.demo-readouts, .demo-status').allInnerTexts()).join('\n');
+}

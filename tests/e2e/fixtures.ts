@@ -1,8 +1,15 @@
 /**
- * The shared Playwright fixture: every test fails if the page logs a console error or warning, or
+ * The shared Playwright fixtures: every test fails if the page logs a console error or warning, or
  * throws an uncaught error. Import `test` and `expect` from here, not from @playwright/test.
+ *
+ * `test` gives each test a fresh browser context and page. `pageSharingTest` gives the tests of one
+ * worker one page that lives as long as the worker: a test then moves through the site as a student
+ * does (hash navigation with `showRoute`, no reload), which saves a new context and a page load (about
+ * 1.5 s on two cores with software WebGL) per test. Each test still starts at the viewport and media
+ * it asks for, with no routes held and empty storage.
  */
 import { test as base, expect, type Page } from '@playwright/test';
+import { BASE_URL, DEFAULT_VIEWPORT } from './site-url';
 
 export interface ConsoleWatch {
   /** Messages collected so far (type: text). */
@@ -16,12 +23,17 @@ export const test = base.extend<{ consoleWatch: ConsoleWatch }>({
     async ({ page }, use, testInfo) => {
       const messages: string[] = [];
       const allowed: RegExp[] = [];
-      page.on('console', (msg) => {
+      const onConsole = (msg: import('@playwright/test').ConsoleMessage): void => {
         const type = msg.type();
         if (type === 'error' || type === 'warning') messages.push(`${type}: ${msg.text()} (${msg.location().url})`);
-      });
-      page.on('pageerror', (error) => messages.push(`pageerror: ${error.message}`));
+      };
+      const onPageError = (error: Error): void => void messages.push(`pageerror: ${error.message}`);
+      page.on('console', onConsole);
+      page.on('pageerror', onPageError);
       await use({ messages, allow: (p) => allowed.push(p) });
+      // A shared page outlives the test: the next test collects its own messages.
+      page.off('console', onConsole);
+      page.off('pageerror', onPageError);
       const unexpected = messages.filter((m) => !allowed.some((p) => p.test(m)));
       if (testInfo.status === testInfo.expectedStatus) {
         expect(unexpected, 'console errors, warnings or page errors').toEqual([]);
@@ -29,6 +41,32 @@ export const test = base.extend<{ consoleWatch: ConsoleWatch }>({
     },
     { auto: true },
   ],
+});
+
+/** One page per worker, handed to each test as `page` (see the module comment). */
+export const pageSharingTest = test.extend<object, { workerPage: { page: Page | null } }>({
+  workerPage: [
+    async ({ browser }, use) => {
+      const holder: { page: Page | null } = { page: null };
+      await use(holder);
+      await holder.page?.context().close();
+    },
+    { scope: 'worker' },
+  ],
+  page: async ({ workerPage, browser, viewport }, use) => {
+    // A test that crashed or closed the page leaves a new one for the next.
+    if (!workerPage.page || workerPage.page.isClosed()) {
+      await workerPage.page?.context().close().catch(() => {});
+      const context = await browser.newContext({ baseURL: BASE_URL, viewport: DEFAULT_VIEWPORT });
+      workerPage.page = await context.newPage();
+    }
+    const page = workerPage.page;
+    await page.setViewportSize(viewport ?? DEFAULT_VIEWPORT);
+    await page.emulateMedia({ colorScheme: 'light', reducedMotion: 'no-preference', media: 'screen' });
+    if (page.url().startsWith(BASE_URL)) await page.evaluate(() => (localStorage.clear(), sessionStorage.clear()));
+    await use(page);
+    await page.unrouteAll({ behavior: 'ignoreErrors' });
+  },
 });
 
 export { expect };
@@ -39,6 +77,21 @@ const asHash = (hash: string): string => (hash.startsWith('#') ? hash : '#' + ha
 export async function openRoute(page: Page, hash: string): Promise<void> {
   await page.goto(`./${asHash(hash)}`);
   await page.locator('main#main[data-route]:not([aria-busy])').waitFor();
+  await expect(page.locator('main#main .loading')).toHaveCount(0);
+}
+
+/**
+ * Shows a route in a fresh state: by hash navigation when the page already holds the site (the
+ * shell disposes the old view and mounts the new one), by loading the page otherwise. Showing the
+ * route the page is on passes through the not-found page first, so the view is mounted anew.
+ */
+export async function showRoute(page: Page, hash: string): Promise<void> {
+  const onSite = page.url().startsWith(BASE_URL) && (await page.locator('main#main[data-route]').count()) > 0;
+  if (!onSite) return openRoute(page, hash);
+  if ((await page.evaluate(() => location.hash)) === asHash(hash) || new URL(page.url()).hash === asHash(hash)) {
+    await goToRoute(page, '#/e2e-fresh-view');
+  }
+  await goToRoute(page, hash);
   await expect(page.locator('main#main .loading')).toHaveCount(0);
 }
 

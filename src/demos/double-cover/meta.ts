@@ -8,7 +8,7 @@ export const meta = defineMeta({
   label: 'Double cover demo: q and −q',
   description:
     'An object rotated by angle α about a fixed axis, with its quaternion drawn on a circle: at α = 360° the object is back where it started but the quaternion is −q; only at 720° is it q again.',
-  placeholder: { wide: 22, medium: 22, narrow: 22 },
+  placeholder: { wide: 52.5, medium: 55.7, narrow: 74 },
   keys: [
     { key: 'alpha', doc: 'the turn, degrees, 0…720' },
     { key: 'axis', doc: '`y` \\| `x` \\| `z` \\| `diagonal`' },

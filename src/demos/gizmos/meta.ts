@@ -8,7 +8,7 @@ export const meta = defineMeta({
   label: 'Gizmos demo: rotate, translate, scale',
   description:
     'A model with the editor gizmos of a 3D tool: rotation rings and a free trackball, translation arrows and planes, scale handles per axis and a uniform one (Red = X, Green = Y, Blue = Z), with readouts of the quaternion, the Euler angles (degrees) and the matrix.',
-  placeholder: { wide: 22, medium: 22, narrow: 22 },
+  placeholder: { wide: 46.6, medium: 57.8, narrow: 81.2 },
   keys: [
     { key: 'mode', doc: '`rotate` \\| `translate` \\| `scale`' },
     { key: 'space', doc: '`world` \\| `local`' },

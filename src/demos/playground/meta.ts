@@ -8,7 +8,7 @@ export const meta = defineMeta({
   label: 'Representations playground',
   description:
     'One rotation written every way at once: quaternion, axis + angle, rotation vector, Euler angles (any of 24 sequences), 3×3 matrix, roll/pitch/yaw, and how Unity, Unreal and OpenGL would store it; editing any field updates the others.',
-  placeholder: { wide: 22, medium: 22, narrow: 22 },
+  placeholder: { wide: 122.7, medium: 168.7, narrow: 230.9 },
   keys: [
     { key: 'q', doc: '`x,y,z,w` (normalized; not the zero quaternion)' },
     { key: 'seq', doc: 'one of the 24 Euler sequences (`XYZ`, `zxz`, …)' },

@@ -7,7 +7,7 @@ import type { Page } from '@playwright/test';
 import { demoFolderNames } from '../../../build/demo-folders';
 
 const DEMO_NAMES = demoFolderNames();
-import { test, expect, openRoute } from '../fixtures';
+import { pageSharingTest as test, expect, showRoute } from '../fixtures';
 
 interface Box {
   text: string;
@@ -71,7 +71,7 @@ for (const [label, viewport] of [
 
     for (const name of DEMO_NAMES) {
       test(`${name}: no two visible labels overlap, nor a label and a caption`, async ({ page }) => {
-        await openRoute(page, `#/demo/${name}`);
+        await showRoute(page, `#/demo/${name}`);
         await settled(page);
         const views = await labelBoxes(page);
         expect(views.flat().length, 'the demo has labels or captions to check').toBeGreaterThan(0);
@@ -80,7 +80,7 @@ for (const [label, viewport] of [
     }
 
     test('slide 54 (rotate-point composing two rotations): no labels overlap', async ({ page }) => {
-      await openRoute(page, '#/slide/54');
+      await showRoute(page, '#/slide/54');
       await page.locator('rotation-demo').scrollIntoViewIfNeeded();
       await expect(page.locator('rotation-demo')).toHaveAttribute('data-state', 'mounted', { timeout: 30_000 });
       await settled(page);

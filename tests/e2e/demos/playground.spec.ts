@@ -1,4 +1,4 @@
-import { test, expect, openRoute } from '../fixtures';
+import { pageSharingTest as test, test as freshPageTest, expect, openRoute, showRoute } from '../fixtures';
 import type { Locator, Page } from '@playwright/test';
 
 // The representations playground (issue 8): one rotation, every field, the model, the URL, the engines.
@@ -56,7 +56,7 @@ test.describe('typing in each field updates every other field and the model', ()
   ];
   for (const [id, texts] of cases) {
     test(`${id}`, async ({ page }) => {
-      await openRoute(page, '#/demo/playground?q=0,0,0,1');
+      await showRoute(page, '#/demo/playground?q=0,0,0,1');
       await expect(field(page, 'components').locator('input').nth(3)).toHaveValue('1');
       await typeInto(page, id, texts);
       await expectLeftTurnEverywhere(page, id);
@@ -67,7 +67,7 @@ test.describe('typing in each field updates every other field and the model', ()
 });
 
 test('invalid input is marked in its field, with a message, and changes nothing else', async ({ page }) => {
-  await openRoute(page, '#/demo/playground?q=0,0.70710678,0,0.70710678');
+  await showRoute(page, '#/demo/playground?q=0,0.70710678,0,0.70710678');
   await expect.poll(() => values(page, 'rpy')).toEqual(['90', '0', '0']);
   const before = await values(page, 'matrix');
   const url = page.url();
@@ -93,7 +93,7 @@ test('invalid input is marked in its field, with a message, and changes nothing 
   await expect(box).not.toHaveAttribute('aria-invalid', 'true');
 });
 
-test('the URL restores the state, and follows edits without adding history entries', async ({ page }) => {
+freshPageTest('the URL restores the state, and follows edits without adding history entries', async ({ page }) => {
   await openRoute(page, '#/demo/playground?q=0,1,0,0&seq=ZXZ&digits=2');
   await expect.poll(() => values(page, 'components')).toEqual(['0', '1', '0', '0']);
   await expect(field(page, 'euler').locator('select')).toHaveValue('ZXZ');
@@ -112,13 +112,13 @@ test('the URL restores the state, and follows edits without adding history entri
 });
 
 test('a bad link says what it could not read and shows a rotation anyway', async ({ page }) => {
-  await openRoute(page, '#/demo/playground?q=1,2,3');
+  await showRoute(page, '#/demo/playground?q=1,2,3');
   await expect(page.getByRole('note').filter({ hasText: 'Ignored in the link' })).toContainText('is not four numbers x,y,z,w');
   await expect(field(page, 'rpy').locator('input').first()).toHaveValue('30');
 });
 
 test('at gimbal lock the Euler field shows the family of angles and the one chosen', async ({ page }) => {
-  await openRoute(page, '#/demo/playground?q=0,0.70710678,0,0.70710678');
+  await showRoute(page, '#/demo/playground?q=0,0.70710678,0,0.70710678');
   const note = field(page, 'euler').locator('.pg-gimbal');
   await expect(note).toBeVisible();
   await expect(note).toContainText('A whole family of angles gives this rotation');
@@ -129,10 +129,10 @@ test('at gimbal lock the Euler field shows the family of angles and the one chos
   expect(await values(page, 'components')).toEqual(['0', S, '0', S]);
 });
 
-test.describe('engine panel', () => {
-  test.use({ permissions: ['clipboard-read', 'clipboard-write'] });
+freshPageTest.describe('engine panel', () => {
+  freshPageTest.use({ permissions: ['clipboard-read', 'clipboard-write'] });
 
-  test('copy buttons put the shown line on the clipboard', async ({ page }) => {
+  freshPageTest('copy buttons put the shown line on the clipboard', async ({ page }) => {
     await openRoute(page, '#/demo/playground?q=0,0.70710678,0,0.70710678');
     const checks: [string, string, string][] = [
       ['unity', 'Quaternion.Euler (degrees; z, then x, then y)', 'transform.rotation = Quaternion.Euler(0, -90, 0);'],
@@ -150,7 +150,7 @@ test.describe('engine panel', () => {
     }
   });
 
-  test('a refused clipboard gets a message instead of silence', async ({ page }) => {
+  freshPageTest('a refused clipboard gets a message instead of silence', async ({ page }) => {
     await openRoute(page, '#/demo/playground');
     await page.evaluate(() => {
       navigator.clipboard.writeText = () => Promise.reject(new DOMException('denied', 'NotAllowedError'));
@@ -160,7 +160,7 @@ test.describe('engine panel', () => {
     await expect(card.getByRole('status')).toContainText('Could not copy');
   });
 
-  test('paste from engine reads a line back into every field', async ({ page }) => {
+  freshPageTest('paste from engine reads a line back into every field', async ({ page }) => {
     await openRoute(page, '#/demo/playground?q=0,0,0,1');
     const area = page.getByLabel('A line of code or printed output');
     await area.fill('transform.rotation = Quaternion.Euler(0, -90, 0);');
@@ -183,7 +183,7 @@ test.describe('engine panel', () => {
 });
 
 test('dragging the model turns the rotation, and the fields follow', async ({ page }) => {
-  await openRoute(page, '#/demo/playground?q=0,0,0,1');
+  await showRoute(page, '#/demo/playground?q=0,0,0,1');
   const view = page.locator('.demo-view').first();
   await view.focus();
   await page.keyboard.press('ArrowRight');
@@ -198,7 +198,7 @@ test.describe('accessibility', () => {
   for (const colorScheme of ['light', 'dark'] as const) {
     test(`axe finds no serious problem (${colorScheme}), also with an error shown`, async ({ page }) => {
       await page.emulateMedia({ colorScheme });
-      await openRoute(page, '#/demo/playground?q=0,0.70710678,0,0.70710678');
+      await showRoute(page, '#/demo/playground?q=0,0.70710678,0,0.70710678');
       await expect.poll(() => values(page, 'rpy')).toEqual(['90', '0', '0']);
       await field(page, 'axisAngle').locator('input').first().fill('x');
       const { default: AxeBuilder } = await import('@axe-core/playwright');

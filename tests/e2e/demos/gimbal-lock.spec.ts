@@ -1,0 +1,109 @@
+/**
+ * The gimbal-lock demo's behaviour (slide 62): the lock at the middle angle's limit (±90° for XYZ,
+ * 0° for ZXZ), a and c turning about one axis there, the quaternion copy that never locks (keys, mouse,
+ * finger), reduced motion, and the slide's demos mounting only when near.
+ */
+import type { Locator, Page } from '@playwright/test';
+import { pageSharingTest as test, test as freshPageTest, expect, showRoute } from '../fixtures';
+import { demoNumbers as numbers, demoStats, pictureSettled, waitForVisibleDemos } from '../demo-pixels';
+import { openDemo, touchDrag } from './open-demo';
+
+test.describe('gimbal-lock', () => {
+  const status = (root: Locator) => root.locator('.demo-status');
+
+  for (const where of ['alone', 62] as const) {
+    test(`${where === 'alone' ? 'alone' : 'on slide 62'}: "Gimbal lock" at middle angle 90°, not at 45°`, async ({ page }) => {
+      const root = await openDemo(page, 'gimbal-lock', where);
+      const b = root.getByRole('slider', { name: /^b:/ });
+      await b.focus();
+      await page.keyboard.press('End'); // b = 90°
+      await expect(b).toHaveValue('90');
+      await expect(status(root)).toHaveText(/^Gimbal lock/);
+      await expect(root.locator('.demo-badge')).toBeVisible();
+      for (let i = 0; i < 45; i++) await page.keyboard.press('ArrowLeft');
+      await expect(b).toHaveValue('45');
+      await expect(status(root)).not.toHaveText(/^Gimbal lock/);
+      await expect(status(root)).toHaveText(/^No gimbal lock/);
+      await expect(root.locator('.demo-badge')).toBeHidden();
+    });
+  }
+
+  test('at the lock, sliders a and c turn the model about the same axis', async ({ page }) => {
+    const root = await openDemo(page, 'gimbal-lock', 'alone', '?seq=XYZ&a=20&b=90&c=30');
+    await expect(status(root)).toHaveText(/^Gimbal lock/);
+    const axisA = await root.locator('.demo-readout').filter({ hasText: /^axis of a/ }).locator('.demo-readout-items').innerText();
+    const axisC = await root.locator('.demo-readout').filter({ hasText: /^axis of c/ }).locator('.demo-readout-items').innerText();
+    expect(axisA).toBe(axisC);
+    await expect(root.locator('.demo-readout').filter({ hasText: /^a∠c/ })).toContainText('0.0°');
+  });
+
+  test('"Go to gimbal lock" reaches the lock for ZXZ at b = 0°, and the sequence menu works from the keyboard', async ({ page }) => {
+    const root = await openDemo(page, 'gimbal-lock', 'alone', '?seq=ZXZ');
+    await expect(status(root)).toHaveText(/^No gimbal lock/);
+    await root.getByRole('button', { name: 'Go to gimbal lock' }).press('Enter');
+    await expect(status(root)).toHaveText(/^Gimbal lock/);
+    await expect(root.getByRole('slider', { name: /^b:/ })).toHaveValue('0');
+    const seq = root.getByRole('combobox', { name: 'Euler sequence' });
+    await seq.focus();
+    await page.keyboard.press('ArrowDown');
+    await expect(seq).not.toHaveValue('ZXZ');
+    // Same orientation, another sequence: no longer at its lock.
+    await expect(status(root)).not.toHaveText(/^Gimbal lock/);
+    await root.getByRole('button', { name: 'Reset' }).press('Enter');
+    await expect(status(root)).toHaveText(/^No gimbal lock/);
+  });
+
+  test('the quaternion copy turns with the arrow keys and a mouse drag, also at gimbal lock', async ({ page }) => {
+    const root = await openDemo(page, 'gimbal-lock', 'alone', '?b=90');
+    const q = root.locator('.demo-readout').filter({ hasText: /^q/ }).first();
+    const before = await q.innerText();
+    const view = root.getByRole('group', { name: /Quaternion-controlled aircraft/ });
+    await view.focus();
+    await page.keyboard.press('ArrowUp');
+    await expect(q).not.toHaveText(before);
+    const afterKey = await q.innerText();
+    const box = (await view.boundingBox())!;
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.down();
+    await page.mouse.move(box.x + box.width / 2 + 40, box.y + box.height / 2 + 10, { steps: 4 });
+    await page.mouse.up();
+    await expect(q).not.toHaveText(afterKey);
+  });
+
+  test('a bad deep link is ignored with a message, not an error', async ({ page }) => {
+    const root = await openDemo(page, 'gimbal-lock', 'alone', '?seq=QQQ&b=abc');
+    await expect(root.getByRole('note')).toContainText('seq="QQQ" is not one of');
+    await expect(root.getByRole('combobox', { name: 'Euler sequence' })).toHaveValue('XYZ');
+  });
+});
+test.describe('touch', () => {
+  freshPageTest.use({ hasTouch: true, viewport: { width: 375, height: 740 } });
+
+  freshPageTest('a finger turns the quaternion copy of the gimbal demo', async ({ page }) => {
+    const root = await openDemo(page, 'gimbal-lock', 'alone');
+    const view = root.getByRole('group', { name: /Quaternion-controlled aircraft/ });
+    await view.scrollIntoViewIfNeeded();
+    const q = root.locator('.demo-readout').filter({ hasText: /^q/ }).first();
+    const before = await q.innerText();
+    const box = (await view.boundingBox())!;
+    await touchDrag(page, box.x + box.width / 2, box.y + box.height / 2, 60, 20);
+    await expect(q).not.toHaveText(before);
+  });});
+
+test('with reduced motion, "Go to gimbal lock" jumps there at once', async ({ page }) => {
+  await page.emulateMedia({ reducedMotion: 'reduce' });
+  const root = await openDemo(page, 'gimbal-lock', 'alone');
+  await pictureSettled(root);
+  const before = await demoStats(page);
+  await root.getByRole('button', { name: 'Go to gimbal lock' }).click();
+  await expect(root.locator('.demo-status')).toHaveText(/^Gimbal lock/);
+  await page.waitForTimeout(500);
+  // One frame for the jump, maybe one more when the longer status text resizes the figure; the animation would take ~40.
+  expect((await demoStats(page)).frames - before.frames, 'frames for the jump').toBeLessThanOrEqual(3);
+});
+test('embedded demos mount when scrolled near and the page never holds more than a few contexts', async ({ page }) => {
+  await showRoute(page, '#/slide/62');
+  await waitForVisibleDemos(page);
+  const stats = await demoStats(page);
+  expect(stats.liveContexts).toBeLessThanOrEqual(2);
+});

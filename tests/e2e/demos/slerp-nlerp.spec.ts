@@ -1,0 +1,108 @@
+/**
+ * The slerp-nlerp demo's behaviour (slide 58): SLERP turns at constant speed and LERP loses length,
+ * the negative pair and the shortest path, play, every control from the keyboard, embedded in 58.
+ */
+import type { Locator, Page } from '@playwright/test';
+import { pageSharingTest as test, expect, showRoute } from '../fixtures';
+import { pictureSettled } from '../demo-pixels';
+import { demoRegion, expectNotBlank, expectPictureChanges, picture, readoutTitled } from './open-demo';
+
+test.describe('slerp-nlerp', () => {
+  const region = (page: Page) => demoRegion(page, /LERP, NLERP and SLERP demo/);
+  const methodLine = (root: Locator, i: number) => root.locator('.demo-method-line').nth(i);
+
+  test('alone: not blank; t changes picture and readouts; SLERP turns linearly, LERP loses length', async ({ page }) => {
+    await showRoute(page, '#/demo/slerp-nlerp?preset=wide&t=0');
+    const root = region(page);
+    await pictureSettled(root);
+    await expectNotBlank(root);
+    const before = await picture(root);
+    const slerpLine = methodLine(root, 2);
+    await expect(slerpLine).toContainText('turned 0.0°');
+    const t = root.getByLabel('Interpolation t');
+    await t.focus();
+    for (let i = 0; i < 5; i++) await page.keyboard.press('PageUp'); // 5 × 0.1
+    await expect(t).toHaveValue('0.5');
+    await expect(slerpLine).toContainText('turned 85.0°'); // half of 170°
+    await expect(methodLine(root, 1)).toContainText('turned 85.0°'); // NLERP meets SLERP at ½
+    await expect(methodLine(root, 0)).toContainText(/\|q\| 0\.7\d\d/); // LERP: cos(42.5°) = 0.737
+    await page.keyboard.press('ArrowLeft');
+    await page.keyboard.press('ArrowLeft'); // t = 0.48 (the speed readout stays the same for SLERP)
+    await expect(slerpLine).toContainText('speed 170.0°/t');
+    await expectPictureChanges(root, before);
+  });
+
+  test('alone: the negative pair goes the long way without the shortest path', async ({ page }) => {
+    await showRoute(page, '#/demo/slerp-nlerp?preset=negative&t=1');
+    const root = region(page);
+    await pictureSettled(root);
+    const keys = readoutTitled(root, 'Keys');
+    await expect(keys).toContainText('the short way, 60°');
+    await expect(methodLine(root, 2)).toContainText('turned 60.0°');
+    const before = await picture(root);
+    const toggle = root.getByLabel(/Shortest path/);
+    await toggle.focus();
+    await page.keyboard.press('Space');
+    await expect(toggle).not.toBeChecked();
+    await expect(keys).toContainText('the long way round, 300°');
+    await expect(methodLine(root, 2)).toContainText('turned 300.0°');
+    await expect(root.locator('.plot-tick', { hasText: '360°' })).toHaveCount(1);
+    await expectPictureChanges(root, before);
+  });
+
+  test('alone: every control works from the keyboard', async ({ page }) => {
+    await showRoute(page, '#/demo/slerp-nlerp?preset=quarter&t=0');
+    const root = region(page);
+    await pictureSettled(root);
+    const t = root.getByLabel('Interpolation t');
+
+    await root.getByRole('button', { name: 'Play' }).press('Enter');
+    await expect.poll(async () => Number(await t.inputValue()), { timeout: 10_000 }).toBe(1);
+    await expect(root.getByRole('button', { name: 'Play again from t = 0' })).toBeVisible();
+
+    const keys = readoutTitled(root, 'Keys');
+    const preset = root.getByLabel('Keys', { exact: true });
+    await preset.focus();
+    await page.keyboard.press('ArrowDown');
+    await expect(preset).toHaveValue('wide');
+    await expect(keys).toContainText('170°');
+
+    const slerpQ = root.locator('.demo-readout.method-slerp');
+    const qBefore = await slerpQ.textContent();
+    await root.getByRole('button', { name: 'Negate b (same orientation)' }).press('Enter');
+    await expect(preset).toHaveValue('custom');
+    await expect(keys).toContainText('flipped to −b');
+    await expect(slerpQ).toHaveText(qBefore!); // shortest path: the same interpolation
+
+    await root.getByText('Set the keys with sliders').press('Enter');
+    const yawB = root.getByLabel('b: yaw (Y)');
+    await yawB.focus();
+    const before = await picture(root);
+    await page.keyboard.press('ArrowRight');
+    await expect(slerpQ).not.toHaveText(qBefore!);
+    await expectPictureChanges(root, before);
+    for (const name of ['a: yaw (Y)', 'a: pitch (X)', 'a: roll (Z)', 'b: pitch (X)', 'b: roll (Z)']) {
+      const s = root.getByLabel(name);
+      const v = await s.inputValue();
+      await s.focus();
+      await page.keyboard.press(v === (await s.getAttribute('max')) ? 'ArrowDown' : 'ArrowUp');
+      await expect(s, name).not.toHaveValue(v);
+    }
+  });
+
+  test('embedded in slide 58: renders and responds to t', async ({ page }) => {
+    await showRoute(page, '#/slide/58');
+    const element = page.locator('rotation-demo[name="slerp-nlerp"]');
+    await element.scrollIntoViewIfNeeded();
+    await expect(element).toHaveAttribute('data-state', 'mounted');
+    const root = region(page);
+    await pictureSettled(root);
+    await expectNotBlank(root);
+    const before = await picture(root);
+    const line = methodLine(root, 2);
+    const text = await line.textContent();
+    await root.getByLabel('Interpolation t').press('End');
+    await expect(line).not.toHaveText(text!);
+    await expectPictureChanges(root, before);
+  });
+});
