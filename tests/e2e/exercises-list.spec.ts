@@ -11,7 +11,7 @@ import { createServer, type Server } from 'node:http';
 import { tmpdir } from 'node:os';
 import { dirname, extname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import AxeBuilder from '@axe-core/playwright';
+import { axeViolations } from './axe';
 import type { Page } from '@playwright/test';
 import { discoverExercises } from '../../build/exercises/discover';
 import { test, expect } from './fixtures';
@@ -208,11 +208,7 @@ for (const colorScheme of ['light', 'dark'] as const) {
     for (const hash of ['#/exercises?tag=quaternions', '#/exercises?print=solutions&slide=59']) {
       await open(page, hash);
       await expect(page.locator('.exercise-item, .sheet-item').first()).toBeVisible();
-      const results = await new AxeBuilder({ page }).withTags(['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa']).analyze();
-      const serious = results.violations
-        .filter((v) => v.impact === 'serious' || v.impact === 'critical')
-        .map((v) => `${v.id}: ${v.help} — ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(' | ')}`);
-      expect(serious, hash).toEqual([]);
+      expect(await axeViolations(page, hash)).toEqual([]);
     }
   });
 }

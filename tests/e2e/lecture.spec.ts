@@ -2,13 +2,13 @@
  * The lecture deck end to end (issue 4): keyboard walk through every slide and back, deep links, the
  * overview, the product table, presenter and print views, the phone layout and keyboard accessibility.
  */
-import AxeBuilder from '@axe-core/playwright';
 import type { Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { readSlideIndex, readSlideSources, renderSlide } from '../../build/lecture-plugin';
 import { expect, openRoute, test } from './fixtures';
+import { axeViolations } from './axe';
 
 const SLIDES = readSlideIndex();
 const FIRST = SLIDES[0];
@@ -188,8 +188,8 @@ test.describe('the lecture deck', () => {
     for (const n of [47, 50, 62, 67, 72]) {
       await openRoute(page, `#/slide/${n}`);
       await expect(page.locator('article.slide h1')).toBeVisible();
-      const results = await new AxeBuilder({ page }).include('section.deck').exclude('rotation-demo').exclude('rotation-exercise').withTags(['wcag2a', 'wcag2aa']).analyze();
-      expect(results.violations.map((v) => `${n}: ${v.id}: ${v.nodes.map((x) => x.target.join(' ')).join(', ')}`)).toEqual([]);
+      const scope = { include: 'section.deck', exclude: ['rotation-demo', 'rotation-exercise'], tags: ['wcag2a', 'wcag2aa'], impacts: ['minor', 'moderate', 'serious', 'critical'] } as const;
+      expect(await axeViolations(page, `slide ${n}`, scope)).toEqual([]);
     }
   });
 

@@ -2,26 +2,16 @@
  * Every route on a 375×812 touch phone: the page never scrolls sideways, no visible text is smaller
  * than 12 CSS px (KaTeX and SVG charts included), and the Demos menu opens inside the screen.
  */
-import { readdirSync } from 'node:fs';
-import { basename, dirname, join } from 'node:path';
-import { fileURLToPath } from 'node:url';
 import type { Page } from '@playwright/test';
 import { demoFolderNames } from '../../build/demo-folders';
-
-const DEMO_NAMES = demoFolderNames();
 import { test, expect, openRoute, goToRoute } from './fixtures';
 import { waitForVisibleDemos } from './demo-pixels';
 import { outsideViewport, pageOverflow, smallText } from './layout-checks';
+import { exerciseIds, slideNumbers } from './site-routes';
 
-const ROOT = join(dirname(fileURLToPath(import.meta.url)), '../..');
-const SLIDES = readdirSync(join(ROOT, 'src/lecture/slides'))
-  .filter((f) => /^\d+\.md$/.test(f))
-  .map((f) => Number(f.slice(0, -3)))
-  .sort((a, b) => a - b);
-const EXERCISES = readdirSync(join(ROOT, 'exercises'), { recursive: true, encoding: 'utf8' })
-  .filter((f) => f.endsWith('.md') && basename(f) !== 'README.md')
-  .map((f) => basename(f, '.md'))
-  .sort();
+const DEMO_NAMES = demoFolderNames();
+const SLIDES = slideNumbers();
+const EXERCISES = exerciseIds();
 
 test.use({ viewport: { width: 375, height: 812 }, isMobile: true, hasTouch: true });
 

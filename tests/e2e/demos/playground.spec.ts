@@ -1,5 +1,6 @@
 import { pageSharingTest as test, test as freshPageTest, expect, openRoute, showRoute } from '../fixtures';
 import type { Locator, Page } from '@playwright/test';
+import { axeViolations } from '../axe';
 
 // The representations playground (issue 8): one rotation, every field, the model, the URL, the engines.
 
@@ -201,10 +202,7 @@ test.describe('accessibility', () => {
       await showRoute(page, '#/demo/playground?q=0,0.70710678,0,0.70710678');
       await expect.poll(() => values(page, 'rpy')).toEqual(['90', '0', '0']);
       await field(page, 'axisAngle').locator('input').first().fill('x');
-      const { default: AxeBuilder } = await import('@axe-core/playwright');
-      const results = await new AxeBuilder({ page }).withTags(['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa']).analyze();
-      const serious = results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical').map((v) => `${v.id}: ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(' | ')}`);
-      expect(serious).toEqual([]);
+      expect(await axeViolations(page, `playground (${colorScheme}, an error shown)`)).toEqual([]);
     });
   }
 });
