@@ -472,6 +472,7 @@ function buildKindPart(raw: RawPart, id: string, where: string, p: Params, rende
         expected: fill(raw.expected, `${where}.expected`, p),
         equivalence: raw.equivalence ?? 'rotation',
         tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
+        ...form(raw),
       };
     case 'euler':
       return {
@@ -483,6 +484,7 @@ function buildKindPart(raw: RawPart, id: string, where: string, p: Params, rende
         expected: fill(raw.expected, `${where}.expected`, p),
         unit: raw.unit ?? 'deg',
         tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
+        ...form(raw),
       };
     case 'axis-angle':
       return {
@@ -494,6 +496,7 @@ function buildKindPart(raw: RawPart, id: string, where: string, p: Params, rende
         unit: raw.unit ?? 'deg',
         unitAxis: raw['unit-axis'] ?? false,
         tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
+        ...form(raw),
       };
   }
 }

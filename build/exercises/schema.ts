@@ -220,6 +220,7 @@ const matrixPart = fields({
   ...partBase,
   ...valueMisconceptions(MATRIX_EXAMPLE),
   expected: valuesText(MATRIX_EXAMPLE),
+  digits: answerForm.digits,
   equivalence: v.optional(pick(['exact', 'rotation'])),
   tolerance: v.optional(tolerance()),
 });
@@ -232,6 +233,7 @@ const eulerPart = fields({
     `must be one of the 24 Euler sequences: XYZ, XZY, YXZ, YZX, ZXY, ZYX, XYX, XZX, YXY, YZY, ZXZ, ZYZ (intrinsic, upper case) or the same in lower case (extrinsic), got ${quote(i.input)}`,
   ),
   expected: valuesText(EULER_EXAMPLE),
+  digits: answerForm.digits,
   unit: angleUnit(),
   tolerance: v.optional(tolerance()),
 });
@@ -241,6 +243,7 @@ const axisAnglePart = fields({
   ...partBase,
   ...valueMisconceptions(AXIS_ANGLE_EXAMPLE),
   expected: valuesText(AXIS_ANGLE_EXAMPLE),
+  digits: answerForm.digits,
   unit: angleUnit(),
   'unit-axis': v.optional(bool()),
   tolerance: v.optional(tolerance()),

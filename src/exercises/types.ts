@@ -123,7 +123,7 @@ export interface OrientationPart extends PartBase {
 }
 
 /** A 3×3 matrix typed as rows (`[[a, b, c], [d, e, f], [g, h, i]]`, or one row per line), entries in the answer language. */
-export interface MatrixPart extends PartBase {
+export interface MatrixPart extends PartBase, Pick<AnswerForm, 'digits'> {
   readonly kind: 'matrix';
   /** The expected matrix, written the same way. */
   readonly expected: string;
@@ -137,7 +137,7 @@ export interface MatrixPart extends PartBase {
 export type EulerSequenceName = EulerSequence;
 
 /** Three Euler angles in a sequence the exercise names, graded as the same orientation. */
-export interface EulerPart extends PartBase {
+export interface EulerPart extends PartBase, Pick<AnswerForm, 'digits'> {
   readonly kind: 'euler';
   readonly sequence: EulerSequenceName;
   /** Three angles, comma-separated, in the order of the sequence's letters (`90°, 90°, 0°`). */
@@ -149,7 +149,7 @@ export interface EulerPart extends PartBase {
 }
 
 /** An axis (any length, normalized for grading) and an angle, typed `(1, 1, 1), 120°`. */
-export interface AxisAnglePart extends PartBase {
+export interface AxisAnglePart extends PartBase, Pick<AnswerForm, 'digits'> {
   readonly kind: 'axis-angle';
   readonly expected: string;
   /** How a bare angle is read (default degrees). */

@@ -2,12 +2,14 @@
  * The `axis-angle` answer kind: an axis (any length; normalized for grading unless the exercise asks
  * for a unit axis) and an angle, typed `(1, 1, 1), 120°` (or `1, 1, 1, 120°`, or with the words
  * `axis (1, 1, 1), angle 120°`). Graded as a rotation, so (−â, −α) and α + 360° are right too
- * (slide 55: q = (sin(α/2) â, cos(α/2))).
+ * (slide 55: q = (sin(α/2) â, cos(α/2))). Typed decimals count to the precision typed
+ * (./precision): `(0.577, 0.577, 0.577), 120°` is (1, 1, 1)/√3 and 120°, also as a unit axis.
  */
-import { quat as Qm, type Env, type Q } from '../../notation/index.ts';
+import { quat as Qm, type Env, type Node, type Q } from '../../notation/index.ts';
 import type { AxisAnglePart, FeedbackItem, GradeContext, Tolerance, Verdict } from '../types.ts';
-import { ExerciseError, fmt, ownMisconceptions } from './common.ts';
-import { sameRotation } from './euler.ts';
+import { closeVerdict, ExerciseError, fmt, ownMisconceptions } from './common.ts';
+import { judgeRotationPrecision, sameRotation } from './euler.ts';
+import { EXACT_ANGLE_EXAMPLES, judgePiecesPrecision } from './precision.ts';
 import { degrees, readAngle, readExpression, readReal, splitTopLevel, trimPiece, type PieceResult, type ReadAngle } from './pieces.ts';
 import { describeRotation } from './rules.ts';
 import { instructorNames, partTolerance, samplePoints } from './sample.ts';
@@ -16,6 +18,8 @@ import { instructorNames, partTolerance, samplePoints } from './sample.ts';
 export interface AxisAngle {
   readonly axis: { readonly x: number; readonly y: number; readonly z: number };
   readonly angle: ReadAngle;
+  /** The axis as typed: three component expressions, or one vector expression. */
+  readonly axisNodes: readonly Node[];
 }
 
 const WORDS = /\b(?:axis|angle)\b\s*[:=]?/gi;
@@ -28,12 +32,14 @@ export function readAxisAngle(text: string, unit: 'deg' | 'rad', names: readonly
   const pieces = splitTopLevel(trimPiece({ text: blanked, start: 0 }), ',;');
   let axis: { x: number; y: number; z: number };
   let anglePiece;
+  const axisNodes: Node[] = [];
   if (pieces.length === 4) {
     const xyz: number[] = [];
     for (const [i, p] of pieces.slice(0, 3).entries()) {
       const v = readReal(p, names, env, `axis component ${'xyz'[i]}`);
       if (!v.ok) return v;
-      xyz.push(v.value);
+      xyz.push(v.value.value);
+      axisNodes.push(v.value.node);
     }
     axis = { x: xyz[0], y: xyz[1], z: xyz[2] };
     anglePiece = pieces[3];
@@ -42,6 +48,7 @@ export function readAxisAngle(text: string, unit: 'deg' | 'rad', names: readonly
     if (!v.ok) return v;
     if (Math.abs(v.value.value.w) > 1e-12) return { ok: false, error: { message: 'the axis must be a vector (x, y, z), but it has a real part', position: pieces[0].start + 1 } };
     axis = { x: v.value.value.x, y: v.value.value.y, z: v.value.value.z };
+    axisNodes.push(v.value.node);
     anglePiece = pieces[1];
   } else {
     return { ok: false, error: { message: 'type an axis and an angle, separated by a comma: (1, 1, 1), 120°', position: (pieces[2] ?? pieces[0]).start + 1 } };
@@ -49,7 +56,7 @@ export function readAxisAngle(text: string, unit: 'deg' | 'rad', names: readonly
   if (!(Math.hypot(axis.x, axis.y, axis.z) > 1e-12)) return { ok: false, error: { message: 'the axis is the zero vector, which has no direction', position: pieces[0].start + 1 } };
   const angle = readAngle(anglePiece, unit, names, env, 'the angle');
   if (!angle.ok) return angle;
-  return { ok: true, value: { axis, angle: angle.value } };
+  return { ok: true, value: { axis, angle: angle.value, axisNodes } };
 }
 
 /** The rotation of an axis (normalized here) and an angle in radians. */
@@ -82,7 +89,7 @@ export function axisAngleRules(student: AxisAngle, expected: Q, tolerance: Toler
   }
   const s = axisAngleRotation(axis, angle.rad);
   if (out.length === 0 && !sameRotation(s, expected, tolerance) && sameRotation(s, expected, { abs: 5e-3, rel: 5e-3 })) {
-    out.push({ rule: 'rounded', text: 'Very close, but not within the tolerance: type exact values, e.g. 1/sqrt(3) instead of 0.577, or acos(1/3) rad.' });
+    out.push({ rule: 'rounded', text: 'Very close, but not this rotation even to the digits you typed: check the last digits (rounding in the middle of a calculation adds up), or type exact values such as 1/sqrt(3) or acos(1/3) rad.' });
   }
   return out;
 }
@@ -95,7 +102,14 @@ export function expectedAxisAngle(part: AxisAnglePart, ctx: GradeContext): { val
   return { value: r.value, rotation: axisAngleRotation(r.value.axis, r.value.angle.rad) };
 }
 
-/** Grades an axis and an angle typed as text. */
+/** The axis and angle of the typed expressions' values (the axis nodes', then the angle's). */
+function typedAxisAngle(typed: AxisAngle, values: readonly Q[]): { axis: { x: number; y: number; z: number }; rad: number } {
+  const a = values.slice(0, -1);
+  const axis = a.length === 3 ? { x: a[0].w, y: a[1].w, z: a[2].w } : { x: a[0].x, y: a[0].y, z: a[0].z };
+  return { axis, rad: values[values.length - 1].w * typed.angle.toRad };
+}
+
+/** Grades an axis and an angle typed as text: each decimal counts to the precision typed, with the part's floor. */
 export function gradeAxisAngle(part: AxisAnglePart, text: string, ctx: GradeContext): Verdict {
   const expected = expectedAxisAngle(part, ctx);
   const tolerance = partTolerance(part.tolerance);
@@ -103,8 +117,29 @@ export function gradeAxisAngle(part: AxisAnglePart, text: string, ctx: GradeCont
   if (!read.ok) return { status: 'unreadable', message: read.error.message, position: read.error.position };
   const s = axisAngleRotation(read.value.axis, read.value.angle.rad);
   const length = Math.hypot(read.value.axis.x, read.value.axis.y, read.value.axis.z);
-  const unitOk = !part.unitAxis || Math.abs(length - 1) <= Math.max(tolerance.abs ?? 0, 1e-9);
+  let unitOk = !part.unitAxis || Math.abs(length - 1) <= Math.max(tolerance.abs ?? 0, 1e-9);
   if (sameRotation(s, expected.rotation, tolerance) && unitOk) return { status: 'correct', feedback: [] };
+  // To the digits typed: the rotation and, for a unit axis, the axis length (0.577 three times is length 1).
+  const typed = read.value;
+  const nodes = [...typed.axisNodes, typed.angle.node];
+  const lengthOff = (values: readonly Q[]) => {
+    const { axis } = typedAxisAngle(typed, values);
+    return Math.hypot(axis.x, axis.y, axis.z) - 1;
+  };
+  const judgement = judgeRotationPrecision(
+    nodes,
+    (values) => {
+      const { axis, rad } = typedAxisAngle(typed, values);
+      return { rotation: axisAngleRotation(axis, rad), extra: part.unitAxis ? [lengthOff(values)] : [] };
+    },
+    expected.rotation,
+    tolerance,
+    part.digits,
+  );
+  if (judgement.kind === 'within') return { status: 'correct', feedback: [] };
+  if (judgement.kind === 'coarse') return closeVerdict(judgement, EXACT_ANGLE_EXAMPLES);
+  // A unit axis to the digits typed is not "not a unit axis", whatever else is wrong.
+  if (!unitOk) unitOk = judgePiecesPrecision(nodes, [{}], (values) => [lengthOff(values.map((v) => v[0]))], 0, part.digits).kind !== 'off';
   const feedback: FeedbackItem[] = [];
   if (sameRotation(s, expected.rotation, tolerance) || sameRotation(s, expected.rotation, LOOSE)) {
     if (!unitOk)
@@ -116,7 +151,9 @@ export function gradeAxisAngle(part: AxisAnglePart, text: string, ctx: GradeCont
   feedback.unshift(
     ...ownMisconceptions(part.misconceptions, text, (equals) => {
       const r = readAxisAngle(equals, part.unit, instructorNames([], ctx), ctx.params);
-      return r.ok && sameRotation(s, axisAngleRotation(r.value.axis, r.value.angle.rad), tolerance);
+      const q = r.ok ? axisAngleRotation(r.value.axis, r.value.angle.rad) : undefined;
+      // Rounded values in a mistaken answer still name the mistake.
+      return q !== undefined && (sameRotation(s, q, tolerance) || sameRotation(s, q, LOOSE));
     }),
   );
   for (const item of axisAngleRules(read.value, expected.rotation, tolerance)) if (!feedback.some((f) => f.rule === item.rule)) feedback.push(item);

@@ -6,7 +6,7 @@ import { parse, type Env, type Node, type Q } from '../../notation/index.ts';
 import { formatNumber, formatQuaternion, type NumberStyle } from '../../notation/print.ts';
 import type { AnswerForm, FeedbackItem, GradeContext, Misconception, QuaternionPart, Tolerance, VectorPart, Verdict } from '../types.ts';
 import { forbiddenForm, forbiddenVerdict } from './forbid.ts';
-import { coarseMessage, type PrecisionJudgement } from './precision.ts';
+import { coarseMessage, EXACT_EXAMPLES, type ExactExamples, type PrecisionJudgement } from './precision.ts';
 import { DEFAULT_TOLERANCE, instructorNames, instructorValues, partTolerance, samplePoints, valuesAt } from './sample.ts';
 
 /** The student's answer read at every point, or the `unreadable` verdict that says why not. */
@@ -149,8 +149,8 @@ export function absoluteTolerance(tolerance: Tolerance, expected: readonly Q[]):
 }
 
 /** The verdict for an answer that is right to the digits typed, but with too few of them. */
-export function closeVerdict(judgement: Extract<PrecisionJudgement, { kind: 'coarse' }>): Verdict {
-  return { status: 'unreadable', lead: CLOSE_LEAD, message: coarseMessage(judgement) };
+export function closeVerdict(judgement: Extract<PrecisionJudgement, { kind: 'coarse' }>, exact: ExactExamples = EXACT_EXAMPLES): Verdict {
+  return { status: 'unreadable', lead: CLOSE_LEAD, message: coarseMessage(judgement, exact) };
 }
 
 /** The lead of a "close" verdict. */

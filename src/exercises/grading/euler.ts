@@ -2,13 +2,15 @@
  * The `euler` answer kind: three angles in the sequence the exercise names (the 24 SciPy
  * sequences: `XYZ` intrinsic, `xyz` extrinsic), typed `90°, 90°, 0°` (bare numbers in the part's
  * unit, degrees unless it says `rad`). Graded as the same orientation, so both solution branches
- * and, at gimbal lock, the whole family of equivalent triples are right (slide 62).
+ * and, at gimbal lock, the whole family of equivalent triples are right (slide 62). Typed decimals
+ * count to the precision typed (./precision), degrees too: `35.26°` is 35.2644° to its digits.
  */
 import { isProperEuler, Quaternion, type EulerSequence } from '../../math/index.ts';
-import { quat as Qm, type Env, type Q } from '../../notation/index.ts';
+import { evaluate, quat as Qm, type Env, type Node, type Q } from '../../notation/index.ts';
 import type { EulerPart, FeedbackItem, GradeContext, Tolerance, Verdict } from '../types.ts';
-import { ExerciseError, fmt, ownMisconceptions } from './common.ts';
+import { absoluteTolerance, closeVerdict, differences, ExerciseError, fmt, ownMisconceptions } from './common.ts';
 import { degrees, insideBrackets, readAngle, splitTopLevel, trimPiece, type PieceResult, type ReadAngle } from './pieces.ts';
+import { EXACT_ANGLE_EXAMPLES, judgePiecesPrecision, type PrecisionJudgement } from './precision.ts';
 import { describeRotation } from './rules.ts';
 import { closeQ, instructorNames, partTolerance, samplePoints } from './sample.ts';
 
@@ -44,6 +46,45 @@ export function eulerRotation(angles: readonly number[], seq: EulerSequence): Q 
 export function sameRotation(a: Q, b: Q, tolerance: Tolerance): boolean {
   return closeQ(a, b, tolerance) || closeQ(Qm.neg(a), b, tolerance);
 }
+
+/**
+ * Whether typed angles (and, for an axis-angle answer, axis components) give `target` to the
+ * precision typed: `rotationOf` maps the typed expressions' values (one per node) to the rotation
+ * and, optionally, more numbers that must vanish (an axis length minus 1). Compared with whichever
+ * of ±target is nearer the typed answer's own rotation.
+ */
+export function judgeRotationPrecision(
+  nodes: readonly Node[],
+  rotationOf: (values: readonly Q[]) => { rotation: Q; extra?: readonly number[] },
+  target: Q,
+  tolerance: Tolerance,
+  digits?: number | 'exact',
+): PrecisionJudgement {
+  // One sample point: each node's value there.
+  const read = (values: readonly (readonly Q[])[]) => rotationOf(values.map((v) => v[0]));
+  const own = rotationOfNodes(nodes, rotationOf);
+  if (!own) return { kind: 'off' };
+  const signed = Qm.dot(own, target) < 0 ? Qm.neg(target) : target;
+  const residual = (values: readonly (readonly Q[])[]) => {
+    const r = read(values);
+    return [...differences([r.rotation], [signed]), ...(r.extra ?? [])];
+  };
+  return judgePiecesPrecision(nodes, [{}], residual, absoluteTolerance(tolerance, [target]), digits, { degreesRound: true });
+}
+
+/** The rotation of the typed nodes as read (undefined if one does not evaluate). */
+function rotationOfNodes(nodes: readonly Node[], rotationOf: (values: readonly Q[]) => { rotation: Q }): Q | undefined {
+  const values: Q[] = [];
+  for (const node of nodes) {
+    const v = evaluate(node, {});
+    if (!v.ok) return undefined;
+    values.push(v.value);
+  }
+  return rotationOf(values).rotation;
+}
+
+/** The angles of a triple from its typed expressions' values, in radians. */
+const anglesOf = (triple: EulerTriple, values: readonly Q[]): number[] => triple.map((a, i) => values[i].w * a.toRad);
 
 const swapCase = (seq: EulerSequence): EulerSequence =>
   (seq === seq.toUpperCase() ? seq.toLowerCase() : seq.toUpperCase()) as EulerSequence;
@@ -99,7 +140,7 @@ export function eulerRules(student: EulerTriple, expected: Q, seq: EulerSequence
   }
   const s = eulerRotation(rad, seq);
   if (out.length === 0 && !sameRotation(s, expected, tolerance) && sameRotation(s, expected, { abs: 5e-3, rel: 5e-3 })) {
-    out.push({ rule: 'rounded', text: 'Very close, but not within the tolerance: give the angles exactly, e.g. 35.26° is too coarse, write atan(1/sqrt(2)) rad or more digits.' });
+    out.push({ rule: 'rounded', text: 'Very close, but not this orientation even to the digits you typed: check the last digits of each angle (rounding in the middle of a calculation adds up), or type exact values such as atan(1/sqrt(2)) rad.' });
   }
   return out;
 }
@@ -118,7 +159,7 @@ function atGimbalLock(angles: readonly number[], seq: EulerSequence): boolean {
   return isProperEuler(seq) ? Math.abs(Math.sin(angles[1])) < 1e-9 : Math.abs(Math.cos(angles[1])) < 1e-9;
 }
 
-/** Grades three Euler angles typed as text. */
+/** Grades three Euler angles typed as text: each decimal counts to the precision typed, with the part's floor. */
 export function gradeEuler(part: EulerPart, text: string, ctx: GradeContext): Verdict {
   const expected = expectedEuler(part, ctx);
   const tolerance = partTolerance(part.tolerance);
@@ -126,10 +167,19 @@ export function gradeEuler(part: EulerPart, text: string, ctx: GradeContext): Ve
   if (!read.ok) return { status: 'unreadable', message: read.error.message, position: read.error.position };
   const rad = read.value.map((a) => a.rad);
   const s = eulerRotation(rad, part.sequence);
-  if (sameRotation(s, expected.rotation, tolerance)) {
-    const sameTriple = rad.every((a, i) => Math.abs(Math.sin((a - expected.angles[i].rad) / 2)) < 1e-9);
+  let right = sameRotation(s, expected.rotation, tolerance);
+  if (!right) {
+    const triple = read.value;
+    const judgement = judgeRotationPrecision(triple.map((a) => a.node), (values) => ({ rotation: eulerRotation(anglesOf(triple, values), part.sequence) }), expected.rotation, tolerance, part.digits);
+    if (judgement.kind === 'coarse') return closeVerdict(judgement, EXACT_ANGLE_EXAMPLES);
+    right = judgement.kind === 'within';
+  }
+  if (right) {
+    // A rounded angle (35.26° for 35.2644°) is the same triple; a different triple differs by far more.
+    const sameTriple = rad.every((a, i) => Math.abs(Math.sin((a - expected.angles[i].rad) / 2)) < 1e-3);
     const feedback: FeedbackItem[] = [];
-    if (!sameTriple && atGimbalLock(rad, part.sequence)) {
+    // At gimbal lock every triple of the orientation is, the expected one too (exactly, unlike a rounded one).
+    if (!sameTriple && atGimbalLock(expected.angles.map((a) => a.rad), part.sequence)) {
       feedback.push({
         rule: 'gimbal-lock',
         text: `Right. The middle angle is at gimbal lock (${degrees(rad[1])}), where the first and third axes line up, so many triples give this orientation: only the sum (or the difference) of the first and third angles is fixed (slide 62).`,
@@ -141,7 +191,9 @@ export function gradeEuler(part: EulerPart, text: string, ctx: GradeContext): Ve
   }
   const feedback = ownMisconceptions(part.misconceptions, text, (equals) => {
     const r = readEuler(equals, part.unit, instructorNames([], ctx), ctx.params);
-    return r.ok && sameRotation(s, eulerRotation(r.value.map((a) => a.rad), part.sequence), tolerance);
+    const q = r.ok ? eulerRotation(r.value.map((a) => a.rad), part.sequence) : undefined;
+    // Rounded angles in a mistaken answer still name the mistake.
+    return q !== undefined && (sameRotation(s, q, tolerance) || sameRotation(s, q, LOOSE));
   });
   for (const item of eulerRules(read.value, expected.rotation, part.sequence, part.unit, tolerance)) if (!feedback.some((f) => f.rule === item.rule)) feedback.push(item);
   if (feedback.length === 0) feedback.push({ rule: 'describe', text: `Your angles give ${describeRotation(s)}, which is not the asked orientation.` });

@@ -1,14 +1,16 @@
 /**
  * The `matrix` answer kind: a 3×3 matrix typed as rows, `[[a, b, c], [d, e, f], [g, h, i]]`,
  * `[a, b, c; d, e, f; g, h, i]` or one row per line, each entry in the answer language
- * (`cos(30°)`, `sqrt(2)/2`). Graded entry by entry; a `rotation` part also names what makes a
- * matrix not a rotation (slides 60–62, 66: the columns are the images of the X, Y, Z axes).
+ * (`cos(30°)`, `sqrt(2)/2`). Graded entry by entry, each decimal to the precision typed (./precision:
+ * `0.866` is √3/2, `0.87` is too coarse); a `rotation` part also names what makes a matrix not a
+ * rotation (slides 60–62, 66: the columns are the images of the X, Y, Z axes).
  */
 import { Mat3, Quaternion } from '../../math/index.ts';
-import type { Env, Q } from '../../notation/index.ts';
+import { quat as Qm, type Env, type Node, type Q } from '../../notation/index.ts';
 import type { FeedbackItem, GradeContext, MatrixPart, Tolerance, Verdict } from '../types.ts';
-import { ExerciseError, fmt, ownMisconceptions } from './common.ts';
+import { absoluteTolerance, closeVerdict, ExerciseError, fmt, ownMisconceptions } from './common.ts';
 import { insideBrackets, readReal, splitTopLevel, type Piece, type PieceResult } from './pieces.ts';
+import { judgePiecesPrecision, type PrecisionJudgement } from './precision.ts';
 import { describeRotation } from './rules.ts';
 import { closeTo, instructorNames, partTolerance, samplePoints } from './sample.ts';
 
@@ -52,22 +54,73 @@ function layout(text: string): PieceResult<Piece[][]> {
   return { ok: true, value: out };
 }
 
-/** Reads a matrix typed as rows; each entry may use `names` (the exercise's parameters, for expected answers). */
-export function readMatrix(text: string, names: readonly string[] = [], env: Env = {}): PieceResult<Rows> {
+/** A matrix as typed: its rows of values, and each entry's syntax tree (whose decimals carry its precision). */
+export interface TypedMatrix {
+  readonly rows: Rows;
+  readonly nodes: readonly (readonly Node[])[];
+}
+
+/** Reads a matrix typed as rows, keeping how each entry was written; entries may use `names`. */
+export function readTypedMatrix(text: string, names: readonly string[] = [], env: Env = {}): PieceResult<TypedMatrix> {
   if (text.trim() === '') return { ok: false, error: { message: 'the answer is empty: type the matrix row by row', position: 1 } };
   const l = layout(text);
   if (!l.ok) return l;
   const rows: number[][] = [];
+  const nodes: Node[][] = [];
   for (const [r, row] of l.value.entries()) {
-    const values: number[] = [];
+    rows.push([]);
+    nodes.push([]);
     for (const [c, piece] of row.entries()) {
       const v = readReal(piece, names, env, `entry (${r + 1}, ${c + 1})`);
       if (!v.ok) return v;
-      values.push(v.value);
+      rows[r].push(v.value.value);
+      nodes[r].push(v.value.node);
     }
-    rows.push(values);
   }
-  return { ok: true, value: rows };
+  return { ok: true, value: { rows, nodes } };
+}
+
+/** Reads a matrix typed as rows; each entry may use `names` (the exercise's parameters, for expected answers). */
+export function readMatrix(text: string, names: readonly string[] = [], env: Env = {}): PieceResult<Rows> {
+  const r = readTypedMatrix(text, names, env);
+  return r.ok ? { ok: true, value: r.value.rows } : r;
+}
+
+/**
+ * Compares `residual(rows)` with zero for a typed matrix, each typed decimal counting to the
+ * precision typed (one unit in its last place): `tolerance` is absolute, `digits` the part's floor.
+ */
+export function judgeTypedMatrix(typed: TypedMatrix, residual: (rows: Rows) => readonly number[], tolerance: number, digits?: number | 'exact'): PrecisionJudgement {
+  const toRows = (values: readonly (readonly Q[])[]): Rows => [0, 1, 2].map((r) => [0, 1, 2].map((c) => values[3 * r + c][0].w));
+  return judgePiecesPrecision(typed.nodes.flat(), [{}], (values) => residual(toRows(values)), tolerance, digits);
+}
+
+/** The entry-by-entry differences of two matrices. */
+const entryDifferences = (a: Rows, b: Rows): number[] => a.flatMap((row, r) => row.map((v, c) => v - b[r][c]));
+
+/** The part's absolute tolerance for the entries of `target` (a relative one scaled by its largest entry). */
+const entryTolerance = (tolerance: Tolerance, target: Rows): number => absoluteTolerance(tolerance, target.flat().map(Qm.real));
+
+/** How a typed matrix compares with others, the typed precision taken into account (for the rules). */
+export interface MatrixCloseness {
+  /** True when the typed matrix is `target` to the digits typed (too few of them still count). */
+  readonly near: (target: Rows) => boolean;
+  /** True when its columns are orthonormal to the digits typed. */
+  readonly orthonormal: boolean;
+}
+
+/** The closeness of a typed matrix: to its digits, or within 1e-3 (a slip in a mistaken answer still counts). */
+export function typedCloseness(typed: TypedMatrix, tolerance: Tolerance, digits?: number | 'exact'): MatrixCloseness {
+  const m = typed.rows;
+  return {
+    near: (target) => sameMatrix(m, target, tolerance) || sameMatrix(m, target, LOOSE) || judgeTypedMatrix(typed, (rows) => entryDifferences(rows, target), entryTolerance(tolerance, target), digits).kind !== 'off',
+    orthonormal: toMat3(m).orthonormalityError() <= 1e-3 || judgeTypedMatrix(typed, gramResidual, 0, digits).kind !== 'off',
+  };
+}
+
+/** The entries of MᵀM − I: zero for orthonormal columns. */
+function gramResidual(m: Rows): number[] {
+  return [0, 1, 2].flatMap((a) => [0, 1, 2].map((b) => dot(columnOf(m, a), columnOf(m, b)) - (a === b ? 1 : 0)));
 }
 
 /** The `Mat3` of rows. */
@@ -79,6 +132,16 @@ export function rotationOfMatrix(rows: Rows, eps = 1e-6): Q | undefined {
   if (!m.isRotation(eps)) return undefined;
   const q = Quaternion.fromMatrix3(m, eps);
   return { x: q.x, y: q.y, z: q.z, w: q.w };
+}
+
+/** The rotation nearest to an almost orthonormal matrix with det > 0 (Gram–Schmidt), or undefined. */
+function nearestRotation(rows: Rows): Q | undefined {
+  try {
+    const q = Quaternion.fromMatrix3(toMat3(rows).orthonormalize());
+    return { x: q.x, y: q.y, z: q.z, w: q.w };
+  } catch {
+    return undefined;
+  }
 }
 
 /** The matrix of a rotation (rows). */
@@ -120,18 +183,24 @@ export function worstColumn(m: Rows): { column: number; text: string } | undefin
   return worst && { column: worst.column, text: worst.text };
 }
 
-/** The built-in rules for a matrix answer that is not the expected one. */
-export function matrixRules(student: Rows, expected: Rows, tolerance: Tolerance, rotation: boolean): FeedbackItem[] {
+/**
+ * The built-in rules for a matrix answer that is not the expected one. `closeness` says how the
+ * student's matrix compares with others; by default within the tolerance or 1e-3, for a typed
+ * answer to the digits typed (`typedCloseness`), so a rounded transpose is still the transpose.
+ */
+export function matrixRules(student: Rows, expected: Rows, tolerance: Tolerance, rotation: boolean, closeness?: MatrixCloseness): FeedbackItem[] {
   const out: FeedbackItem[] = [];
   const e = toMat3(expected);
   const s = toMat3(student);
   const expectedRotation = e.isRotation(1e-6);
   const near = (a: Rows, b: Rows) => sameMatrix(a, b, tolerance) || sameMatrix(a, b, LOOSE);
+  const nearStudent = closeness?.near ?? ((b: Rows) => near(student, b));
+  const identity: Rows = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
 
-  if (near(student, [[1, 0, 0], [0, 1, 0], [0, 0, 1]]) && !near(expected, [[1, 0, 0], [0, 1, 0], [0, 0, 1]])) {
+  if (nearStudent(identity) && !near(expected, identity)) {
     out.push({ rule: 'identity', text: 'That is the identity matrix: it leaves every point where it is. The columns must be where the X, Y and Z axes go.' });
   }
-  if (near(student, transpose(expected)) && !near(student, expected)) {
+  if (nearStudent(transpose(expected)) && !near(expected, transpose(expected))) {
     if (expectedRotation) {
       const q = Quaternion.fromMatrix3(e, 1e-6);
       const { axis, angle } = q.toAxisAngle();
@@ -152,7 +221,7 @@ export function matrixRules(student: Rows, expected: Rows, tolerance: Tolerance,
   }
   if (rotation || expectedRotation) {
     const det = s.determinant();
-    const orthonormal = s.orthonormalityError() <= 1e-3;
+    const orthonormal = closeness?.orthonormal ?? s.orthonormalityError() <= 1e-3;
     if (orthonormal && det < 0) {
       const flipped = [0, 1, 2].find((c) => closeRow(columnOf(student, c).map((v) => -v), columnOf(expected, c)));
       out.push({
@@ -165,10 +234,9 @@ export function matrixRules(student: Rows, expected: Rows, tolerance: Tolerance,
     }
   }
   if (out.length === 0 && !sameMatrix(student, expected, tolerance) && sameMatrix(student, expected, { abs: 5e-3, rel: 5e-3 })) {
-    const tol = tolerance.abs ?? (tolerance.rel === undefined ? 1e-6 : undefined);
     out.push({
       rule: 'rounded',
-      text: `Very close, but not within the tolerance${tol !== undefined ? ` (${tol})` : ''}: rounded decimals such as 0.7071 are too coarse here. Type exact values, e.g. sqrt(2)/2 or cos(30°).`,
+      text: 'Very close, but not this matrix even to the digits you typed: check the last digits of each entry (rounding in the middle of a calculation adds up), or type exact values such as sqrt(3)/2 or cos(30°).',
     });
   }
   return out;
@@ -186,21 +254,28 @@ export function expectedMatrix(part: MatrixPart, ctx: GradeContext): Rows {
   return r.value;
 }
 
-/** Grades a matrix typed as text. */
+/** Grades a matrix typed as text: each entry counts to the precision typed, with the part's floor of digits. */
 export function gradeMatrix(part: MatrixPart, text: string, ctx: GradeContext): Verdict {
   const expected = expectedMatrix(part, ctx);
   const tolerance = partTolerance(part.tolerance);
-  const read = readMatrix(text);
+  const read = readTypedMatrix(text);
   if (!read.ok) return { status: 'unreadable', message: read.error.message, position: read.error.position };
-  const student = read.value;
+  const student = read.value.rows;
   if (sameMatrix(student, expected, tolerance)) return { status: 'correct', feedback: [] };
+  const judgement = judgeTypedMatrix(read.value, (rows) => entryDifferences(rows, expected), entryTolerance(tolerance, expected), part.digits);
+  if (judgement.kind === 'within') return { status: 'correct', feedback: [] };
+  if (judgement.kind === 'coarse') return closeVerdict(judgement);
+  const closeness = typedCloseness(read.value, tolerance, part.digits);
   const feedback = ownMisconceptions(part.misconceptions, text, (equals) => {
     const r = readMatrix(equals, instructorNames([], ctx), ctx.params);
-    return r.ok && sameMatrix(student, r.value, tolerance);
+    return r.ok && closeness.near(r.value);
   });
-  for (const item of matrixRules(student, expected, tolerance, part.equivalence === 'rotation')) if (!feedback.some((f) => f.rule === item.rule)) feedback.push(item);
-  const rotation = feedback.length === 0 ? rotationOfMatrix(student) : undefined;
-  if (rotation) feedback.push({ rule: 'describe', text: `Your matrix is ${describeRotation(rotation)}, which is not the asked rotation.` });
+  for (const item of matrixRules(student, expected, tolerance, part.equivalence === 'rotation', closeness)) if (!feedback.some((f) => f.rule === item.rule)) feedback.push(item);
+  const exact = feedback.length === 0 ? rotationOfMatrix(student) : undefined;
+  if (exact) feedback.push({ rule: 'describe', text: `Your matrix is ${describeRotation(exact)}, which is not the asked rotation.` });
+  // A rotation to the digits typed (0.866 for √3/2) is described as the rotation nearest to it.
+  const rounded = feedback.length === 0 && closeness.orthonormal ? nearestRotation(student) : undefined;
+  if (rounded) feedback.push({ rule: 'describe', text: `Your matrix is, to the digits you typed, ${describeRotation(rounded, 1)}, which is not the asked rotation.` });
   return { status: 'incorrect', feedback };
 }
 

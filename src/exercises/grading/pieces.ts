@@ -74,13 +74,19 @@ export function readExpression(piece: Piece, names: readonly string[], env: Env,
   return { ok: true, value: { node: parsed.node, value: value.value } };
 }
 
+/** A real number as typed: its value and its syntax tree (whose decimals carry its precision). */
+export interface ReadNumber {
+  readonly value: number;
+  readonly node: Node;
+}
+
 /** A piece read as one real number. */
-export function readReal(piece: Piece, names: readonly string[], env: Env, what: string): PieceResult<number> {
+export function readReal(piece: Piece, names: readonly string[], env: Env, what: string): PieceResult<ReadNumber> {
   const r = readExpression(piece, names, env, what);
   if (!r.ok) return r;
   const v = r.value.value;
   if (Math.hypot(v.x, v.y, v.z) > 1e-12) return { ok: false, error: { message: `${what} must be a single number, but it has i, j or k parts`, position: piece.start + 1 } };
-  return { ok: true, value: v.w };
+  return { ok: true, value: { value: v.w, node: r.value.node } };
 }
 
 /** How an angle was written: with ° or deg, with rad, or as a bare number (read in the part's unit). */
@@ -92,6 +98,9 @@ export interface ReadAngle {
   readonly typed: AngleUnitTyped;
   /** The number as typed, before any unit was applied. */
   readonly number: number;
+  /** The expression typed (without a `rad` suffix), and the factor from its value to radians. */
+  readonly node: Node;
+  readonly toRad: number;
 }
 
 const RAD_SUFFIX = /\s*rad(?:ians?)?\s*$/i;
@@ -107,10 +116,12 @@ export function readAngle(piece: Piece, unit: 'deg' | 'rad', names: readonly str
   if (!r.ok) return r;
   const v = r.value.value;
   if (Math.hypot(v.x, v.y, v.z) > 1e-12) return { ok: false, error: { message: `${what} must be a single angle, but it has i, j or k parts`, position: piece.start + 1 } };
-  if (radMatch) return { ok: true, value: { rad: v.w, typed: 'rad', number: v.w } };
+  const node = r.value.node;
+  if (radMatch) return { ok: true, value: { rad: v.w, typed: 'rad', number: v.w, node, toRad: 1 } };
   // An angle written with ° evaluates to radians already (the answer language converts it).
-  if (usesDegrees(r.value.node)) return { ok: true, value: { rad: v.w, typed: 'deg', number: (v.w * 180) / Math.PI } };
-  return { ok: true, value: { rad: unit === 'deg' ? (v.w * Math.PI) / 180 : v.w, typed: 'bare', number: v.w } };
+  if (usesDegrees(node)) return { ok: true, value: { rad: v.w, typed: 'deg', number: (v.w * 180) / Math.PI, node, toRad: 1 } };
+  const toRad = unit === 'deg' ? Math.PI / 180 : 1;
+  return { ok: true, value: { rad: v.w * toRad, typed: 'bare', number: v.w, node, toRad } };
 }
 
 /** Formats an angle in radians as degrees for feedback (`120°`). */

@@ -32,11 +32,21 @@ export type PrecisionJudgement =
   /** Not right, even allowing for the digits typed. */
   | { readonly kind: 'off' };
 
+/** Which typed decimals carry an answer's precision. */
+export interface PrecisionOptions {
+  /**
+   * True when the answer *is* angles (Euler angles, the angle of an axis-angle pair): then `35.26°`
+   * is a rounding of 35.2644° like any other decimal. Otherwise an angle in degrees inside an
+   * expression (`cos(22.4°)`) is taken as stated.
+   */
+  readonly degreesRound?: boolean;
+}
+
 /**
- * The decimals that carry the answer's precision. Angles in degrees (`cos(22.4°)`) are left out: a
- * student who types an angle states it, and 22.4° is not a rounding of 22.5°.
+ * The decimals that carry the answer's precision. Angles in degrees (`cos(22.4°)`) are left out
+ * unless `degreesRound`: a student who types an angle states it, and 22.4° is not a rounding of 22.5°.
  */
-export function typedDecimals(node: Node): TypedDecimal[] {
+export function typedDecimals(node: Node, options: PrecisionOptions = {}): TypedDecimal[] {
   const out: TypedDecimal[] = [];
   const visit = (n: Node): void => {
     switch (n.type) {
@@ -49,7 +59,7 @@ export function typedDecimals(node: Node): TypedDecimal[] {
         return;
       }
       case 'deg':
-        return;
+        return options.degreesRound ? visit(n.arg) : undefined;
       case 'neg':
       case 'group':
         return visit(n.arg);
@@ -102,36 +112,75 @@ export function judgePrecision(
   tolerance: number,
   digits: number | 'exact' = DEFAULT_DIGITS,
 ): PrecisionJudgement {
-  const base = valuesAt(node, points);
-  if (!base.ok) return { kind: 'off' };
-  const r0 = residual(base.values);
+  return judgePiecesPrecision([node], points, (values) => residual(values[0]), tolerance, digits);
+}
+
+/**
+ * `judgePrecision` for an answer typed as several expressions (a matrix's nine entries, three Euler
+ * angles, an axis and an angle): `residual` gets each node's values (one list per node, one value
+ * per sample point), and every decimal typed in any of them may be off by one unit in its last place.
+ */
+export function judgePiecesPrecision(
+  nodes: readonly Node[],
+  points: readonly Env[],
+  residual: (values: readonly (readonly Q[])[]) => readonly number[],
+  tolerance: number,
+  digits: number | 'exact' = DEFAULT_DIGITS,
+  options: PrecisionOptions = {},
+): PrecisionJudgement {
+  const base: Q[][] = [];
+  for (const node of nodes) {
+    const v = valuesAt(node, points);
+    if (!v.ok) return { kind: 'off' };
+    base.push(v.values);
+  }
+  const r0 = residual(base);
   const fits = (bound: readonly number[]) => r0.every((r, c) => Math.abs(r) <= bound[c] * (1 + 1e-9) + tolerance);
   if (fits(r0.map(() => 0))) return { kind: 'within' };
-  const decimals = typedDecimals(ungroup(node));
+  const decimals = nodes.flatMap((node, k) => typedDecimals(ungroup(node), options).map((d) => ({ d, k })));
   if (decimals.length === 0) return { kind: 'off' };
   // How far each typed decimal, nudged by one unit in its last place, moves the residual.
-  const reach = decimals.map((d) => {
+  const reach = decimals.map(({ d, k }) => {
     const unit = 10 ** -d.decimals;
-    const moved = [d.node.value + unit, d.node.value - unit].map((v) => valuesAt(withValue(node, d.node, v), points));
-    return r0.map((r, c) => Math.max(...moved.map((m) => (m.ok ? Math.abs(residual(m.values)[c] - r) : Infinity))));
+    const moved = [d.node.value + unit, d.node.value - unit].map((v) => {
+      const m = valuesAt(withValue(nodes[k], d.node, v), points);
+      return m.ok ? residual(base.map((b, j) => (j === k ? m.values : b))) : undefined;
+    });
+    return r0.map((r, c) => Math.max(...moved.map((m) => (m ? Math.abs(m[c] - r) : Infinity))));
   });
   const sum = (which: readonly number[][]) => r0.map((_, c) => which.reduce((s, b) => s + b[c], 0));
   if (!fits(sum(reach))) return { kind: 'off' };
   const floor = digits === 'exact' ? Infinity : digits;
   // Decimals with enough digits set the bound alone: then `1.0` or `0.5` meant exactly are not "coarse".
-  const fine = reach.filter((_, k) => decimals[k].significant >= floor);
+  const fine = reach.filter((_, k) => decimals[k].d.significant >= floor);
   if (fine.length === reach.length || fits(sum(fine))) return { kind: 'within' };
-  const coarsest = [...decimals].sort((a, b) => a.significant - b.significant)[0];
+  // Name a coarse decimal that the answer needs: one that moves a component the fine ones leave off
+  // (in `0.5, 0.9` for `1/2, √3/2` that is 0.9, though 0.5 has fewer digits), the coarsest of those.
+  const fineBound = sum(fine);
+  const failing = r0.map((r, c) => Math.abs(r) > fineBound[c] * (1 + 1e-9) + tolerance);
+  const needed = decimals.filter((x, k) => x.d.significant < floor && reach[k].some((b, c) => failing[c] && b > 0));
+  const coarsest = (needed.length ? needed : decimals).map(({ d }) => d).sort((a, b) => a.significant - b.significant)[0];
   return { kind: 'coarse', digits, coarsest };
 }
 
 /** The student-facing message for a `coarse` answer (no attempt is counted for it). */
-export function coarseMessage(judgement: Extract<PrecisionJudgement, { kind: 'coarse' }>): string {
+export function coarseMessage(judgement: Extract<PrecisionJudgement, { kind: 'coarse' }>, exact: ExactExamples = EXACT_EXAMPLES): string {
   if (judgement.digits === 'exact') {
-    return 'this part asks for an exact value, such as sqrt(2)/2 or cos(22.5°), not rounded decimals';
+    return `this part asks for an exact value, such as ${exact.long}, not rounded decimals`;
   }
   const d = judgement.digits;
   const typed = judgement.coarsest.node.text;
   const need = Math.max(judgement.coarsest.decimals + (d - judgement.coarsest.significant), 1);
-  return `give at least ${need} decimals (${d} significant digits) where you typed ${typed}, or an exact value such as sqrt(2)/2`;
+  return `give at least ${need} decimals (${d} significant digits) where you typed ${typed}, or an exact value such as ${exact.short}`;
 }
+
+/** Exact forms a precision message suggests: one (`short`) after "give more decimals, or", two (`long`) alone. */
+export interface ExactExamples {
+  readonly short: string;
+  readonly long: string;
+}
+
+/** For values (quaternion components, vectors, matrix entries). */
+export const EXACT_EXAMPLES: ExactExamples = { short: 'sqrt(2)/2', long: 'sqrt(2)/2 or cos(22.5°)' };
+/** For answers that are angles (Euler angles, an axis and an angle). */
+export const EXACT_ANGLE_EXAMPLES: ExactExamples = { short: 'atan(1/sqrt(2)) rad', long: 'atan(1/sqrt(2)) rad or 1/sqrt(3)' };

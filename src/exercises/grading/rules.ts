@@ -69,28 +69,33 @@ function matches(input: RuleInput, candidate: readonly Q[], tolerance: Tolerance
 
 const isIdentityRotation = (a: Q, tol: Tolerance = LOOSE): boolean => closeQ(a, Qm.ONE, tol) || closeQ(a, Qm.neg(Qm.ONE), tol);
 
-/** A rotation in words: "90° about +Y (a turn to the left)". */
-export function describeRotation(a: Q): string {
+/**
+ * A rotation in words: "90° about +Y (a turn to the left)". `decimals` rounds the angle and the
+ * axis to that many places (for a rotation read from rounded numbers, where 59.9993° means 60°).
+ */
+export function describeRotation(a: Q, decimals?: number): string {
   const { axis, angle } = Qm.toAxisAngle(a);
-  if (angle < 1e-9) return 'the identity (no rotation)';
-  const deg = fmt(angle * DEG_PER_RAD);
-  const named = namedAxis(axis);
+  const near = decimals === undefined ? 1e-9 : 10 ** -decimals / 2;
+  if (angle < near) return 'the identity (no rotation)';
+  const show = (v: number) => (decimals === undefined ? fmt(v) : fmt(Number(v.toFixed(decimals))));
+  const deg = show(angle * DEG_PER_RAD);
+  const named = namedAxis(axis, near);
   if (named) {
     const turn = named === '+Y' ? ' (a turn to the left)' : named === '−Y' ? ' (a turn to the right)' : '';
     return `a rotation by ${deg}° about ${named}${turn}`;
   }
-  return `a rotation by ${deg}° about the axis (${fmt(axis.x)}, ${fmt(axis.y)}, ${fmt(axis.z)})`;
+  return `a rotation by ${deg}° about the axis (${show(axis.x)}, ${show(axis.y)}, ${show(axis.z)})`;
 }
 
-function namedAxis(axis: { x: number; y: number; z: number }): string | undefined {
+function namedAxis(axis: { x: number; y: number; z: number }, near = 1e-9): string | undefined {
   const names: [number, string][] = [
     [axis.x, 'X'],
     [axis.y, 'Y'],
     [axis.z, 'Z'],
   ];
   for (const [v, n] of names) {
-    const others = names.filter(([, m]) => m !== n).every(([u]) => Math.abs(u) < 1e-9);
-    if (others && Math.abs(Math.abs(v) - 1) < 1e-9) return `${v > 0 ? '+' : '−'}${n}`;
+    const others = names.filter(([, m]) => m !== n).every(([u]) => Math.abs(u) < near);
+    if (others && Math.abs(Math.abs(v) - 1) < near) return `${v > 0 ? '+' : '−'}${n}`;
   }
   return undefined;
 }

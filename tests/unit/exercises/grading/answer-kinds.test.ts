@@ -68,7 +68,8 @@ describe('matrix answers', () => {
   test('the identity and rounded decimals have their rules; the author’s misconception comes first', () => {
     expect(rules(grade(left90, '[[1, 0, 0], [0, 1, 0], [0, 0, 1]]'))).toEqual(['identity']);
     const rot30 = matrixPart('[[cos(30°), 0, sin(30°)], [0, 1, 0], [-sin(30°), 0, cos(30°)]]');
-    expect(rules(grade(rot30, '[[0.866, 0, 0.5], [0, 1, 0], [-0.5, 0, 0.866]]'))).toEqual(['rounded']);
+    // 0.866 is √3/2 to its digits (see typed-precision.test.ts); 0.8663 is not, even to its digits.
+    expect(rules(grade(rot30, '[[0.8663, 0, 0.5], [0, 1, 0], [-0.5, 0, 0.8663]]'))).toEqual(['rounded']);
     const own = matrixPart(left90.expected, { misconceptions: [{ equals: '[[0, -1, 0], [1, 0, 0], [0, 0, 1]]', feedbackHtml: '<p>about Z</p>' }] });
     expect(rules(grade(own, '[[0, -1, 0], [1, 0, 0], [0, 0, 1]]'))).toEqual(['exercise']);
     expect(rules(grade(left90, '[[0, -1, 0], [1, 0, 0], [0, 0, 1]]'))).toEqual(['describe']);
