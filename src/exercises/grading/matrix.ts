@@ -44,9 +44,12 @@ function layout(text: string): PieceResult<Piece[][]> {
   for (const [r, row] of rows.entries()) {
     const entries = row.text.includes(',') ? splitTopLevel(row, ',') : splitTopLevel(row, ' \t').filter((p) => p.text !== '');
     if (entries.length !== 3) {
+      // `0,5` typed for 0.5: the comma separates entries here, so say what to type instead.
+      const comma = /\d,\d/.exec(row.text);
+      const hint = comma && entries.length > 3 ? '; a decimal is written with a point: 0.5, not 0,5' : '';
       return {
         ok: false,
-        error: { message: `the ${ORDINAL[r]} row has ${entries.length} ${entries.length === 1 ? 'entry' : 'entries'}, a row of a 3×3 matrix has 3 (separate them with commas)`, position: row.start + 1 },
+        error: { message: `the ${ORDINAL[r]} row has ${entries.length} ${entries.length === 1 ? 'entry' : 'entries'}, a row of a 3×3 matrix has 3 (separate them with commas)${hint}`, position: row.start + 1 },
       };
     }
     out.push(entries);

@@ -1,6 +1,6 @@
 /**
- * Answers "as a class of 200 would type them" for six slide-59 exercises, each with the verdict a fair
- * human grader gives. Written before reading how the grader parses answers, so it measures the grader
+ * Answers "as a class of 200 would type them" for six slide-59 exercises and three of the matrix,
+ * Euler-angle and axis-angle kinds, each with the verdict a fair human grader gives. Written before reading how the grader parses answers, so it measures the grader
  * rather than restating it.
  *
  * Verdicts:
@@ -184,5 +184,54 @@ export const CLASS_ANSWERS: Readonly<Record<string, readonly ClassAnswer[]>> = {
     w('(1 + i)/sqrt(2)'),
     w('cos(45) - sin(45) j'),
     w('(i + k)/2'),
+  ],
+  // 60° about +Z: [[1/2, −√3/2, 0], [√3/2, 1/2, 0], [0, 0, 1]].
+  'matrix-of-z-60': [
+    c('[[0.5, -0.866, 0], [0.866, 0.5, 0], [0, 0, 1]]'),
+    c('[[0.5, -0.8660, 0], [0.8660, 0.5, 0], [0, 0, 1]]'),
+    c('[[0.500, -0.866, 0.000], [0.866, 0.500, 0.000], [0.000, 0.000, 1.000]]'),
+    c('[[.5, -.866, 0], [.866, .5, 0], [0, 0, 1]]'),
+    c('[[0.5, −0.866, 0], [0.866, 0.5, 0], [0, 0, 1]]'),
+    c('[[1/2, -√3/2, 0], [√3/2, 1/2, 0], [0, 0, 1]]'),
+    c('[[1/2, -sqrt(3)/2, 0], [sqrt(3)/2, 1/2, 0], [0, 0, 1]]'),
+    c('[0.5, -0.866, 0; 0.866, 0.5, 0; 0, 0, 1]'),
+    c('0.5 -0.866 0\n0.866 0.5 0\n0 0 1'),
+    c('[[cos(60°), -sin(60°), 0], [sin(60°), cos(60°), 0], [0, 0, 1]]'),
+    close('[[0.5, -0.87, 0], [0.87, 0.5, 0], [0, 0, 1]]'),
+    close('[[0.5, -0.9, 0], [0.9, 0.5, 0], [0, 0, 1]]'),
+    w('[[0.5, 0.866, 0], [-0.866, 0.5, 0], [0, 0, 1]]'),
+    w('[[0.866, -0.5, 0], [0.5, 0.866, 0], [0, 0, 1]]'),
+    w('[[0.5, -0.866, 0], [0.866, 0.5, 0], [0, 0, -1]]'),
+    w('[[1, 0, 0], [0, 0.5, -0.866], [0, 0.866, 0.5]]'),
+    ask('[[0,5, -0,866, 0], [0,866, 0,5, 0], [0, 0, 1]]'),
+    ask('[[0.5, -0.866, 0], [0.866, 0.5, 0]]'),
+  ],
+  // 120° about (1, 1, 1)/√3, a unit axis asked for.
+  'axis-angle-half-sum': [
+    c('(1, 1, 1)/sqrt(3), 120°'),
+    c('(1, 1, 1)/√3, 120°'),
+    c('(0.577, 0.577, 0.577), 120°'),
+    c('(0.5774, 0.5774, 0.5774), 120'),
+    c('(.577, .577, .577), 120°'),
+    c('(−0.577, −0.577, −0.577), −120°'),
+    c('0.577, 0.577, 0.577, 2.094 rad'),
+    close('(0.58, 0.58, 0.58), 120°'),
+    w('(1, 1, 1), 120°'),
+    w('(0.577, 0.577, 0.577), 60°'),
+    w('(0.577, 0.577, 0.577), -120°'),
+    ask('(0.577, 0.577, 0.577)'),
+  ],
+  // Intrinsic YXZ (90°, 30°, 0°).
+  'euler-yaw-then-pitch': [
+    c('90°, 30°, 0°'),
+    c('90, 30, 0'),
+    c('1.5708 rad, 0.5236 rad, 0'),
+    c('1.571 rad, 0.524 rad, 0 rad'),
+    c('(90, 30, 0)'),
+    close('1.57 rad, 0.52 rad, 0'),
+    w('30, 90, 0'),
+    w('-90, -30, 0'),
+    w('1.5708, 0.5236, 0'),
+    ask('90, 30'),
   ],
 };

@@ -5,6 +5,7 @@
  * digits is "Close" (no attempt), and a rounded mistake is still named.
  */
 import { describe, expect, test } from 'vitest';
+import { parseExerciseSource } from '../../../../build/exercises/compile';
 import { gradePart } from '../../../../src/exercises/grading';
 import type { AnswerPart, Verdict } from '../../../../src/exercises/types';
 import { axisAnglePart, CTX, eulerPart, matrixPart, rules } from './helpers';
@@ -22,17 +23,13 @@ describe('matrix entries count to the precision typed', () => {
   const z60 = matrixPart('[[1/2, -sqrt(3)/2, 0], [sqrt(3)/2, 1/2, 0], [0, 0, 1]]');
 
   test.each([
-    '[[0.5, -0.866, 0], [0.866, 0.5, 0], [0, 0, 1]]',
-    '[[0.5, -0.8660, 0], [0.8660, 0.5, 0], [0, 0, 1]]',
-    '[[0.5000, -0.8660, 0.0000], [0.8660, 0.5000, 0.0000], [0.0000, 0.0000, 1.0000]]',
-    '[[.5, -.866, 0], [.866, .5, 0], [0, 0, 1]]',
-    '[[0.5, −0.866, 0], [0.866, 0.5, 0], [0, 0, 1]]',
-    '[0.50, -0.8660, 0; 0.866, 0.500, 0; 0, 0, 1.0]',
-    '0.5 −0.866 0\n0.866 0.5 0\n0 0 1',
-    '[[1/2, -√3/2, 0], [√3/2, 1/2, 0], [0, 0, 1]]',
-    '[[1/2, -sqrt(3)/2, 0], [sqrt(3)/2, 1/2, 0], [0, 0, 1]]',
-    '[[cos(60°), -sin(60°), 0], [sin(60°), cos(60°), 0], [0, 0, 1]]',
-    '[[0.5, -sqrt(3)/2, 0], [0.866, 1/2, 0], [0, 0, 1]]',
+    // 3 and 4 decimals, trailing zeros, a leading point, a true minus (U+2212), rows as lines
+    '[[0.5, -0.866, 0], [0.866, 0.5, 0], [0, 0, 1]]', '[[0.5, -0.8660, 0], [0.8660, 0.5, 0], [0, 0, 1]]',
+    '[[0.5000, -0.8660, 0.0000], [0.8660, 0.5000, 0.0000], [0.0000, 0.0000, 1.0000]]', '[[.5, -.866, 0], [.866, .5, 0], [0, 0, 1]]',
+    '[[0.5, −0.866, 0], [0.866, 0.5, 0], [0, 0, 1]]', '[0.50, -0.8660, 0; 0.866, 0.500, 0; 0, 0, 1.0]', '0.5 −0.866 0\n0.866 0.5 0\n0 0 1',
+    // exact and mixed
+    '[[1/2, -√3/2, 0], [√3/2, 1/2, 0], [0, 0, 1]]', '[[1/2, -sqrt(3)/2, 0], [sqrt(3)/2, 1/2, 0], [0, 0, 1]]',
+    '[[cos(60°), -sin(60°), 0], [sin(60°), cos(60°), 0], [0, 0, 1]]', '[[0.5, -sqrt(3)/2, 0], [0.866, 1/2, 0], [0, 0, 1]]',
   ])('%j is right', (text) => {
     expect(grade(z60, text)).toEqual({ status: 'correct', feedback: [] });
   });
@@ -87,15 +84,13 @@ describe('matrix entries count to the precision typed', () => {
     expect(grade(matrixPart(z60.expected, { tolerance: { abs: 0.01 } }), '[[0.5, -0.87, 0], [0.87, 0.5, 0], [0, 0, 1]]').status).toBe('correct');
   });
 
-  test.each([
-    ['[[0,5, -0,866, 0], [0,866, 0,5, 0], [0, 0, 1]]', 'entries'],
-    ['[[0.5, -0.866, 0], [0.866, 0.5, 0]]', '3 rows'],
-    ['[[0.5, -0.866, 0], [0.866, 0.5, 0], [0, 0, 1 +]]', 'entry (3, 3)'],
-  ])('a form that cannot be read (%j) gets a message and costs no attempt', (text, message) => {
-    const v = grade(z60, text);
-    expect(v.status).toBe('unreadable');
-    expect(v).not.toHaveProperty('lead', 'Close:');
-    expect(words(v)).toContain(message);
+  test('a form that cannot be read gets a message and costs no attempt', () => {
+    const unread = { '[[0,5, -0,866, 0], [0,866, 0,5, 0], [0, 0, 1]]': 'a decimal is written with a point: 0.5, not 0,5', '[[0.5, -0.866, 0], [0.866, 0.5, 0]]': '3 rows', '[[0.5, -0.866, 0], [0.866, 0.5, 0], [0, 0, 1 +]]': 'entry (3, 3)' };
+    for (const [text, message] of Object.entries(unread)) {
+      const v = grade(z60, text);
+      expect(v, text).toMatchObject({ status: 'unreadable', message: expect.stringContaining(message) });
+      expect(v).not.toHaveProperty('lead', 'Close:');
+    }
   });
 });
 
@@ -142,14 +137,7 @@ describe('Euler angles count to the precision typed, degrees too', () => {
 describe('an axis and an angle count to the precision typed', () => {
   const halfSum = axisAnglePart('(1, 1, 1)/sqrt(3), 120°', { unitAxis: true });
 
-  test.each([
-    '(0.577, 0.577, 0.577), 120°',
-    '0.5774, 0.5774, 0.5774, 120',
-    '(.577, .577, .577), 120°',
-    '(1, 1, 1)/√3, 120°',
-    '(−0.577, −0.577, −0.577), −120°',
-    'axis (0.57735, 0.57735, 0.57735), angle 2.094 rad',
-  ])('%j is right, the axis a unit one to its digits', (text) => {
+  test.each(['(0.577, 0.577, 0.577), 120°', '0.5774, 0.5774, 0.5774, 120', '(.577, .577, .577), 120°', '(1, 1, 1)/√3, 120°', '(−0.577, −0.577, −0.577), −120°', 'axis (0.57735, 0.57735, 0.57735), angle 2.094 rad'])('%j is right, the axis a unit one to its digits', (text) => {
     expect(grade(halfSum, text)).toEqual({ status: 'correct', feedback: [] });
   });
 
@@ -167,5 +155,18 @@ describe('an axis and an angle count to the precision typed', () => {
     expect(rules(grade(halfSum, '(0.577, 0.577, 0.577), 60°'))).toEqual(['half-angle']);
     expect(rules(grade(halfSum, '(0.577, 0.577, 0.577), -120°'))).toEqual(['opposite-sense']);
     expect(rules(grade(halfSum, '(1, 1, 1), 120°'))).toEqual(['not-unit-axis']);
+  });
+});
+
+describe('digits: in an exercise file', () => {
+  test.each([
+    ['matrix', 'expected: "[[1/2, -sqrt(3)/2, 0], [sqrt(3)/2, 1/2, 0], [0, 0, 1]]"', '[[0.5, -0.866, 0], [0.866, 0.5, 0], [0, 0, 1]]'],
+    ['euler', 'sequence: YXZ\n  expected: 45°, atan(1/sqrt(2)) rad, 0°', '45, 35.26, 0'],
+    ['axis-angle', 'expected: (1, 1, 1)/sqrt(3), 120°\n  unit-axis: true', '(0.577, 0.577, 0.577), 120°'],
+  ])('reaches a %s part, which then asks for more digits', (kind, fields, rounded) => {
+    const source = `---\ntitle: Digits\nslide: 61\ndifficulty: easy\nanswer:\n  kind: ${kind}\n  ${fields}\n  digits: 5\ncorrect:\n  - "${rounded}"\nwrong:\n  - "${rounded}"\n---\nPrompt.\n\n## Solution\nSolution.\n`;
+    const part = parseExerciseSource(source, 'exercises/digits.md', 'digits').exercise.variants[0].parts[0];
+    expect(part).toMatchObject({ kind, digits: 5 });
+    expect(grade(part, rounded)).toMatchObject({ status: 'unreadable', lead: 'Close:' });
   });
 });
