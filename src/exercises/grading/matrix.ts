@@ -137,8 +137,18 @@ export function rotationOfMatrix(rows: Rows, eps = 1e-6): Q | undefined {
   return { x: q.x, y: q.y, z: q.z, w: q.w };
 }
 
+/**
+ * The rotation of a typed matrix that is one to the digits typed (`0.866` for √3/2): the nearest
+ * rotation (Gram–Schmidt) when its columns are orthonormal to those digits and det > 0, else undefined.
+ */
+export function roundedRotation(typed: TypedMatrix, digits?: number | 'exact'): Q | undefined {
+  return typedCloseness(typed, {}, digits).orthonormal ? nearestRotation(typed.rows) : undefined;
+}
+
 /** The rotation nearest to an almost orthonormal matrix with det > 0 (Gram–Schmidt), or undefined. */
 function nearestRotation(rows: Rows): Q | undefined {
+  // Gram–Schmidt rebuilds the Z column from X × Y, which would turn a reflection into a rotation.
+  if (!(toMat3(rows).determinant() > 0)) return undefined;
   try {
     const q = Quaternion.fromMatrix3(toMat3(rows).orthonormalize());
     return { x: q.x, y: q.y, z: q.z, w: q.w };

@@ -4,7 +4,7 @@
  * the rotation to draw beside the target. Unreadable input gives the message and the position.
  */
 import { formatShort, parse, quat as Qm, toLatex, usesDegrees, evaluate, type Q } from '../../notation';
-import { axisAngleRotation, degrees, describeRotation, eulerRotation, matrixLatex, previewEnv, readAxisAngle, readEuler, readMatrix, rotationOfMatrix, toMat3, worstColumn } from '../grading';
+import { axisAngleRotation, degrees, describeRotation, eulerRotation, matrixLatex, previewEnv, readAxisAngle, readEuler, readMatrix, readTypedMatrix, rotationOfMatrix, roundedRotation, toMat3, worstColumn } from '../grading';
 import type { AnswerPart, Params } from '../types';
 
 
@@ -71,12 +71,15 @@ export function previewModel(part: AnswerPart, text: string, params: Params = {}
 /** The preview of the kinds with their own reader: the value as typed, in degrees, and its rotation. */
 function readKindPreview(part: Extract<AnswerPart, { kind: 'matrix' | 'euler' | 'axis-angle' }>, text: string): PreviewModel {
   if (part.kind === 'matrix') {
-    const r = readMatrix(text);
+    const r = readTypedMatrix(text);
     if (!r.ok) return { kind: 'error', message: r.error.message, position: r.error.position, text };
-    const rows = r.value;
+    const rows = r.value.rows;
     const valueText = rows.map((row) => `(${row.map(n).join(', ')})`).join(', ');
     const rotation = rotationOfMatrix(rows, 1e-6);
     if (rotation) return { kind: 'value', latex: matrixLatex(rows), valueText: `rows ${valueText}`, note: `det = 1, orthonormal · ${describeRotation(rotation)}`, rotation };
+    // Rounded entries (0.866 for √3/2): a rotation to the digits typed, as the grader reads it.
+    const rounded = roundedRotation(r.value, part.digits);
+    if (rounded) return { kind: 'value', latex: matrixLatex(rows), valueText: `rows ${valueText}`, note: `a rotation to the digits typed · ${describeRotation(rounded, 1)}`, rotation: rounded };
     const worst = worstColumn(rows);
     const det = toMat3(rows).determinant();
     const why = worst ? `not a rotation: ${worst.text}` : det < 0 ? `det = ${n(det)}: a reflection, not a rotation` : 'not a rotation';

@@ -1,6 +1,6 @@
 import { describe, expect, test } from 'vitest';
 import { labelledQuaternion, previewModel, startRotation, targetRotation } from '../../../../src/exercises/widget/preview-model';
-import { numberPart, orientationPart, quaternionPart, vectorPart } from '../grading/helpers';
+import { matrixPart, numberPart, orientationPart, quaternionPart, vectorPart } from '../grading/helpers';
 
 describe('live preview model', () => {
   test('empty input shows nothing', () => {
@@ -16,6 +16,14 @@ describe('live preview model', () => {
   test('a non-unit rotation is drawn normalized and says so', () => {
     const m = previewModel(quaternionPart('j'), '1 + j');
     expect(m.kind === 'value' && m.note).toBe('|q| = 1.41421 (not 1: drawn normalized) · a rotation by 90° about +Y (a turn to the left)');
+  });
+
+  test('a matrix of rounded entries is a rotation to the digits typed, as the grader reads it', () => {
+    const z60 = matrixPart('[[1/2, -sqrt(3)/2, 0], [sqrt(3)/2, 1/2, 0], [0, 0, 1]]');
+    const m = previewModel(z60, '[[0.5, -0.866, 0], [0.866, 0.5, 0], [0, 0, 1]]');
+    expect(m).toMatchObject({ kind: 'value', note: 'a rotation to the digits typed · a rotation by 60° about +Z' });
+    expect(m.kind === 'value' && m.rotation).toMatchObject({ z: expect.closeTo(0.5, 3), w: expect.closeTo(Math.sqrt(3) / 2, 3) });
+    expect(previewModel(z60, '[[0.5, -0.866, 0], [0.866, 0.5, 0], [0, 0, -1]]')).toMatchObject({ note: expect.stringContaining('a reflection') });
   });
 
   test('unreadable input: message, position and the text to mark', () => {
