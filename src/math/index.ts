@@ -25,5 +25,6 @@ export {
 export { lerp, nlerp, slerp, slerpAngle, slerpInto, type InterpolationOptions } from './interpolate';
 export { Mat3, ORTHONORMAL_TOLERANCE } from './mat3';
 export { Quaternion, type AxisAngle, type QuaternionLike } from './quaternion';
+export { antipodalInverse, inverseStereographic, stereographic } from './stereographic';
 export { length3, Vec3, type Vec3Like } from './vec3';
 export { hashString, mulberry32 } from './random';
