@@ -86,6 +86,11 @@ export function slider(options: SliderOptions): Slider {
   };
 }
 
+/** A slider for a parameter from 0 to 1 (e.g. the interpolation t) in steps of 0.01, shown with two decimals, no unit. */
+export function parameterSlider(label: string, value: number, onInput: (value: number) => void): Slider {
+  return slider({ label, min: 0, max: 1, step: 0.01, value, unit: '', digits: 2, unitWords: '', onInput });
+}
+
 /** A button with visible text. */
 export function button(label: string, onClick: () => void, attrs: Record<string, string> = {}): HTMLButtonElement {
   const el = h('button', { type: 'button', class: 'demo-button', ...attrs }, label);
@@ -116,4 +121,19 @@ export function select<T extends string>(
 /** Formats a number with fixed digits, writing −0 as 0 and using a true minus sign. */
 export function formatNumber(value: number, digits = 4): string {
   return printNumber(value, { digits, fixed: true });
+}
+
+/** Buttons that set a value to each of `values`: text "360°", accessible name "Go to α = 360°". */
+export function jumpButtons(name: string, values: readonly number[], onJump: (value: number) => void, unit = '°'): HTMLButtonElement[] {
+  return values.map((v) => button(`${v}${unit}`, () => onJump(v), { 'aria-label': `Go to ${name} = ${v}${unit}` }));
+}
+
+/** A drop-down list of named presets (`{ name: { label } }`), in the order of the record. */
+export function presetSelect<T extends string>(
+  label: string,
+  presets: Readonly<Record<T, { readonly label: string }>>,
+  value: T,
+  onChange: (value: T) => void,
+): { element: HTMLElement; input: HTMLSelectElement } {
+  return select<T>(label, (Object.keys(presets) as T[]).map((k) => ({ value: k, label: presets[k].label })), value, onChange);
 }

@@ -110,3 +110,95 @@ export function createTimeline(options: TimelineOptions): Timeline {
     },
   };
 }
+
+/** Options of `createSweep`. */
+export interface SweepOptions {
+  /** The swept value's end (it starts wherever it is, from 0 again once at the end). */
+  readonly max: number;
+  /** Units per second while playing. */
+  readonly perSecond: number;
+  /** Under reduced motion: jump by this much (to the next multiple of it) … */
+  readonly reducedStep: number;
+  /** … every this many milliseconds. */
+  readonly reducedStepMs: number;
+  /** Stop exactly on this value for `holdMs` on the way (e.g. 360°, where q = −q₀). */
+  readonly holdAt?: number;
+  readonly holdMs?: number;
+}
+
+/** A value swept from where it is to `max` by a timeline's `step`. */
+export interface Sweep {
+  /** Starts a new sweep (clears the hold and the reduced-motion carry). */
+  reset(): void;
+  /** The value after `dtMs` more, from `value`; `null` while it holds still (nothing to redraw). */
+  advance(value: number, dtMs: number, reduced: boolean): number | null;
+}
+
+/**
+ * The motion shared by the demos that play an angle up to an end (double-cover, hypersphere): steady
+ * at `perSecond`, or in discrete jumps under reduced motion, stopping for a moment on `holdAt`.
+ */
+export function createSweep(options: SweepOptions): Sweep {
+  let carry = 0;
+  let hold = 0;
+  return {
+    reset() {
+      carry = 0;
+      hold = 0;
+    },
+    advance(value, dtMs, reduced) {
+      if (hold > 0) {
+        hold -= dtMs;
+        return null;
+      }
+      let next: number;
+      if (reduced) {
+        carry += dtMs;
+        if (carry < options.reducedStepMs) return null;
+        carry = 0;
+        next = Math.min(options.max, Math.floor(value / options.reducedStep + 1) * options.reducedStep);
+      } else {
+        next = Math.min(options.max, value + (options.perSecond * dtMs) / 1000);
+      }
+      const at = options.holdAt;
+      if (at !== undefined && value < at && next >= at) {
+        next = at;
+        hold = options.holdMs ?? 0;
+      }
+      return next;
+    },
+  };
+}
+
+/** Options of `sweepTimeline`: the sweep, the button, and how to read and set the value. */
+export interface SweepTimelineOptions extends SweepOptions, Pick<TimelineOptions, 'button' | 'labels' | 'frames'> {
+  get(): number;
+  /** Sets the value and redraws. */
+  set(value: number): void;
+  /** Called first when play starts (e.g. to stop another animation). */
+  onStart?(): void;
+}
+
+/**
+ * The options for a timeline (give them to `ctx.timeline`) that plays a value from where it is to
+ * `max` with `createSweep`, from 0 again once it stands at the end.
+ */
+export function sweepTimeline(options: SweepTimelineOptions): TimelineOptions {
+  const sweep = createSweep(options);
+  return {
+    button: options.button,
+    labels: options.labels,
+    frames: options.frames,
+    atEnd: () => options.get() >= options.max,
+    onStart() {
+      options.onStart?.();
+      sweep.reset();
+      options.set(options.get() >= options.max ? 0 : options.get());
+    },
+    step(dt, reduced) {
+      const next = sweep.advance(options.get(), dt, reduced);
+      if (next !== null) options.set(next);
+      return options.get() < options.max;
+    },
+  };
+}

@@ -25,7 +25,7 @@ import {
 } from 'three';
 import { Quaternion, Vec3, degToRad, type Vec3Like } from '../../math';
 import { createStage, placeCamera, setQuaternion } from '../../scene/stage';
-import { button, checkbox, select, slider, formatNumber } from '../../scene/controls';
+import { button, checkbox, jumpButtons, presetSelect, slider, formatNumber } from '../../scene/controls';
 import { lineReadout, quaternionReadout } from '../../scene/readouts';
 import { createAircraft, createArrow, createLabel, createLights } from '../../scene/model';
 import {
@@ -41,6 +41,7 @@ import {
   type AxisPreset,
 } from './state';
 import { createPlot } from '../../scene/plot';
+import { sweepTimeline } from '../../scene/timeline';
 import { h } from '../../ui/dom';
 import '../../scene/plot.css';
 import { defineDemo } from '../contract';
@@ -159,24 +160,17 @@ export const { mount } = defineDemo({
       },
     });
     const playButton = button('Play to 720°', () => {});
-    const jumpButtons = [0, 360, 720].map((v) =>
-      button(`${v}°`, () => {
-        stopAnimations();
-        alphaDeg = v;
-        update();
-      }, { 'aria-label': `Go to α = ${v}°` }),
-    );
-    const axisSelect = select<AxisPreset>(
-      'Axis â',
-      (Object.keys(AXIS_PRESETS) as AxisPreset[]).map((k) => ({ value: k, label: AXIS_PRESETS[k].label })),
-      axisName,
-      (v) => {
-        axisName = v;
-        placeView();
-        rebuildCurves();
-        update();
-      },
-    );
+    const jumps = jumpButtons('α', [0, 360, 720], (v) => {
+      stopAnimations();
+      alphaDeg = v;
+      update();
+    });
+    const axisSelect = presetSelect<AxisPreset>('Axis â', AXIS_PRESETS, axisName, (v) => {
+      axisName = v;
+      placeView();
+      rebuildCurves();
+      update();
+    });
     const copyToggle = checkbox('Show a copy turned by −q', showCopy, (v) => {
       showCopy = v;
       placeView();
@@ -213,7 +207,7 @@ export const { mount } = defineDemo({
     });
     // The turn slider and play sit right under the status line (next to the picture on a phone).
     layout.readouts.append(
-      h('div', { class: 'demo-main-controls' }, alphaSlider.element, h('div', { class: 'demo-buttons' }, playButton, ...jumpButtons)),
+      h('div', { class: 'demo-main-controls' }, alphaSlider.element, h('div', { class: 'demo-buttons' }, playButton, ...jumps)),
       ...readoutsRest,
     );
     layout.controls.append(
@@ -377,42 +371,28 @@ export const { mount } = defineDemo({
     }
 
     // Playing turns at PLAY_DEG_PER_S and stops exactly on 360° for a moment, where the readout says q = −q₀.
-    let carry = 0;
-    let hold = 0;
-    const playback = ctx.timeline({
-      button: playButton,
-      labels: { play: 'Play to 720°', pause: 'Pause', again: 'Play again from 0°' },
-      frames: (step) => stage.animate(step),
-      atEnd: () => alphaDeg >= MAX_ALPHA_DEG,
-      onStart() {
-        stopSwing?.();
-        stopSwing = null;
-        if (alphaDeg >= MAX_ALPHA_DEG) alphaDeg = 0;
-        carry = 0;
-        hold = 0;
-        update();
-      },
-      step(dt, reduced) {
-        if (hold > 0) {
-          hold -= dt;
-          return true;
-        }
-        const before = alphaDeg;
-        if (reduced) {
-          // Reduced motion: discrete 45° jumps, no continuous motion.
-          carry += dt;
-          if (carry < REDUCED_STEP_MS) return true;
-          carry = 0;
-          alphaDeg = Math.min(MAX_ALPHA_DEG, Math.floor(alphaDeg / REDUCED_STEP_DEG + 1) * REDUCED_STEP_DEG);
-        } else {
-          alphaDeg = Math.min(MAX_ALPHA_DEG, alphaDeg + (PLAY_DEG_PER_S * dt) / 1000);
-        }
-        if (before < 360 && alphaDeg > 360) alphaDeg = 360;
-        if (alphaDeg === 360 && before < 360) hold = HOLD_AT_360_MS;
-        update();
-        return alphaDeg < MAX_ALPHA_DEG;
-      },
-    });
+    const playback = ctx.timeline(
+      sweepTimeline({
+        max: MAX_ALPHA_DEG,
+        perSecond: PLAY_DEG_PER_S,
+        reducedStep: REDUCED_STEP_DEG, // reduced motion: discrete 45° jumps, no continuous motion
+        reducedStepMs: REDUCED_STEP_MS,
+        holdAt: 360,
+        holdMs: HOLD_AT_360_MS,
+        button: playButton,
+        labels: { play: 'Play to 720°', pause: 'Pause', again: 'Play again from 0°' },
+        frames: (step) => stage.animate(step),
+        onStart() {
+          stopSwing?.();
+          stopSwing = null;
+        },
+        get: () => alphaDeg,
+        set: (v) => {
+          alphaDeg = v;
+          update();
+        },
+      }),
+    );
 
     function swing(): void {
       stopAnimations();

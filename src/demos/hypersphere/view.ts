@@ -17,7 +17,8 @@ import { CatmullRomCurve3, Line, LineBasicMaterial, LineDashedMaterial, BufferGe
 import { Quaternion, Vec3, degToRad, type Vec3Like } from '../../math';
 import { formatQuaternion, formatNumber as printNumber } from '../../notation/print';
 import { placeCamera, setQuaternion, disposeObject } from '../../scene/stage';
-import { button, select, slider } from '../../scene/controls';
+import { button, jumpButtons, parameterSlider, presetSelect, select, slider } from '../../scene/controls';
+import { sweepTimeline, type SweepOptions } from '../../scene/timeline';
 import { lineReadout } from '../../scene/readouts';
 import { AXIS_COLORS, createArrow, createAircraft, createAxes, createLabel, createLights, createVectorArrow } from '../../scene/model';
 import { h } from '../../ui/dom';
@@ -44,12 +45,11 @@ import './style.css';
 
 /** How far out the projection is drawn (the path's lines end here; points farther out are off the picture). */
 const DRAW_RADIUS = 2;
-/** Playing turns at this rate (two full turns in 9 s); reduced motion jumps 45° at a time instead. */
-const PLAY_DEG_PER_S = 80;
-const REDUCED_STEP_DEG = 45;
-const REDUCED_STEP_MS = 500;
-/** Playing pauses this long at 360°, where q = −1 = −q₀. */
-const HOLD_AT_360_MS = 1200;
+/**
+ * Playing: two full turns in 9 s, stopping for a moment on 360°, where q = −1 = −q₀; reduced motion
+ * jumps 45° every half second instead.
+ */
+const PLAY: SweepOptions = { max: MAX_ANGLE_DEG, perSecond: 80, reducedStep: 45, reducedStepMs: 500, holdAt: 360, holdMs: 1200 };
 /** The colours of q and −q (distinct from the axis and the interpolation colours). */
 const Q_COLOR = { css: '#be185d', hex: 0xbe185d };
 const MINUS_COLOR = { css: '#334155', hex: 0x334155 };
@@ -161,22 +161,15 @@ export const { mount } = defineDemo({
       },
     });
     const playButton = button('Play to 720°', () => {});
-    const jumpButtons = [0, 360, 720].map((v) =>
-      button(`${v}°`, () => {
-        playback.stop();
-        angleDeg = v;
-        update();
-      }, { 'aria-label': `Go to α = ${v}°` }),
-    );
-    const axisSelect = select<TurnAxis>(
-      'Axis â',
-      (Object.keys(TURN_AXES) as TurnAxis[]).map((k) => ({ value: k, label: TURN_AXES[k].label })),
-      axis,
-      (v) => {
-        axis = v;
-        update();
-      },
-    );
+    const jumps = jumpButtons('α', [0, 360, 720], (v) => {
+      playback.stop();
+      angleDeg = v;
+      update();
+    });
+    const axisSelect = presetSelect<TurnAxis>('Axis â', TURN_AXES, axis, (v) => {
+      axis = v;
+      update();
+    });
 
     const keysSelect = select<KeysName>(
       'Keys a, b',
@@ -192,19 +185,9 @@ export const { mount } = defineDemo({
         update();
       },
     );
-    const tSlider = slider({
-      label: 'Interpolation t',
-      min: 0,
-      max: 1,
-      step: 0.01,
-      value: t,
-      unit: '',
-      digits: 2,
-      unitWords: '',
-      onInput: (v) => {
-        t = v;
-        update();
-      },
+    const tSlider = parameterSlider('Interpolation t', t, (v) => {
+      t = v;
+      update();
     });
     const slerpLine = lineReadout('SLERP(t) =');
     slerpLine.element.classList.add('method-slerp');
@@ -257,7 +240,7 @@ export const { mount } = defineDemo({
 
     layout.readouts.append(
       status,
-      h('div', { class: 'demo-main-controls' }, angleSlider.element, h('div', { class: 'demo-buttons' }, playButton, ...jumpButtons)),
+      h('div', { class: 'demo-main-controls' }, angleSlider.element, h('div', { class: 'demo-buttons' }, playButton, ...jumps)),
       qLine.element,
       minusLine.element,
       angleLine.element,
@@ -396,40 +379,19 @@ export const { mount } = defineDemo({
       return `q at distance tan(α/4) = ${num(p.length(), 3)}, −q on the other side at 1/${num(p.length(), 3)} = ${num(pMinus.length(), 3)}`;
     }
 
-    // Playing turns at PLAY_DEG_PER_S and stops on 360° for a moment, where the status says q = −q₀.
-    let carry = 0;
-    let hold = 0;
-    const playback = ctx.timeline({
-      button: playButton,
-      labels: { play: 'Play to 720°', pause: 'Pause', again: 'Play again from 0°' },
-      frames: (step) => stage.animate(step),
-      atEnd: () => angleDeg >= MAX_ANGLE_DEG,
-      onStart() {
-        if (angleDeg >= MAX_ANGLE_DEG) angleDeg = 0;
-        carry = 0;
-        hold = 0;
-        update();
-      },
-      step(dt, reduced) {
-        if (hold > 0) {
-          hold -= dt;
-          return true;
-        }
-        const before = angleDeg;
-        if (reduced) {
-          carry += dt;
-          if (carry < REDUCED_STEP_MS) return true;
-          carry = 0;
-          angleDeg = Math.min(MAX_ANGLE_DEG, Math.floor(angleDeg / REDUCED_STEP_DEG + 1) * REDUCED_STEP_DEG);
-        } else {
-          angleDeg = Math.min(MAX_ANGLE_DEG, angleDeg + (PLAY_DEG_PER_S * dt) / 1000);
-        }
-        if (before < 360 && angleDeg > 360) angleDeg = 360;
-        if (angleDeg === 360 && before < 360) hold = HOLD_AT_360_MS;
-        update();
-        return angleDeg < MAX_ANGLE_DEG;
-      },
-    });
+    const playback = ctx.timeline(
+      sweepTimeline({
+        ...PLAY,
+        button: playButton,
+        labels: { play: 'Play to 720°', pause: 'Pause', again: 'Play again from 0°' },
+        frames: (step) => stage.animate(step),
+        get: () => angleDeg,
+        set: (v) => {
+          angleDeg = v;
+          update();
+        },
+      }),
+    );
 
     placeCameras();
     rebuildKeys();

@@ -30,7 +30,7 @@ import {
 } from 'three';
 import { Quaternion, degToRad, radToDeg, type EulerSequence } from '../../math';
 import { createStage, placeCamera, setQuaternion, type StageView } from '../../scene/stage';
-import { button, checkbox, formatNumber, select, slider, type Slider } from '../../scene/controls';
+import { button, checkbox, formatNumber, parameterSlider, select, slider, type Slider } from '../../scene/controls';
 import { lineReadout, quaternionReadout } from '../../scene/readouts';
 import { createAircraft, createLabel, createLights } from '../../scene/model';
 import {
@@ -170,20 +170,10 @@ export const { mount } = defineDemo({
       height: 110,
     });
 
-    const tSlider = slider({
-      label: 'Interpolation t',
-      min: 0,
-      max: 1,
-      step: 0.01,
-      value: t,
-      unit: '',
-      digits: 2,
-      unitWords: '',
-      onInput: (v) => {
-        stopAnimation();
-        t = v;
-        update();
-      },
+    const tSlider = parameterSlider('Interpolation t', t, (v) => {
+      stopAnimation();
+      t = v;
+      update();
     });
     const playButton = button('Play', () => {});
     const shortestToggle = checkbox('Shortest path (flip b to −b when a·b < 0)', shortest, (v) => {

@@ -1,7 +1,7 @@
 // @vitest-environment happy-dom
 /** The one play/pause helper: button text and aria-pressed follow the state; reduced motion is passed on. */
 import { describe, expect, test } from 'vitest';
-import { createTimeline, type FrameLoop } from '../../../src/scene/timeline';
+import { createSweep, createTimeline, type FrameLoop } from '../../../src/scene/timeline';
 
 /** A frame loop driven by the test: `tick(dt)` runs one frame. */
 function manualFrames() {
@@ -54,5 +54,35 @@ describe('createTimeline', () => {
     loop.tick(16);
     expect(seen).toEqual([true]);
     expect(button.getAttribute('aria-pressed')).toBe('false');
+  });
+});
+
+describe('createSweep', () => {
+  const options = { max: 720, perSecond: 90, reducedStep: 45, reducedStepMs: 500, holdAt: 360, holdMs: 1000 };
+
+  test('moves at its rate, stops exactly on holdAt for holdMs, then goes on to max and no further', () => {
+    const sweep = createSweep(options);
+    expect(sweep.advance(0, 1000, false)).toBe(90);
+    expect(sweep.advance(350, 1000, false)).toBe(360); // would pass 360: stops on it
+    expect(sweep.advance(360, 600, false)).toBeNull(); // holding
+    expect(sweep.advance(360, 600, false)).toBeNull();
+    expect(sweep.advance(360, 1000, false)).toBe(450);
+    expect(sweep.advance(700, 1000, false)).toBe(720);
+  });
+
+  test('under reduced motion it jumps to the next multiple of the step, once per interval', () => {
+    const sweep = createSweep(options);
+    expect(sweep.advance(10, 300, true)).toBeNull();
+    expect(sweep.advance(10, 300, true)).toBe(45);
+    expect(sweep.advance(45, 500, true)).toBe(90);
+    sweep.reset();
+    expect(sweep.advance(315, 400, true)).toBeNull();
+    expect(sweep.advance(315, 100, true)).toBe(360);
+    expect(sweep.advance(360, 500, true)).toBeNull(); // the hold at 360° applies too
+  });
+
+  test('without holdAt it never holds', () => {
+    const sweep = createSweep({ max: 1, perSecond: 0.25, reducedStep: 0.1, reducedStepMs: 450 });
+    expect(sweep.advance(0.9, 1000, false)).toBe(1);
   });
 });
