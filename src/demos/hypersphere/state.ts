@@ -51,7 +51,8 @@ const turn = (axis: Vec3, deg: number): Quaternion => Quaternion.fromAxisAngle(a
 
 /** The key pairs on offer; `none` hides the interpolation. */
 export const KEY_PAIRS = {
-  wide: { label: 'a = 150° about X, b = 150° about Z', a: turn(new Vec3(1, 0, 0), 150), b: turn(new Vec3(0, 0, 1), 150) },
+  // 220° about X is 140° about −X; w < 0 puts both keys outside the unit ball, where the picture is large.
+  wide: { label: 'a = 220° about X, b = 220° about Z', a: turn(new Vec3(1, 0, 0), 220), b: turn(new Vec3(0, 0, 1), 220) },
   quarter: { label: 'a = 90° about X, b = 90° about Y', a: turn(new Vec3(1, 0, 0), 90), b: turn(new Vec3(0, 1, 0), 90) },
   tilted: { label: 'a = 60° about Y, b = 160° about (1, 0, 1)/√2', a: turn(new Vec3(0, 1, 0), 60), b: turn(new Vec3(1, 0, 1).normalize(), 160) },
 } as const satisfies Record<string, KeyPair>;

@@ -115,9 +115,9 @@ export const { mount } = defineDemo({
     const keyB = dot(0x111827, 0.05);
     const labelA = createLabel('a', '#111827', 0.3);
     const labelB = createLabel('b', '#111827', 0.3);
-    const slerpDot = dot(METHOD_COLOR.slerp.hex, 0.06);
-    const nlerpDot = dot(METHOD_COLOR.nlerp.hex, 0.06);
-    const chordDot = dot(METHOD_COLOR.lerp.hex, 0.04);
+    const slerpDot = dot(METHOD_COLOR.slerp.hex, 0.07);
+    const nlerpDot = dot(METHOD_COLOR.nlerp.hex, 0.07);
+    const chordDot = dot(METHOD_COLOR.lerp.hex, 0.05);
     const rayGeometry = new BufferGeometry().setFromPoints([new Vector3(), new Vector3()]);
     const ray = new Line(rayGeometry, new LineDashedMaterial({ color: METHOD_COLOR.nlerp.hex, dashSize: 0.04, gapSize: 0.03 }));
     let arcMesh: Mesh | null = null;
@@ -285,8 +285,8 @@ export const { mount } = defineDemo({
       interpolationBody.hidden = !shown;
       if (!shown) return;
       const pair = KEY_PAIRS[keys as keyof typeof KEY_PAIRS];
-      arcMesh = tube(arcPoints(pair), METHOD_COLOR.slerp.hex, 0.014);
-      chordMesh = tube(chordPoints(pair, 2), METHOD_COLOR.lerp.hex, 0.01);
+      arcMesh = tube(arcPoints(pair), METHOD_COLOR.slerp.hex, 0.02);
+      chordMesh = tube(chordPoints(pair, 2), METHOD_COLOR.lerp.hex, 0.014);
       s.add(arcMesh, chordMesh);
     }
 
@@ -306,9 +306,9 @@ export const { mount } = defineDemo({
       outward.set(out[0]!, out[out.length - 1]!.sub(out[0]!));
       back.set(home[0]!, home[home.length - 1]!.sub(home[0]!).scale(0.93));
       // The ends' words sit beside the line (towards the screen's right), clear of the arrowheads.
-      const side = sideways(a).scale(0.55);
-      toInfinity.position.copy(v3(a.scale(DRAW_RADIUS - 0.15).add(side)));
-      fromInfinity.position.copy(v3(a.scale(-DRAW_RADIUS + 0.15).add(side)));
+      const across = sideways(a);
+      toInfinity.position.copy(v3(a.scale(DRAW_RADIUS - 0.15).add(across.scale(toInfinity.scale.x / 2 + 0.1))));
+      fromInfinity.position.copy(v3(a.scale(-DRAW_RADIUS + 0.15).add(across.scale(fromInfinity.scale.x / 2 + 0.1))));
 
       place(qDot, r.p);
       place(qLabel, r.p === null ? null : r.p.add(new Vec3(0, 0.2, 0)));
