@@ -393,7 +393,7 @@ test.describe('gizmos', () => {
 });
 
 test.describe('render on demand and reduced motion', () => {
-  for (const name of ['double-cover', 'slerp-nlerp', 'gizmos']) {
+  for (const name of ['double-cover', 'slerp-nlerp', 'gizmos', 'hypersphere']) {
     test(`${name}: no frames are drawn while nothing changes, and nothing plays by itself`, async ({ page }) => {
       await openRoute(page, `#/demo/${name}`);
       const figure = page.locator('.demo-figure');

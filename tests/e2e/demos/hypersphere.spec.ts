@@ -153,6 +153,28 @@ test.describe('hypersphere', () => {
     await expect(root.locator('.demo-description')).toContainText('At t = 0.5');
   });
 
+  test('with reduced motion, play jumps by 45° and holds on 360°, where q = −q₀', async ({ page }) => {
+    await page.emulateMedia({ reducedMotion: 'reduce' });
+    await openRoute(page, '#/demo/hypersphere?angle=300&keys=none');
+    const root = region(page);
+    await drawn(root);
+    const angle = root.getByLabel('Turn α');
+    await root.getByRole('button', { name: /^Play/ }).press('Enter');
+    const seen = new Set<number>();
+    await expect
+      .poll(async () => {
+        const v = Number(await angle.inputValue());
+        seen.add(v);
+        return v;
+      }, { timeout: 15_000, intervals: [100] })
+      .toBeGreaterThanOrEqual(405);
+    expect([...seen].filter((v) => v !== 300 && v % 45 !== 0), 'only 45° steps').toEqual([]);
+    expect(seen.has(360)).toBe(true);
+    await root.getByRole('button', { name: 'Pause' }).press('Enter');
+    await root.getByRole('button', { name: 'Go to α = 360°' }).press('Enter');
+    await expect(root.getByTestId('hypersphere-status')).toHaveText(/^q = −q₀/);
+  });
+
   for (const slide of [57, 58]) {
     test(`embedded in slide ${slide}: mounts, draws and responds`, async ({ page }) => {
       await openRoute(page, `#/slide/${slide}`);
