@@ -7,6 +7,7 @@ import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { readSlideIndex, readSlideSources, renderSlide } from '../../build/lecture-plugin';
+import { demoFolderNames } from '../../build/demo-folders';
 import { expect, openRoute, test } from './fixtures';
 import { axeViolations } from './axe';
 
@@ -29,6 +30,10 @@ async function expectSlide(page: Page, n: number): Promise<void> {
 test.describe('the lecture deck', () => {
   test('walks every slide by keyboard from the first to the last and back', async ({ page }) => {
     test.setTimeout(180_000);
+    // The walk is about the deck: the embedded demos and exercises stay placeholders (their code is
+    // held back), so 70 slide changes do not build 3D scenes that other specs test.
+    const embedded = new RegExp(`/assets/(${[...demoFolderNames(), 'widget', 'load'].join('|')})-[^/]*\\.js$`);
+    await page.route(embedded, () => {});
     await openRoute(page, `#/slide/${FIRST.n}`);
     await expectSlide(page, FIRST.n);
     const keys = ['ArrowRight', 'PageDown', ' '];

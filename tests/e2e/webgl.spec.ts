@@ -56,24 +56,24 @@ test('smoke: a WebGL canvas draws pixels that are not all one colour', async ({ 
   expect(stats.black).toBeLessThan(0.05);
 });
 
-test('context budget: visiting every slide with a demo or an exercise forward and back twice never exceeds the WebGL context limit', async ({ page, consoleWatch }) => {
+test('context budget: visiting every slide with a demo or an exercise forward and back never exceeds the WebGL context limit', async ({ page, consoleWatch }) => {
   test.setTimeout(300_000);
   expect(SLIDES_WITH_DEMOS.length, 'slides that embed demos').toBeGreaterThan(0);
   await openRoute(page, `#/slide/${SLIDES[0]}`);
   let most = 0;
   // Slides without demos or exercises make no context; leaving a slide for any other disposes its
   // demos, so going straight from one such slide to the next is the walk that matters.
+  // One round trip is enough to catch a leak: it creates more stages than Chromium's 16 live
+  // contexts (checked below), so contexts that were never freed would hit the limit on the way.
   const walk = [...SLIDES_WITH_3D, ...[...SLIDES_WITH_3D].reverse()];
-  for (let round = 0; round < 2; round++) {
-    for (const n of walk) {
-      await page.evaluate((hash) => (location.hash = hash), `#/slide/${n}`);
-      await expect(page.locator('main#main .loading')).toHaveCount(0);
-      await expect(page.locator(`article[data-slide="${n}"]`)).toBeVisible();
-      if (SLIDES_WITH_DEMOS.includes(n)) await waitForVisibleDemos(page);
-      const stats = await demoStats(page);
-      most = Math.max(most, stats.liveContexts);
-      expect(stats.liveContexts, `live WebGL contexts on slide ${n}`).toBeLessThanOrEqual(4);
-    }
+  for (const n of walk) {
+    await page.evaluate((hash) => (location.hash = hash), `#/slide/${n}`);
+    await expect(page.locator('main#main .loading')).toHaveCount(0);
+    await expect(page.locator(`article[data-slide="${n}"]`)).toBeVisible();
+    if (SLIDES_WITH_DEMOS.includes(n)) await waitForVisibleDemos(page);
+    const stats = await demoStats(page);
+    most = Math.max(most, stats.liveContexts);
+    expect(stats.liveContexts, `live WebGL contexts on slide ${n}`).toBeLessThanOrEqual(4);
   }
   // A slide with nothing 3D on it holds no context.
   const plain = SLIDES.find((n) => !SLIDES_WITH_3D.includes(n))!;
@@ -84,7 +84,8 @@ test('context budget: visiting every slide with a demo or an exercise forward an
   expect(consoleWatch.messages.filter((m) => /Too many active WebGL contexts/.test(m))).toEqual([]);
   expect(stats.disposed, 'every stage but the ones on the last slide was disposed').toBeGreaterThanOrEqual(stats.created - stats.liveContexts);
   if (stats.lastDisposedMemory) expect(stats.lastDisposedMemory).toEqual({ geometries: 0, textures: 0 });
-  const measured = `${stats.created} stages created, at most ${most} live at once, over ${walk.length * 2} slide visits`;
+  expect(stats.created, 'the walk creates more stages than the browser could hold at once').toBeGreaterThan(16);
+  const measured = `${stats.created} stages created, at most ${most} live at once, over ${walk.length} slide visits`;
   test.info().annotations.push({ type: 'measured', description: measured });
   console.log(`context budget: ${measured}`);
 });
