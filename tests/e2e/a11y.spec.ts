@@ -29,9 +29,17 @@ async function audit(page: Page, label: string, scope: AxeScope): Promise<void> 
  * and navigation (the same on every page) are audited on the walk's first page only.
  */
 async function auditBothThemes(page: Page, label: string, darkRules?: string[], include?: string): Promise<void> {
+  // Buttons ease their background into a new theme (up to a second on a busy machine); the audit is
+  // of the colours the student ends up seeing, so the transitions are switched off for it.
+  await page.evaluate(() => {
+    if (document.getElementById('e2e-no-transitions')) return;
+    const style = document.createElement('style');
+    style.id = 'e2e-no-transitions';
+    style.textContent = '*, *::before, *::after { transition: none !important; }';
+    document.head.append(style);
+  });
   for (const colorScheme of THEMES) {
     await page.emulateMedia({ colorScheme });
-    // Buttons ease their background into the new theme; audit the colours the student ends up seeing.
     await page.waitForFunction(() =>
       document.getAnimations().every((a) => !(a instanceof CSSTransition) || a.playState !== 'running'),
     );
