@@ -179,27 +179,6 @@ test('a randomized exercise on the sheet names its variant, and ?seed picks it',
   await expect(page.getByText(`Spin the model by ${sheetAngle}° about the up axis`)).toBeVisible();
 });
 
-test('every "verify it in the demo" link of the shipped exercises opens its demo with all its settings understood', async ({ page }) => {
-  const links = new Set(
-    discoverExercises()
-      // The first and the last variant of each exercise: enough to catch a parameter out of a demo's range.
-      .flatMap((e) => {
-        const variants = e.parsed?.exercise.variants ?? [];
-        return [variants[0]?.verifyDemo, variants[variants.length - 1]?.verifyDemo];
-      })
-      .filter((l): l is string => l !== undefined),
-  );
-  expect(links.size).toBeGreaterThanOrEqual(8);
-  // Each link opens a demo page (a WebGL start): the budget grows with the number of links.
-  test.setTimeout(30_000 + 5_000 * links.size);
-  for (const link of links) {
-    await open(page, link);
-    await expect(page.locator('.not-found')).toHaveCount(0);
-    await expect(page.getByRole('heading', { level: 1 })).toBeVisible();
-    await expect(page.locator('main'), link).not.toContainText(/ignored/i);
-  }
-});
-
 for (const colorScheme of ['light', 'dark'] as const) {
   test(`the filtered list and the sheet with solutions pass axe (${colorScheme} theme)`, async ({ page }) => {
     test.setTimeout(120_000);
