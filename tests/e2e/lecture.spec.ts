@@ -16,15 +16,27 @@ const FIRST = SLIDES[0];
 const LAST = SLIDES[SLIDES.length - 1];
 const FORMULA_COUNT = readSlideSources().reduce((sum, s) => sum + (renderSlide(s).html.match(/class="katex"/g) ?? []).length, 0);
 
+/**
+ * The deck shows slide `n`: its URL, title and visible heading, one slide at a time, no KaTeX error.
+ * Read in one round trip to the page (70 slide changes × six separate assertions were most of the walk).
+ */
 async function expectSlide(page: Page, n: number): Promise<void> {
   const info = SLIDES.find((s) => s.n === n)!;
-  await expect(page).toHaveURL(new RegExp(`#/slide/${n}(\\?|$)`));
-  const h1 = page.locator('article.slide h1');
-  await expect(h1).toHaveText(info.title);
-  await expect(h1).toBeVisible();
-  await expect(page.locator('article.slide')).toHaveCount(1);
-  await expect(page.locator('.katex-error')).toHaveCount(0);
-  await expect(page).toHaveTitle(new RegExp(`^${n}\\. `));
+  const shown = () =>
+    page.evaluate(() => {
+      const h1 = document.querySelector<HTMLElement>('article.slide h1');
+      return {
+        route: location.hash.replace(/\?.*$/, ''),
+        heading: h1?.textContent?.trim() ?? null,
+        headingVisible: h1?.checkVisibility() ?? false,
+        slides: document.querySelectorAll('article.slide').length,
+        katexErrors: document.querySelectorAll('.katex-error').length,
+        title: document.title,
+      };
+    });
+  await expect
+    .poll(shown, { message: `slide ${n} is shown`, intervals: [20, 50, 100, 250] })
+    .toEqual({ route: `#/slide/${n}`, heading: info.title, headingVisible: true, slides: 1, katexErrors: 0, title: expect.stringMatching(new RegExp(`^${n}\\. `)) });
 }
 
 test.describe('the lecture deck', () => {
