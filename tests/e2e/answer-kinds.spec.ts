@@ -3,20 +3,16 @@
  * and the feedback that names the mistake; and a `?seed=` that names no variant.
  */
 import type { Locator, Page } from '@playwright/test';
-import { test, expect, openRoute } from './fixtures';
+import { pageSharingTest as test, expect, showRoute } from './fixtures';
 
 const status = (page: Page): Locator => page.locator('.exercise-status[role="status"]');
 
 async function check(page: Page, id: string, text: string): Promise<void> {
-  await openRoute(page, `#/exercise/${id}`);
+  await showRoute(page, `#/exercise/${id}`);
   const field = page.getByRole('textbox', { name: /^Answer/ });
   await field.fill(text);
   await page.getByRole('button', { name: 'Check' }).click();
 }
-
-test.beforeEach(async ({ page }) => {
-  await page.addInitScript(() => localStorage.clear());
-});
 
 test('matrix: the transpose is named as the inverse; the right rows are correct', async ({ page }) => {
   await check(page, 'matrix-left-90', '0 0 -1\n0 1 0\n1 0 0');
@@ -48,7 +44,7 @@ test('axis-angle: half the angle is named; (−â, −α) is the same rotation',
 });
 
 test('a seed that names no variant shows a note and rewrites the address', async ({ page }) => {
-  await openRoute(page, '#/exercise/matrix-of-quaternion?seed=50');
+  await showRoute(page, '#/exercise/matrix-of-quaternion?seed=50');
   await expect(page.getByRole('note')).toContainText('there are 6 variants; showing variant 1');
   await expect.poll(() => page.evaluate(() => location.hash)).toBe('#/exercise/matrix-of-quaternion?seed=1');
 });
@@ -59,5 +55,4 @@ test('a phone shows the matrix field and its preview within the screen', async (
   await expect(status(page)).toHaveText(/^Correct\./);
   const box = await page.getByRole('textbox', { name: /^Answer/ }).boundingBox();
   expect(box!.x + box!.width).toBeLessThanOrEqual(375);
-  await page.screenshot({ path: '/tmp/answer-kinds-phone.png', fullPage: false });
 });

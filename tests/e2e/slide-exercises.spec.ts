@@ -1,7 +1,7 @@
-import { test, expect, openRoute } from './fixtures';
+import { pageSharingTest as test, expect, showRoute } from './fixtures';
 
 test('an exercise file that names a slide appears on that slide, gradable there', async ({ page }) => {
-  await openRoute(page, '#/slide/54');
+  await showRoute(page, '#/slide/54');
   const section = page.getByRole('region', { name: 'Exercises on this slide' });
   await expect(section).toBeVisible();
   // Each exercise is collapsed under its title; opening it loads the widget.
@@ -11,7 +11,7 @@ test('an exercise file that names a slide appears on that slide, gradable there'
 });
 
 test('slide 59 places its own exercises in the text and lists only the others after it', async ({ page }) => {
-  await openRoute(page, '#/slide/59');
+  await showRoute(page, '#/slide/59');
   const section = page.getByRole('region', { name: 'Exercises on this slide' });
   // match-orientation names slide 59 but is not written into the slide's text.
   await expect(section.locator('rotation-exercise')).toHaveCount(1);
@@ -20,7 +20,7 @@ test('slide 59 places its own exercises in the text and lists only the others af
 
 test('slide 59 fits two screens at 1280×800: its exercises are collapsed and open one at a time', async ({ page }) => {
   await page.setViewportSize({ width: 1280, height: 800 });
-  await openRoute(page, '#/slide/59');
+  await showRoute(page, '#/slide/59');
   const slide = page.locator('article.slide');
   const summaries = slide.locator('details.slide-exercise > summary');
   await expect(summaries).toHaveCount(9);
@@ -40,7 +40,7 @@ test('slide 59 fits two screens at 1280×800: its exercises are collapsed and op
 });
 
 test('an exercise opened on a slide is keyboard-operable: Enter on its title opens it', async ({ page }) => {
-  await openRoute(page, '#/slide/41');
+  await showRoute(page, '#/slide/41');
   const summary = page.locator('details.slide-exercise > summary').first();
   await summary.focus();
   await page.keyboard.press('Enter');
