@@ -40,7 +40,40 @@ export interface DemoMeta {
   readonly keysNote?: string;
 }
 
-/** A demo's `meta.ts` exports `meta`; this checks the shape at compile time and returns it unchanged. */
-export function defineMeta<const M extends DemoMeta>(meta: M): M {
-  return meta;
+/** What a `meta.ts` writes: only what differs from one demo to the next (see `defineMeta`). */
+export interface MetaSpec {
+  readonly slide: number;
+  readonly title: string;
+  /** Defaults to the title with " demo" after its first phrase: "Gimbal lock" → "Gimbal lock demo". */
+  readonly label?: string;
+  readonly description: string;
+  /** `[wide, medium, narrow]` in rem; defaults to 22 at every width (demos whose panel sets the height). */
+  readonly placeholder?: readonly [wide: number, medium: number, narrow: number];
+  /** Each deep-link key and what it accepts (Markdown, one line), in the order of the README table. */
+  readonly keys: Readonly<Record<string, string>>;
+  readonly keysNote?: string;
+}
+
+/** The placeholder height when a demo names none (rem). */
+export const DEFAULT_PLACEHOLDER_REM = 22;
+
+/** "Double cover: q and −q" → "Double cover demo: q and −q"; "Gimbal lock" → "Gimbal lock demo". */
+export function defaultLabel(title: string): string {
+  const colon = title.indexOf(':');
+  return colon < 0 ? `${title} demo` : `${title.slice(0, colon)} demo${title.slice(colon)}`;
+}
+
+/** A demo's `meta.ts` exports `meta = defineMeta('<folder name>', { … })`: the spec with its defaults filled in. */
+export function defineMeta(name: string, spec: MetaSpec): DemoMeta {
+  const [wide, medium, narrow] = spec.placeholder ?? [DEFAULT_PLACEHOLDER_REM, DEFAULT_PLACEHOLDER_REM, DEFAULT_PLACEHOLDER_REM];
+  return {
+    name,
+    slide: spec.slide,
+    title: spec.title,
+    label: spec.label ?? defaultLabel(spec.title),
+    description: spec.description,
+    placeholder: { wide, medium, narrow },
+    keys: Object.entries(spec.keys).map(([key, doc]) => ({ key, doc })),
+    ...(spec.keysNote === undefined ? {} : { keysNote: spec.keysNote }),
+  };
 }

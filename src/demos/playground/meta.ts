@@ -1,18 +1,9 @@
 /** The representations playground (slides 63, 68): who it is, what it shows in words, its deep-link keys. */
 import { defineMeta } from '../meta-types';
 
-export const meta = defineMeta({
-  name: 'playground',
-  slide: 63,
-  title: 'Representations playground',
-  label: 'Representations playground',
-  description:
-    'One rotation written every way at once: quaternion, axis + angle, rotation vector, Euler angles (any of 24 sequences), 3×3 matrix, roll/pitch/yaw, and how Unity, Unreal and OpenGL would store it; editing any field updates the others.',
-  placeholder: { wide: 22, medium: 22, narrow: 22 },
-  keys: [
-    { key: 'q', doc: '`x,y,z,w` (normalized; not the zero quaternion)' },
-    { key: 'seq', doc: 'one of the 24 Euler sequences (`XYZ`, `zxz`, …)' },
-    { key: 'digits', doc: 'decimals shown: 2, 3, 4, 5, 6 or 8' },
-  ],
+export const meta = defineMeta('playground', {
+  slide: 63, title: 'Representations playground', label: 'Representations playground',
+  description: 'One rotation written every way at once: quaternion, axis + angle, rotation vector, Euler angles (any of 24 sequences), 3×3 matrix, roll/pitch/yaw, and how Unity, Unreal and OpenGL would store it; editing any field updates the others.',
+  keys: { q: '`x,y,z,w` (normalized; not the zero quaternion)', seq: 'one of the 24 Euler sequences (`XYZ`, `zxz`, …)', digits: 'decimals shown: 2, 3, 4, 5, 6 or 8' },
   keysNote: 'On its own page the address follows the state (`history.replaceState`).',
 });

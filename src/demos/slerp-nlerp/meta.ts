@@ -1,17 +1,8 @@
 /** The slerp-nlerp demo (slide 58): who it is, what it shows in words, its deep-link keys. */
 import { defineMeta } from '../meta-types';
 
-export const meta = defineMeta({
-  name: 'slerp-nlerp',
-  slide: 58,
-  title: 'LERP, NLERP and SLERP',
-  label: 'LERP, NLERP and SLERP demo',
-  description:
-    'Two key orientations and a slider t: three copies move by LERP (loses unit length), NLERP (re-normalized, uneven speed) and SLERP (constant angular speed), with a plot of the angle travelled against t and a shortest-path toggle.',
-  placeholder: { wide: 22, medium: 22, narrow: 22 },
-  keys: [
-    { key: 'preset', doc: '`quarter` \\| `wide` \\| `negative` \\| `tilted` (the two keys)' },
-    { key: 't', doc: '0…1' },
-    { key: 'shortest', doc: '`0` \\| `1` (shortest path, default 1)' },
-  ],
+export const meta = defineMeta('slerp-nlerp', {
+  slide: 58, title: 'LERP, NLERP and SLERP',
+  description: 'Two key orientations and a slider t: three copies move by LERP (loses unit length), NLERP (re-normalized, uneven speed) and SLERP (constant angular speed), with a plot of the angle travelled against t and a shortest-path toggle.',
+  keys: { preset: '`quarter` \\| `wide` \\| `negative` \\| `tilted` (the two keys)', t: '0…1', shortest: '`0` \\| `1` (shortest path, default 1)' },
 });

@@ -8,14 +8,11 @@ import { defineDemo } from '../../../src/demos/contract';
 import { defineMeta } from '../../../src/demos/meta-types';
 import { readNumberIn } from '../../../src/demos/link-values';
 
-const meta = defineMeta({
-  name: 'fixture',
-  slide: 40,
-  title: 'A fixture demo',
-  label: 'Fixture demo',
+const meta = defineMeta('fixture', {
+  slide: 40, title: 'A fixture demo', label: 'Fixture demo',
   description: 'A test fixture: one number n, shown in the description.',
-  placeholder: { wide: 20, medium: 20, narrow: 20 },
-  keys: [{ key: 'n', doc: '0…10' }],
+  placeholder: [20, 20, 20],
+  keys: { n: '0…10' },
 });
 
 const log: string[] = [];

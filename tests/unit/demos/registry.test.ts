@@ -6,6 +6,7 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, test } from 'vitest';
 import { demoFolderNames } from '../../../build/demo-folders';
 import { deepLinkKeysTable } from '../../../src/demos/keys-table';
+import { defaultLabel, defineMeta } from '../../../src/demos/meta-types';
 import { DEMO_METAS, DEMO_NAMES, DEMO_TITLES, isDemoName } from '../../../src/demos/names';
 import { DEMO_DESCRIPTIONS } from '../../../src/lecture/demo-descriptions';
 
@@ -36,5 +37,16 @@ describe('the demo registry', () => {
     const readme = readFileSync(new URL('../../../src/demos/README.md', import.meta.url), 'utf8');
     const table = deepLinkKeysTable(DEMO_METAS);
     expect(readme.includes(table), `README table out of date; it should read:\n${table}`).toBe(true);
+  });
+
+  test('defineMeta fills in the label, the placeholder and the keys in their order', () => {
+    expect(defaultLabel('Gimbal lock')).toBe('Gimbal lock demo');
+    expect(defaultLabel('Double cover: q and −q')).toBe('Double cover demo: q and −q');
+    const meta = defineMeta('fixture', { slide: 40, title: 'Fixture', description: 'd', keys: { b: 'second', a: 'first' } });
+    expect(meta).toEqual({
+      name: 'fixture', slide: 40, title: 'Fixture', label: 'Fixture demo', description: 'd',
+      placeholder: { wide: 22, medium: 22, narrow: 22 },
+      keys: [{ key: 'b', doc: 'second' }, { key: 'a', doc: 'first' }],
+    });
   });
 });
