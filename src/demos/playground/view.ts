@@ -15,7 +15,7 @@ import { DEG_PER_RAD, EULER_SEQUENCES, Quaternion, isProperEuler, type EulerSequ
 import { h, setText } from '../../ui/dom';
 import {
   ENGINE_IDS,
-  ENGINE_NAMES,
+  ENGINES,
   engineView,
   readEngineText,
   type EngineId,
@@ -384,7 +384,7 @@ export const { mount } = defineDemo({
       'select',
       { id: pasteAsId },
       h('option', { value: 'auto' }, 'Detect from the text'),
-      ...ENGINE_IDS.map((id) => h('option', { value: id }, ENGINE_NAMES[id])),
+      ...ENGINE_IDS.map((id) => h('option', { value: id }, ENGINES[id].name)),
     );
     const pasteButton = h('button', { type: 'button', class: 'demo-button', title: 'Ctrl+Enter in the text box does the same' }, 'Read');
     const pasteMessage = h('p', { class: 'pg-message', id: pasteMessageId, 'aria-live': 'polite', hidden: true });
