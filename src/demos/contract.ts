@@ -35,7 +35,7 @@ export interface DemoContext<S> {
   createStage(options: StageOptions): Stage;
   /** Calls `callback` when `element` (default: the figure) changes size. */
   onResize(callback: () => void, element?: Element): void;
-  /** A play/pause timeline, stopped first on dispose. Give a stage's `animate` as `frames` for 3D. */
+  /** A play/pause timeline, stopped first on dispose; its frames come from the demo's stage when it has one. */
   timeline(options: TimelineOptions): Timeline;
   /** Runs `cleanup` on dispose (before the stages are freed). */
   onDispose(cleanup: () => void): void;
@@ -106,7 +106,10 @@ export function defineDemo<S>(definition: DemoDefinition<S>): DemoModule {
         observers.push(observer);
       },
       timeline(timelineOptions) {
-        const timeline = createTimeline(timelineOptions);
+        // A 3D demo's frames come from its stage, which renders after each step; an SVG demo's from requestAnimationFrame.
+        const stage = stages[0];
+        const frames = stage ? (step: Parameters<Stage['animate']>[0]) => stage.animate(step) : undefined;
+        const timeline = createTimeline({ ...(frames ? { frames } : {}), ...timelineOptions });
         timelines.push(timeline);
         return timeline;
       },

@@ -218,12 +218,7 @@ function taitBryanInto<T extends QuatOut>(out: T, angles: ArrayLike<number>, s: 
   const w = cacb * cc - e * sasb * sc;
   // w involves all six sines and cosines: it is NaN exactly when an angle is not finite (or not a number).
   if (w - w !== 0) return badEulerInput(angles, 'XYZ');
-  const p = s.p, q = s.q;
-  out.w = w;
-  out.x = p === 0 ? vp : q === 0 ? vq : vr;
-  out.y = p === 1 ? vp : q === 1 ? vq : vr;
-  out.z = p === 2 ? vp : q === 2 ? vq : vr;
-  return out;
+  return placeInto(out, s, vp, vq, vr, w);
 }
 
 /**
@@ -241,11 +236,16 @@ function properEulerInto<T extends QuatOut>(out: T, angles: ArrayLike<number>, s
   const w = cb * Math.cos(sum);
   // w is NaN exactly when an angle is not finite (cos of ±∞ or of NaN is NaN; so is ∞ − ∞).
   if (w - w !== 0 || vq - vq !== 0) return badEulerInput(angles, 'XYZ');
+  return placeInto(out, s, vp, vq, vm, w);
+}
+
+/** Writes the vector parts found along the sequence's axes p, q and the third axis into x, y, z, and w. */
+function placeInto<T extends QuatOut>(out: T, s: SequenceInfo, vp: number, vq: number, vThird: number, w: number): T {
   const p = s.p, q = s.q;
   out.w = w;
-  out.x = p === 0 ? vp : q === 0 ? vq : vm;
-  out.y = p === 1 ? vp : q === 1 ? vq : vm;
-  out.z = p === 2 ? vp : q === 2 ? vq : vm;
+  out.x = p === 0 ? vp : q === 0 ? vq : vThird;
+  out.y = p === 1 ? vp : q === 1 ? vq : vThird;
+  out.z = p === 2 ? vp : q === 2 ? vq : vThird;
   return out;
 }
 

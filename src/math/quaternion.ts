@@ -23,6 +23,18 @@ const quatToEuler = quatToEulerImport;
 const ORTHONORMAL_TOLERANCE = ORTHONORMAL_TOLERANCE_IMPORT;
 
 /**
+ * Two vectors as unit directions, each rescaled first (so tiny, subnormal and huge inputs keep their
+ * direction exactly); a `RangeError` with `message` when either is zero or not finite.
+ */
+function unitPair(a: Vec3Like, b: Vec3Like, message: string): [number, number, number, number, number, number] {
+  const fa = rangeFactor(a.x, a.y, a.z), fb = rangeFactor(b.x, b.y, b.z);
+  const la = length3(a.x * fa, a.y * fa, a.z * fa);
+  const lb = length3(b.x * fb, b.y * fb, b.z * fb);
+  if (!(la > 0 && la < Infinity && lb > 0 && lb < Infinity)) throw new RangeError(message);
+  return [(a.x * fa) / la, (a.y * fa) / la, (a.z * fa) / la, (b.x * fb) / lb, (b.y * fb) / lb, (b.z * fb) / lb];
+}
+
+/**
  * Quaternions q = x i + y j + z k + w (slide 47 writes a i + b j + c k + d):
  * imaginary part first, real part last, Hamilton product with i j = k
  * (DESIGN.md). A unit quaternion is a 3D rotation (slides 53, 55); q and −q
@@ -236,14 +248,7 @@ export class Quaternion implements QuaternionLike {
    * turnabout about the up vector for horizontal vectors (slide 59). `RangeError` for a zero or non-finite vector.
    */
   static fromUnitVectors(from: Vec3Like, to: Vec3Like): Quaternion {
-    const fa = rangeFactor(from.x, from.y, from.z), fb = rangeFactor(to.x, to.y, to.z);
-    const la = length3(from.x * fa, from.y * fa, from.z * fa);
-    const lb = length3(to.x * fb, to.y * fb, to.z * fb);
-    if (!(la > 0 && la < Infinity && lb > 0 && lb < Infinity)) {
-      throw new RangeError('Quaternion.fromUnitVectors: both vectors must be finite and non-zero');
-    }
-    const ax = (from.x * fa) / la, ay = (from.y * fa) / la, az = (from.z * fa) / la;
-    const bx = (to.x * fb) / lb, by = (to.y * fb) / lb, bz = (to.z * fb) / lb;
+    const [ax, ay, az, bx, by, bz] = unitPair(from, to, 'Quaternion.fromUnitVectors: both vectors must be finite and non-zero');
     let cx = ay * bz - az * by;
     let cy = az * bx - ax * bz;
     let cz = ax * by - ay * bx;
@@ -286,14 +291,7 @@ export class Quaternion implements QuaternionLike {
    * `forward`. `RangeError` for a zero or non-finite vector.
    */
   static lookRotation(forward: Vec3Like, up: Vec3Like = { x: 0, y: 1, z: 0 }): Quaternion {
-    const ff = rangeFactor(forward.x, forward.y, forward.z), fu = rangeFactor(up.x, up.y, up.z);
-    const lf = length3(forward.x * ff, forward.y * ff, forward.z * ff);
-    const lu = length3(up.x * fu, up.y * fu, up.z * fu);
-    if (!(lf > 0 && lf < Infinity && lu > 0 && lu < Infinity)) {
-      throw new RangeError('Quaternion.lookRotation: forward and up must be finite and non-zero');
-    }
-    const zx = (forward.x * ff) / lf, zy = (forward.y * ff) / lf, zz = (forward.z * ff) / lf;
-    const ux = (up.x * fu) / lu, uy = (up.y * fu) / lu, uz = (up.z * fu) / lu;
+    const [zx, zy, zz, ux, uy, uz] = unitPair(forward, up, 'Quaternion.lookRotation: forward and up must be finite and non-zero');
     let xx = uy * zz - uz * zy, xy = uz * zx - ux * zz, xz = ux * zy - uy * zx; // up × forward
     const lx = length3(xx, xy, xz);
     if (!(lx > 1e-12)) {

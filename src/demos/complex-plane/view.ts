@@ -76,8 +76,7 @@ interface Move {
 }
 
 export const { mount } = defineDemo({
-  meta,
-  state: complexPlaneState,
+  meta, state: complexPlaneState,
   layout: { classes: ['demo-complex'] },
   build(ctx) {
   const initial = ctx.state;
@@ -124,10 +123,7 @@ export const { mount } = defineDemo({
   plane.append(grid, axes, unitCircle, trailLine, trailDots, arcZ, arcC, arcP, mirror, vecConj, dotConj, vecZ, vecC, vecP, dotP, cHandle.g, zHandle.g);
 
   const text = (cls: string, content: string): SVGTextElement => svg('text', { class: `cp-label ${cls}` }, content);
-  const labelZ = text('cp-z', 'z');
-  const labelC = text('cp-c', 'c');
-  const labelP = text('cp-p', 'z·c');
-  const labelConj = text('cp-conj', 'z̄');
+  const [labelZ, labelC, labelP, labelConj] = ([['cp-z', 'z'], ['cp-c', 'c'], ['cp-p', 'z·c'], ['cp-conj', 'z̄']] as const).map(([cls, content]) => text(cls, content));
   const fixedLabels = svg(
     'g',
     { class: 'cp-fixed', 'aria-hidden': 'true' },
@@ -200,10 +196,7 @@ export const { mount } = defineDemo({
     const cells = [h('td', {}), h('td', {}), h('td', {})];
     return { tr: h('tr', { class: cls }, h('th', { scope: 'row' }, name), ...cells), cells };
   };
-  const zRow = row('z', 'cp-row-z');
-  const cRow = row('c', 'cp-row-c');
-  const pRow = row('z·c', 'cp-row-p');
-  const conjRow = row('z̄', 'cp-row-conj');
+  const [zRow, cRow, pRow, conjRow] = ([['z', 'cp-row-z'], ['c', 'cp-row-c'], ['z·c', 'cp-row-p'], ['z̄', 'cp-row-conj']] as const).map(([name, cls]) => row(name, cls));
   const table = h(
     'table',
     { class: 'cp-table' },

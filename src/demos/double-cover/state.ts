@@ -23,11 +23,22 @@
  * @module
  */
 import { Quaternion, Vec3, degToRad, radToDeg, type QuaternionLike, type Vec3Like } from '../../math';
-import { readChoice, readNumberIn } from '../link-values';
+import { readChoice, readNumberIn, isKeyOf } from '../link-values';
 import type { DemoStateModule, ParsedState } from '../types';
 
 /** The largest angle the slider reaches: two full turns, where q comes back to q₀. */
 export const MAX_ALPHA_DEG = 720;
+
+/** What a deep link can set: the turn α, the axis, the −q copy and the belt's swing. */
+export interface DoubleCoverState {
+  /** The turn α in degrees, 0…720. */
+  readonly alphaDeg: number;
+  readonly axis: AxisPreset;
+  /** Show the second aircraft turned by −q. */
+  readonly showCopy: boolean;
+  /** How far the belt is swung round the model, 0…1. */
+  readonly untangle: number;
+}
 
 /** Rotation axes the demo offers (unit vectors; names for the buttons and the description). */
 export const AXIS_PRESETS = {
@@ -40,21 +51,8 @@ export const AXIS_PRESETS = {
 /** A key of `AXIS_PRESETS`. */
 export type AxisPreset = keyof typeof AXIS_PRESETS;
 
-/** True if `name` is one of the axis presets. */
-export function isAxisPreset(name: string): name is AxisPreset {
-  return Object.prototype.hasOwnProperty.call(AXIS_PRESETS, name);
-}
-
-/** What a deep link can set: the turn α, the axis, the −q copy and the belt's swing. */
-export interface DoubleCoverState {
-  /** The turn α in degrees, 0…720. */
-  readonly alphaDeg: number;
-  readonly axis: AxisPreset;
-  /** Show the second aircraft turned by −q. */
-  readonly showCopy: boolean;
-  /** How far the belt is swung round the model, 0…1. */
-  readonly untangle: number;
-}
+/** True if `name` is one of the presets. */
+export const isAxisPreset = (name: string): name is AxisPreset => isKeyOf(AXIS_PRESETS, name);
 
 /** No turn, about +Y, no copy, the belt not swung. */
 export function defaultDoubleCoverState(): DoubleCoverState {

@@ -61,8 +61,7 @@ const REDUCED_STEP_MS = 500;
 const HOLD_AT_360_MS = 1500;
 
 export const { mount } = defineDemo({
-  meta,
-  state: doubleCoverState,
+  meta, state: doubleCoverState,
   layout: { viewCaptions: ['Model, belt and fixed plate'], classes: ['demo-double-cover'] },
   build(ctx) {
     let { alphaDeg, untangle, showCopy } = ctx.state;
@@ -382,7 +381,6 @@ export const { mount } = defineDemo({
     const playback = ctx.timeline({
       button: playButton,
       labels: { play: 'Play to 720°', pause: 'Pause', again: 'Play again from 0°' },
-      frames: (step) => stage.animate(step),
       atEnd: () => alphaDeg >= MAX_ALPHA_DEG,
       onStart() {
         stopSwing?.();

@@ -108,8 +108,7 @@ function buildRings(seq: IntrinsicEulerSequence): Ring[] {
 }
 
 export const { mount } = defineDemo({
-  meta,
-  state: gimbalLockState,
+  meta, state: gimbalLockState,
   layout: { viewCaptions: ['Euler angles (gimbal)', 'Quaternion (drag me)'], classes: ['demo-gimbal', 'demo--wide'] },
   build(ctx) {
     let state: GimbalState = ctx.state;

@@ -51,12 +51,11 @@ const GIZMO_SIZE = 1.1;
 const SNAP = { rotateDeg: 15, translate: 0.25, scale: 0.25 } as const;
 
 export const { mount } = defineDemo({
-  meta,
-  state: gizmosState,
+  meta, state: gizmosState,
   layout: { viewCaptions: ['3D editor view'], classes: ['demo-gizmos'] },
   build(ctx) {
-    let { mode, space, sequence } = ctx.state;
     const layout = ctx.layout;
+    let { mode, space, sequence } = ctx.state;
     let transform: Transform = identityTransform();
     let dragging = false;
 

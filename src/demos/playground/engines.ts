@@ -139,12 +139,8 @@ export interface Snippet {
 }
 
 /** What one engine stores or prints for the rotation, and the code that builds it. */
-export interface EngineView {
+export interface EngineView extends Pick<Engine, 'name' | 'convention' | 'mapping'> {
   readonly id: EngineId;
-  readonly name: string;
-  readonly convention: string;
-  /** The conversion from this page's axes, as a formula. */
-  readonly mapping: string;
   readonly stores: readonly Snippet[];
   readonly code: readonly Snippet[];
   /** A remark for this rotation (e.g. gimbal lock, or a sequence the engine lacks). */

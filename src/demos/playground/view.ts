@@ -66,8 +66,7 @@ const PRESETS: readonly { label: string; q: () => Quaternion; title: string }[] 
 
 /** The playground: every representation of one rotation, editable. */
 export const { mount } = defineDemo({
-  meta,
-  state: playgroundState,
+  meta, state: playgroundState,
   layout: (_state, embedded) => ({ wrapper: `playground ${embedded ? 'playground--embedded' : ''}` }),
   build(ctx) {
     let state: PlaygroundState = ctx.state;

@@ -89,8 +89,7 @@ function vecText(v: Vec3Like, digits = 2): string {
 }
 
 export const { mount } = defineDemo({
-  meta,
-  state: rotatePointState,
+  meta, state: rotatePointState,
   build(ctx) {
     let state: RotatePointState = ctx.state;
     const layout = ctx.layout;

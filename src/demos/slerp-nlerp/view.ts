@@ -51,7 +51,7 @@ import {
   type Method,
   type PresetName,
 } from './state';
-import { createPlot } from '../../scene/plot';
+import { createPlot, type PlotOptions } from '../../scene/plot';
 import { h } from '../../ui/dom';
 import '../../scene/plot.css';
 import { defineDemo } from '../contract';
@@ -86,8 +86,7 @@ interface MethodView {
 }
 
 export const { mount } = defineDemo({
-  meta,
-  state: slerpNlerpState,
+  meta, state: slerpNlerpState,
   layout: { viewCaptions: METHODS.map((m) => METHOD_LABELS[m]), classes: ['demo-slerp'] },
   build(ctx) {
     let presetName: PresetName | 'custom' = ctx.state.preset;
@@ -137,37 +136,16 @@ export const { mount } = defineDemo({
       line.element.classList.add('demo-method-line');
       return { q, line };
     });
-    const anglePlot = createPlot({
-      title: 'Angle travelled from a against t',
-      xLabel: 't',
-      xMin: 0,
-      xMax: 1,
-      yMin: 0,
-      yMax: 180,
-      xTicks: [0, 0.25, 0.5, 0.75, 1],
-      yTicks: [0, 90, 180],
-      formatY: (v) => `${v}°`,
-      series: [
-        { name: 'SLERP', kind: 'slerp' },
-        { name: 'NLERP (= LERP)', kind: 'nlerp' },
-      ],
-      height: 130,
+    // Both plots run t from 0 to 1 and their values from 0: only the title, the y range and the series differ.
+    const plotAgainstT = (options: Pick<PlotOptions, 'title' | 'yMax' | 'yTicks' | 'formatY' | 'series' | 'height'>) =>
+      createPlot({ xLabel: 't', xMin: 0, xMax: 1, xTicks: [0, 0.25, 0.5, 0.75, 1], yMin: 0, ...options });
+    const anglePlot = plotAgainstT({
+      title: 'Angle travelled from a against t', yMax: 180, yTicks: [0, 90, 180], formatY: (v) => `${v}°`, height: 130,
+      series: [{ name: 'SLERP', kind: 'slerp' }, { name: 'NLERP (= LERP)', kind: 'nlerp' }],
     });
-    const normPlot = createPlot({
-      title: '|q| against t',
-      xLabel: 't',
-      xMin: 0,
-      xMax: 1,
-      yMin: 0,
-      yMax: 1.1,
-      xTicks: [0, 0.25, 0.5, 0.75, 1],
-      yTicks: [0, 0.5, 1],
-      formatY: (v) => formatNumber(v, 1),
-      series: [
-        { name: 'LERP', kind: 'lerp' },
-        { name: 'NLERP, SLERP', kind: 'slerp' },
-      ],
-      height: 110,
+    const normPlot = plotAgainstT({
+      title: '|q| against t', yMax: 1.1, yTicks: [0, 0.5, 1], formatY: (v) => formatNumber(v, 1), height: 110,
+      series: [{ name: 'LERP', kind: 'lerp' }, { name: 'NLERP, SLERP', kind: 'slerp' }],
     });
 
     const tSlider = slider({
@@ -360,7 +338,6 @@ export const { mount } = defineDemo({
     const playback = ctx.timeline({
       button: playButton,
       labels: { play: 'Play', pause: 'Pause', again: 'Play again from t = 0' },
-      frames: (step) => stage.animate(step),
       atEnd: () => t >= 1,
       onStart() {
         if (t >= 1) t = 0;

@@ -1,17 +1,7 @@
 import fc from 'fast-check';
 import * as THREE from 'three';
 import { describe, expect, test } from 'vitest';
-import {
-  EULER_SEQUENCES,
-  GIMBAL_LOCK_TOLERANCE_RAD,
-  gimbalLockMiddleAngle,
-  isEulerSequence,
-  isIntrinsic,
-  isProperEuler,
-  Quaternion,
-  Vec3,
-  type EulerSequence,
-} from '../../../src/math';
+import { EULER_SEQUENCES, GIMBAL_LOCK_TOLERANCE_RAD, gimbalLockMiddleAngle, isEulerSequence, isIntrinsic, isProperEuler, Quaternion, Vec3, type EulerSequence } from '../../../src/math';
 import '../matchers';
 import { angle, real, RUNS, unitQuat } from './arbitraries';
 

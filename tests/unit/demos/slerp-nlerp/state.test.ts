@@ -1,20 +1,6 @@
 import { describe, expect, test } from 'vitest';
 import { Quaternion, Vec3, degToRad, radToDeg } from '../../../../src/math';
-import {
-  METHODS,
-  NOSE,
-  PRESETS,
-  angleTravelled,
-  angularSpeed,
-  effectiveB,
-  interpolate,
-  lerpNorm,
-  noseTrace,
-  pathSummary,
-  plotSamples,
-  totalAngle,
-  type KeyPair,
-} from '../../../../src/demos/slerp-nlerp/state';
+import { METHODS, NOSE, PRESETS, angleTravelled, angularSpeed, effectiveB, interpolate, lerpNorm, noseTrace, pathSummary, plotSamples, totalAngle, type KeyPair } from '../../../../src/demos/slerp-nlerp/state';
 
 const pairs = Object.entries(PRESETS).map(([name, p]) => [name, p.pair] as [string, KeyPair]);
 const ts = Array.from({ length: 21 }, (_, i) => i / 20);
