@@ -579,32 +579,17 @@ export class Quaternion implements QuaternionLike {
 
   /** The rotated X axis, the matrix's first column (slide 66; Unreal `GetAxisX`, slide 73). `RangeError` for q = 0. */
   axisX(): Vec3 {
-    let x = this.x, y = this.y, z = this.z, w = this.w;
-    const f = rangeFactor(x, y, z, w);
-    if (f !== 1) { x *= f; y *= f; z *= f; w *= f; }
-    const s = 2 / (x * x + y * y + z * z + w * w);
-    if (!(s > 0 && s < Infinity)) notARotation(this, 'axisX');
-    return new Vec3(1 - s * (y * y + z * z), s * (x * y + z * w), s * (x * z - y * w));
+    return rotatedAxis(this, 0, 'axisX');
   }
 
   /** The rotated Y (up) axis, the matrix's second column (slide 66; Unreal `GetAxisY`, slide 73). */
   axisY(): Vec3 {
-    let x = this.x, y = this.y, z = this.z, w = this.w;
-    const f = rangeFactor(x, y, z, w);
-    if (f !== 1) { x *= f; y *= f; z *= f; w *= f; }
-    const s = 2 / (x * x + y * y + z * z + w * w);
-    if (!(s > 0 && s < Infinity)) notARotation(this, 'axisY');
-    return new Vec3(s * (x * y - z * w), 1 - s * (x * x + z * z), s * (y * z + x * w));
+    return rotatedAxis(this, 1, 'axisY');
   }
 
   /** The rotated Z axis, the matrix's third column (slide 66; Unreal `GetAxisZ`, slide 73). */
   axisZ(): Vec3 {
-    let x = this.x, y = this.y, z = this.z, w = this.w;
-    const f = rangeFactor(x, y, z, w);
-    if (f !== 1) { x *= f; y *= f; z *= f; w *= f; }
-    const s = 2 / (x * x + y * y + z * z + w * w);
-    if (!(s > 0 && s < Infinity)) notARotation(this, 'axisZ');
-    return new Vec3(s * (x * z + y * w), s * (y * z - x * w), 1 - s * (x * x + y * y));
+    return rotatedAxis(this, 2, 'axisZ');
   }
 
   /**
@@ -781,6 +766,18 @@ function fromAxisAngleSlow<T extends Quaternion>(out: T, axis: Vec3Like, angleRa
   out.z = az * s;
   out.w = Math.cos(h);
   return out;
+}
+
+/** Column `column` of q's matrix, q rescaled first (no overflow, no underflow); `RangeError` naming `method` for q = 0. */
+function rotatedAxis(q: Quaternion, column: 0 | 1 | 2, method: string): Vec3 {
+  let x = q.x, y = q.y, z = q.z, w = q.w;
+  const f = rangeFactor(x, y, z, w);
+  if (f !== 1) { x *= f; y *= f; z *= f; w *= f; }
+  const s = 2 / (x * x + y * y + z * z + w * w);
+  if (!(s > 0 && s < Infinity)) notARotation(q, method);
+  if (column === 0) return new Vec3(1 - s * (y * y + z * z), s * (x * y + z * w), s * (x * z - y * w));
+  if (column === 1) return new Vec3(s * (x * y - z * w), 1 - s * (x * x + z * z), s * (y * z + x * w));
+  return new Vec3(s * (x * z + y * w), s * (y * z - x * w), 1 - s * (x * x + y * y));
 }
 
 function notARotation(q: QuaternionLike, where: string): never {

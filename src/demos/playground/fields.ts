@@ -121,9 +121,7 @@ function normalized(q: Quaternion, boxes: readonly number[]): FieldResult {
 
 /** The four labelled components x, y, z, w (w last, as three.js, Unity, Unreal and glTF store them). */
 export const COMPONENTS_FIELD: NumericField = {
-  id: 'components',
-  title: 'Quaternion components',
-  persona: 'the game developer',
+  id: 'components', title: 'Quaternion components', persona: 'the game developer',
   labels: () => ['x (i)', 'y (j)', 'z (k)', 'w (real)'],
   units: () => ['', '', '', ''],
   toValues: (q) => [q.x, q.y, q.z, q.w],
@@ -134,9 +132,7 @@ export const COMPONENTS_FIELD: NumericField = {
 
 /** Axis (any length, normalized) and angle in degrees (slide 55). */
 export const AXIS_ANGLE_FIELD: NumericField = {
-  id: 'axisAngle',
-  title: 'Axis + angle',
-  persona: 'the flatland citizen, in 3D',
+  id: 'axisAngle', title: 'Axis + angle', persona: 'the flatland citizen, in 3D',
   labels: () => ['axis x', 'axis y', 'axis z', 'angle'],
   units: () => ['', '', '', '°'],
   toValues(q) {
@@ -159,9 +155,7 @@ export const AXIS_ANGLE_FIELD: NumericField = {
 
 /** The physicist's rotation vector: direction = axis, length = angle in radians (slide 68). */
 export const ROTATION_VECTOR_FIELD: NumericField = {
-  id: 'rotationVector',
-  title: 'Rotation vector',
-  persona: 'the physicist',
+  id: 'rotationVector', title: 'Rotation vector', persona: 'the physicist',
   labels: () => ['x', 'y', 'z'],
   units: () => ['rad', 'rad', 'rad'],
   toValues(q) {
@@ -187,42 +181,36 @@ export function describeSequence(seq: EulerSequence): string {
   return `extrinsic ${kind}: turn about the fixed ${letters[0]}, then the fixed ${letters[1]}, then the fixed ${letters[2]} (R = R${letters[2]!.toLowerCase()}·R${letters[1]!.toLowerCase()}·R${letters[0]!.toLowerCase()})`;
 }
 
+/** Three Euler angles in degrees in the sequence `seqOf(ctx)`: the artist's and the pilot's fields differ only in it and their labels. */
+function eulerDegreesField(spec: Pick<NumericField, 'id' | 'title' | 'persona' | 'labels'>, seqOf: (ctx: FieldContext) => EulerSequence): NumericField {
+  return {
+    ...spec,
+    units: () => ['°', '°', '°'],
+    toValues: (q, ctx) => q.toEuler(seqOf(ctx)).angles.map((a) => a * DEG_PER_RAD),
+    fromValues: (v, ctx) => ({ ok: true, q: Quaternion.fromEuler([v[0]! * RAD_PER_DEG, v[1]! * RAD_PER_DEG, v[2]! * RAD_PER_DEG], seqOf(ctx)) }),
+  };
+}
+
 /** Euler angles in degrees in the page's sequence (SciPy names: upper case intrinsic, lower case extrinsic). */
-export const EULER_FIELD: NumericField = {
-  id: 'euler',
-  title: 'Euler angles',
-  persona: 'the digital artist',
-  labels: (ctx) => {
-    const l = ctx.seq.toUpperCase().split('');
-    return [`1st: ${l[0]}`, `2nd: ${l[1]}`, `3rd: ${l[2]}`];
+export const EULER_FIELD: NumericField = eulerDegreesField(
+  {
+    id: 'euler', title: 'Euler angles', persona: 'the digital artist',
+    labels: (ctx) => {
+      const l = ctx.seq.toUpperCase().split('');
+      return [`1st: ${l[0]}`, `2nd: ${l[1]}`, `3rd: ${l[2]}`];
+    },
   },
-  units: () => ['°', '°', '°'],
-  toValues(q, ctx) {
-    const { angles } = q.toEuler(ctx.seq);
-    return angles.map((a) => a * DEG_PER_RAD);
-  },
-  fromValues(v, ctx) {
-    return { ok: true, q: Quaternion.fromEuler([v[0]! * RAD_PER_DEG, v[1]! * RAD_PER_DEG, v[2]! * RAD_PER_DEG], ctx.seq) };
-  },
-};
+  (ctx) => ctx.seq,
+);
 
 /** The sequence of the pilot's angles: yaw about Y, then pitch about the new X, then roll about the newest Z. */
 export const RPY_SEQUENCE: EulerSequence = 'YXZ';
 
 /** Roll, pitch, yaw in degrees, as defined at the top of this file; boxes in the order they are applied. */
-export const RPY_FIELD: NumericField = {
-  id: 'rpy',
-  title: 'Yaw, pitch, roll',
-  persona: 'the pilot',
-  labels: () => ['yaw (about +Y)', 'pitch (about +X)', 'roll (about +Z)'],
-  units: () => ['°', '°', '°'],
-  toValues(q) {
-    return q.toEuler(RPY_SEQUENCE).angles.map((a) => a * DEG_PER_RAD);
-  },
-  fromValues(v) {
-    return { ok: true, q: Quaternion.fromEuler([v[0]! * RAD_PER_DEG, v[1]! * RAD_PER_DEG, v[2]! * RAD_PER_DEG], RPY_SEQUENCE) };
-  },
-};
+export const RPY_FIELD: NumericField = eulerDegreesField(
+  { id: 'rpy', title: 'Yaw, pitch, roll', persona: 'the pilot', labels: () => ['yaw (about +Y)', 'pitch (about +X)', 'roll (about +Z)'] },
+  () => RPY_SEQUENCE,
+);
 
 /** At gimbal lock, the family of angle triples that give the same rotation (slide 62). */
 export interface GimbalFamily {
@@ -324,9 +312,7 @@ export function readMatrix(v: readonly number[]): FieldResult {
 
 /** The 3×3 matrix, row by row; its columns are the X, Y, Z axes of the local space (slide 66). */
 export const MATRIX_FIELD: NumericField = {
-  id: 'matrix',
-  title: '3×3 matrix',
-  persona: 'the computer graphicist, or a graphics API',
+  id: 'matrix', title: '3×3 matrix', persona: 'the computer graphicist, or a graphics API',
   labels: () => {
     const out: string[] = [];
     for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) out.push(`row ${r + 1}, column ${AXIS_NAMES[c]}`);
