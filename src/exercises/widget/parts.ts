@@ -274,9 +274,7 @@ function textPart(part: AnswerPart, count: number, env: PartEnv): PartUI {
   });
 
   return {
-    part,
-    element,
-    name,
+    part, element, name,
     read: () => ({ kind: 'text', text: input.value }),
     markInvalid(invalid) {
       if (invalid) {
@@ -318,9 +316,7 @@ function choicePart(part: ChoicePart, count: number, env: PartEnv): PartUI {
     ...options,
   );
   return {
-    part,
-    element,
-    name,
+    part, element, name,
     read: () => ({ kind: 'choices', selected: inputs.filter((i) => i.checked).map((i) => i.value) }),
     markInvalid(invalid) {
       if (invalid) inputs[0]?.focus();
@@ -343,9 +339,7 @@ function explainPart(part: ExplainPart, count: number, env: PartEnv): PartUI {
     model,
   );
   return {
-    part,
-    element,
-    name,
+    part, element, name,
     read: () => ({ kind: 'text', text: area.value }),
     markInvalid(invalid) {
       if (invalid) area.focus();
@@ -428,9 +422,7 @@ function orientationPart(part: OrientationPart, count: number, env: PartEnv): Pa
   );
   set(start);
   return {
-    part,
-    element,
-    name,
+    part, element, name,
     read: () => ({ kind: 'rotation', q: { x: q.x, y: q.y, z: q.z, w: q.w } }),
     markInvalid(invalid) {
       if (invalid) buttons[0]?.focus();
