@@ -15,7 +15,7 @@ export { tokenize, type Token, type TokenizeOptions } from './tokenizer.ts';
 export { parse, parseOrThrow, type ParseOptions, type ParseResult } from './parser.ts';
 export { evaluate, evaluateOrThrow, usesDegrees, formatShort, type Env, type EvalResult, type EvaluateOptions } from './evaluate.ts';
 export { toLatex } from './latex.ts';
-export { formatNumber, formatQuaternion, formatVector, MINUS, type NumberStyle, type QuaternionParts } from './print.ts';
+export { formatAngle, formatComplex, formatFixed, formatNumber, formatNumberApart, formatQuaternion, formatVector, MINUS, type NumberStyle, type QuaternionParts } from './print.ts';
 export { FUNCTIONS, CONSTANTS, UNITS, walk, variablesOf, productFactors, ungroup, type Node } from './ast.ts';
 export * as quat from './quat.ts';
 export type { Q } from './quat.ts';

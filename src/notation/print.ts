@@ -79,3 +79,32 @@ export function formatQuaternion(q: QuaternionParts, style: NumberStyle = {}): s
 export function formatVector(v: { readonly x: number; readonly y: number; readonly z: number }, style: NumberStyle = {}): string {
   return `(${formatNumber(v.x, style)}, ${formatNumber(v.y, style)}, ${formatNumber(v.z, style)})`;
 }
+
+/** A readout number: exactly `digits` decimals (its width does not jump as it changes), true minus, no −0. */
+export function formatFixed(v: number, digits = 4): string {
+  return formatNumber(v, { digits, fixed: true });
+}
+
+/** A complex number `a + bi` / `a − bi` (slides 41–43); the sign between follows what the imaginary part prints as. */
+export function formatComplex(z: { readonly re: number; readonly im: number }, style: NumberStyle = {}): string {
+  const negative = /^[-−]/.test(formatNumber(z.im, style));
+  return `${formatNumber(z.re, style)} ${negative ? (style.minus === 'ascii' ? '-' : MINUS) : '+'} ${formatNumber(Math.abs(z.im), style)}i`;
+}
+
+/** An angle given in radians (as the code keeps them), printed in degrees for people: `120°`. */
+export function formatAngle(rad: number, style: NumberStyle = {}): string {
+  return `${formatNumber((rad * 180) / Math.PI, style)}°`;
+}
+
+/**
+ * A number for a message that compares it with `other` (a norm with 1): with as many more digits
+ * than `style.digits` as it takes not to print `other` itself, so "|q| = 1, but a rotation needs
+ * length 1" cannot happen.
+ */
+export function formatNumberApart(v: number, other: number, style: NumberStyle = {}): string {
+  for (let digits = style.digits ?? 4; digits <= 12; digits++) {
+    const s = formatNumber(v, { ...style, digits });
+    if (Number(s.replace(MINUS, '-')) !== other || v === other) return s;
+  }
+  return String(v);
+}

@@ -3,7 +3,7 @@
  * checkboxes: they work with mouse, touch and keyboard (arrows, Page Up/Down, Home/End) and screen
  * readers for free. Every slider shows its label and its value with the unit next to it.
  */
-import { formatNumber as printNumber } from '../notation/print';
+import { formatFixed } from '../notation/print';
 import { h } from '../ui/dom';
 
 let nextId = 0;
@@ -113,7 +113,5 @@ export function select<T extends string>(
   return { element: h('div', { class: 'demo-select' }, h('label', { for: id }, label), input), input };
 }
 
-/** Formats a number with fixed digits, writing −0 as 0 and using a true minus sign. */
-export function formatNumber(value: number, digits = 4): string {
-  return printNumber(value, { digits, fixed: true });
-}
+/** The readouts' and sliders' numbers: fixed digits, −0 as 0, a true minus sign (src/notation's `formatFixed`). */
+export const formatNumber = formatFixed;

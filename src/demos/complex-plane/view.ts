@@ -24,6 +24,7 @@ import {
   type ComplexPlaneState,
 } from './state';
 import { button, checkbox, formatNumber, slider } from '../../scene/controls';
+import { formatComplex } from '../../notation/print';
 import { lineReadout } from '../../scene/readouts';
 import { animationFrames, prefersReducedMotion } from '../../scene/timeline';
 import { defineDemo } from '../contract';
@@ -47,13 +48,8 @@ function set(el: SVGElement, attrs: SvgAttrs): void {
   for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, String(v));
 }
 
-/** a + bi with a true minus sign, e.g. "0.707 − 0.707i". */
-export function complexText(z: Complex, digits = 3): string {
-  const re = formatNumber(z.re, digits);
-  const im = formatNumber(Math.abs(z.im), digits);
-  const negative = formatNumber(z.im, digits).startsWith('−');
-  return `${re} ${negative ? '−' : '+'} ${im}i`;
-}
+/** a + bi with fixed decimals and a true minus sign, e.g. "0.707 − 0.707i". */
+const complexText = (z: Complex, digits = 3): string => formatComplex(z, { digits, fixed: true });
 
 /** SVG path of an arc of radius r from angle 0 to `angleDeg` (plane coordinates, y up). */
 function arcPath(r: number, angleDeg: number): string {

@@ -23,6 +23,7 @@
  * @module
  */
 import { Quaternion, Vec3, degToRad, radToDeg, type QuaternionLike, type Vec3Like } from '../../math';
+import { formatAngle } from '../../notation/print';
 import { readChoice, readNumberIn, isKeyOf } from '../link-values';
 import type { DemoStateModule, ParsedState } from '../types';
 
@@ -124,7 +125,7 @@ export function coverReadout(axis: Vec3Like, alphaDeg: number): CoverReadout {
   if (modelBack && sign === -1) status = 'q = −q₀: the model is back where it started, but the quaternion is the opposite one';
   else if (modelBack && alphaDeg > 0) status = 'q = q₀: after two full turns the quaternion is back too';
   else if (modelBack) status = 'q = q₀: the starting orientation';
-  else status = `q ≠ ±q₀: the model is turned by ${formatDeg(alphaDeg % 360)} from the start`;
+  else status = `q ≠ ±q₀: the model is turned by ${formatAngle(degToRad(alphaDeg % 360), { digits: 1 })} from the start`;
   return { alphaDeg, q, sign, modelBack, status };
 }
 
@@ -253,8 +254,4 @@ export function beltCentreLine(path: readonly Quaternion[], along: Vec3Like, sta
   }
   const miss = Vec3.from(end).sub(raw[n]);
   return raw.map((p, i) => p.add(miss.scale(i / n)));
-}
-
-function formatDeg(v: number): string {
-  return `${Math.round(v * 10) / 10}°`;
 }

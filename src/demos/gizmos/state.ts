@@ -9,7 +9,6 @@
  */
 import { AXIS_COLOR } from '../../ui/palette';
 import { Mat3, Quaternion, Vec3, degToRad, radToDeg, type EulerSequence, type QuaternionLike, type Vec3Like } from '../../math';
-import { formatNumber as printNumber } from '../../notation/print';
 import { readChoice } from '../link-values';
 import type { DemoStateModule, ParsedState } from '../types';
 
@@ -185,10 +184,6 @@ export function rotationFromEulerDeg(anglesDeg: readonly number[], sequence: Eul
   return Quaternion.fromEuler(anglesDeg.map(degToRad), sequence);
 }
 
-/** A number for the readouts: fixed decimals, a real minus sign, no "−0". */
-export function formatNumber(v: number, digits = 3): string {
-  return printNumber(v, { digits, fixed: true });
-}
 
 /** What a key pressed on the 3D view asks for (see `keyAction`). */
 export type KeyAction =

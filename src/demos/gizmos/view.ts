@@ -15,7 +15,8 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { Quaternion, Vec3, degToRad, type EulerSequence } from '../../math';
 import { createStage, placeCamera, setQuaternion } from '../../scene/stage';
-import { button, checkbox, select } from '../../scene/controls';
+import { button, checkbox, formatNumber, select } from '../../scene/controls';
+import { formatNumber as printNumber } from '../../notation/print';
 import { lineReadout, quaternionReadout, readout, vectorReadout } from '../../scene/readouts';
 import { createAircraft, createLabel, createLights } from '../../scene/model';
 import {
@@ -28,7 +29,6 @@ import {
   applyNudge,
   clampPosition,
   clampScale,
-  formatNumber,
   gizmosState,
   identityTransform,
   keyAction,
@@ -333,7 +333,7 @@ export const { mount } = defineDemo({
         label.firstElementChild!.textContent = `${seqLetters[i]} (°)`;
       });
       if (!dragging && document.activeElement && !eulerInputs.includes(document.activeElement as HTMLInputElement)) {
-        eulerInputs.forEach((input, i) => (input.value = formatNumber(r.eulerDeg[i]!, 1).replace('−', '-')));
+        eulerInputs.forEach((input, i) => (input.value = printNumber(r.eulerDeg[i]!, { digits: 1, fixed: true, minus: 'ascii' })));
       }
       placeLetters();
       ctx.describe(

@@ -28,7 +28,7 @@
  *   glm's `glm::quat(w, x, y, z)`.
  */
 import { DEG_PER_RAD, Quaternion, RAD_PER_DEG, isEulerSequence, isProperEuler, type EulerSequence, type QuaternionLike } from '../../math';
-import { readReal } from '../../notation';
+import { formatNumber as printNumber, readReal } from '../../notation';
 import { formatNumber, readMatrix } from './fields';
 
 /** The engines the panel knows, in panel order (the order of `ENGINES`). */
@@ -179,10 +179,9 @@ function cd(v: number, digits: number): string {
   const s = formatNumber(v, digits);
   return /^-?\d+$/.test(s) ? `${s}.0` : s;
 }
-/** printf("%.Nf") */
+/** printf("%.Nf"): exactly `decimals` decimals, ASCII minus, no -0. */
 function fixed(v: number, decimals: number): string {
-  const s = (Math.abs(v) < 0.5 * 10 ** -decimals ? 0 : v).toFixed(decimals);
-  return s;
+  return printNumber(v, { digits: decimals, fixed: true, minus: 'ascii' });
 }
 
 /** The result of reading pasted engine text. */

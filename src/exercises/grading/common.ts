@@ -3,7 +3,7 @@
  * exercise's own misconceptions (`equals` an answer, or `pattern` on the input without spaces).
  */
 import { parse, type Env, type Node, type Q } from '../../notation/index.ts';
-import { formatNumber, formatQuaternion, type NumberStyle } from '../../notation/print.ts';
+import { formatNumber, formatNumberApart, formatQuaternion, type NumberStyle } from '../../notation/print.ts';
 import type { AnswerForm, FeedbackItem, GradeContext, Misconception, QuaternionPart, Tolerance, VectorPart, Verdict } from '../types.ts';
 import { forbiddenForm, forbiddenVerdict } from './forbid.ts';
 import { coarseMessage, type PrecisionJudgement } from './precision.ts';
@@ -89,19 +89,12 @@ export function fmt(v: number): string {
   return formatNumber(v, FEEDBACK);
 }
 
-const FEEDBACK: NumberStyle = { digits: 4, zeroBelow: 5e-13, exponent: { below: 1e-3, above: 1e5, digits: 2 }, minus: 'ascii' };
+/** Numbers in feedback: up to 4 decimals, an exponent for tiny and huge values, float noise as 0. */
+export const FEEDBACK: NumberStyle = { digits: 4, zeroBelow: 5e-13, exponent: { below: 1e-3, above: 1e5, digits: 2 }, minus: 'ascii' };
 
-/**
- * A number for a message that compares it with `other` (a norm with 1): as `fmt`, but with as many
- * more digits as it takes not to print `other` itself, so "|q| = 1, but a rotation needs length 1"
- * cannot happen.
- */
+/** A number for a message that compares it with `other` (a norm with 1), with the digits it takes to differ. */
 export function fmtApart(v: number, other: number): string {
-  for (let digits = 4; digits <= 12; digits++) {
-    const s = String(Number(v.toFixed(digits)));
-    if (Number(s) !== other || v === other) return s;
-  }
-  return String(v);
+  return formatNumberApart(v, other, { minus: 'ascii' });
 }
 
 /** A quaternion for feedback, labelled and real part last: `0.7071 j + 0.7071`. */

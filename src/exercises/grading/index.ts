@@ -3,7 +3,7 @@
  * exercise's own. `gradePart` is what the widget calls; `gradeTestAnswer` is what
  * `npm run check-exercises` calls for the `correct:`/`wrong:` answers written in an exercise file.
  */
-import { parse, read } from '../../notation/index.ts';
+import { formatNumber, parse, read } from '../../notation/index.ts';
 import type { AnswerPart, GradeContext, StudentAnswer, Verdict } from '../types.ts';
 import { expectedAxisAngle, gradeAxisAngle, readAxisAngle } from './axis-angle.ts';
 import { gradeChoice } from './choice.ts';
@@ -151,7 +151,7 @@ function validateReadPart(part: Extract<AnswerPart, { kind: 'matrix' | 'euler' |
       if (part.kind === 'matrix') {
         const m = toMat3(expectedMatrix(part, ctx));
         if (part.equivalence === 'rotation' && !m.isRotation(1e-6))
-          problems.push(`${part.id}: expected is not a rotation matrix (determinant ${Number(m.determinant().toFixed(4))}, largest |MᵀM − I| entry ${Number(m.orthonormalityError().toPrecision(3))}); write equivalence: exact for a matrix that is not a rotation`);
+          problems.push(`${part.id}: expected is not a rotation matrix (determinant ${formatNumber(m.determinant(), { minus: 'ascii' })}, largest |MᵀM − I| entry ${formatNumber(m.orthonormalityError(), { significant: 3 })}); write equivalence: exact for a matrix that is not a rotation`);
       } else if (part.kind === 'euler') expectedEuler(part, ctx);
       else expectedAxisAngle(part, ctx);
     } catch (error) {

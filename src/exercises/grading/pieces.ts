@@ -3,7 +3,7 @@
  * axis and an angle): the text is cut at its top-level separators, each piece is read in the answer
  * language, and every error keeps its position in the whole text, so the preview can mark it.
  */
-import { evaluate, parse, usesDegrees, type Env, type Node, type Q } from '../../notation/index.ts';
+import { evaluate, formatAngle, parse, usesDegrees, type Env, type Node, type Q } from '../../notation/index.ts';
 
 /** A piece of the student's text and where it starts (0-based offset into the whole text). */
 export interface Piece {
@@ -113,9 +113,7 @@ export function readAngle(piece: Piece, unit: 'deg' | 'rad', names: readonly str
   return { ok: true, value: { rad: unit === 'deg' ? (v.w * Math.PI) / 180 : v.w, typed: 'bare', number: v.w } };
 }
 
-/** Formats an angle in radians as degrees for feedback (`120°`). */
+/** Formats an angle in radians as degrees for feedback (`120°`, `22.5°`). */
 export function degrees(rad: number): string {
-  const d = (rad * 180) / Math.PI;
-  const rounded = Math.abs(d - Math.round(d)) < 1e-9 ? Math.round(d) : Number(d.toFixed(2));
-  return `${Object.is(rounded, -0) ? 0 : rounded}°`;
+  return formatAngle(rad, { digits: 2, minus: 'ascii' });
 }

@@ -4,9 +4,9 @@
  * in the exercise's variables, compared component-wise at the sample points. Typed decimals count
  * to the precision typed (./precision).
  */
-import { evaluate, quat as Qm, type Node, type Q } from '../../notation/index.ts';
+import { evaluate, formatNumber, formatVector, quat as Qm, type Node, type NumberStyle, type Q } from '../../notation/index.ts';
 import type { FeedbackItem, GradeContext, VectorPart, Verdict } from '../types.ts';
-import { absoluteTolerance, closeVerdict, differences, exerciseMisconceptions, expectedValues, fmt, fmtQ, sampleAnswer } from './common.ts';
+import { absoluteTolerance, closeVerdict, differences, exerciseMisconceptions, expectedValues, FEEDBACK, fmt, fmtQ, sampleAnswer } from './common.ts';
 import { judgePrecision } from './precision.ts';
 import { pointRules, roundedRule, type RuleInput } from './rules.ts';
 import { allClose, closeTo, previewEnv } from './sample.ts';
@@ -54,9 +54,10 @@ function whatIsOff(part: VectorPart, node: Node, ctx: GradeContext): FeedbackIte
   return { rule: 'describe', text: `${at}${fmtVector(v)}${which || '.'}${realPart}` };
 }
 
-/** A number with a true minus sign (−2, not -2), for feedback. */
-const signed = (v: number): string => fmt(v).replace(/^-/, '−');
+/** Numbers in feedback text, with the true minus sign (−2, not -2). */
+const FEEDBACK_TEXT: NumberStyle = { ...FEEDBACK, minus: 'true' };
+const signed = (v: number): string => formatNumber(v, FEEDBACK_TEXT);
 
 function fmtVector(v: Q): string {
-  return Math.abs(v.w) > 1e-12 ? fmtQ(v) : `(${signed(v.x)}, ${signed(v.y)}, ${signed(v.z)})`;
+  return Math.abs(v.w) > 1e-12 ? fmtQ(v) : formatVector(v, FEEDBACK_TEXT);
 }

@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import { Quaternion } from '../../../src/math';
-import { formatNumber, formatQuaternion, formatVector, read } from '../../../src/notation';
+import { formatAngle, formatComplex, formatFixed, formatNumber, formatNumberApart, formatQuaternion, formatVector, read } from '../../../src/notation';
 
 const component = fc.double({ min: -1e4, max: 1e4, noNaN: true, noDefaultInfinity: true });
 
@@ -43,5 +43,26 @@ describe('the one printer of the notation', () => {
       }),
       { numRuns: 300 },
     );
+  });
+});
+
+describe('the other printers', () => {
+  test('formatFixed keeps its decimals, drops −0 and uses the true minus', () => {
+    expect(formatFixed(-0.5, 3)).toBe('−0.500');
+    expect(formatFixed(-0.00001)).toBe('0.0000');
+  });
+  test('formatComplex puts the sign of the imaginary part between the terms', () => {
+    expect(formatComplex({ re: 0.5, im: -0.25 })).toBe('0.5 − 0.25i');
+    expect(formatComplex({ re: -1, im: 0 }, { digits: 1, fixed: true })).toBe('−1.0 + 0.0i');
+    expect(formatComplex({ re: 1, im: -2 }, { minus: 'ascii' })).toBe('1 - 2i');
+  });
+  test('formatAngle prints radians as degrees', () => {
+    expect(formatAngle(Math.PI / 2)).toBe('90°');
+    expect(formatAngle(-Math.PI / 8, { digits: 2 })).toBe('−22.5°');
+  });
+  test('formatNumberApart adds digits until the number no longer prints as the other', () => {
+    expect(formatNumberApart(1.00001, 1)).toBe('1.00001');
+    expect(formatNumberApart(0.5, 1)).toBe('0.5');
+    expect(formatNumberApart(1, 1)).toBe('1');
   });
 });

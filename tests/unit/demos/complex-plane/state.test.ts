@@ -11,7 +11,7 @@ import {
   walk,
   wrapDeg,
 } from '../../../../src/demos/complex-plane/state';
-import { complexText } from '../../../../src/demos/complex-plane/view';
+import { formatComplex } from '../../../../src/notation/print';
 
 const part = fc.double({ min: -2, max: 2, noNaN: true });
 const z = fc.tuple(part, part).filter(([a, b]) => Math.hypot(a, b) > 1e-3).map(([a, b]) => new Complex(a, b));
@@ -100,7 +100,7 @@ describe('state and text', () => {
     expect(clampZ(new Complex(5, -5))).toEqual(new Complex(2, -2));
   });
   test('complex numbers print as a + bi with a true minus sign', () => {
-    expect(complexText(new Complex(0.7071, -0.7071))).toBe('0.707 − 0.707i');
-    expect(complexText(new Complex(-1, 0))).toBe('−1.000 + 0.000i');
+    expect(formatComplex(new Complex(0.7071, -0.7071), { digits: 3, fixed: true })).toBe('0.707 − 0.707i');
+    expect(formatComplex(new Complex(-1, 0), { digits: 3, fixed: true })).toBe('−1.000 + 0.000i');
   });
 });

@@ -7,7 +7,6 @@ import {
   keyAction,
   MAX_SCALE,
   MIN_SCALE,
-  formatNumber,
   identityTransform,
   modelMatrix,
   nudgeRotation,
@@ -16,6 +15,7 @@ import {
   rotationFromEulerDeg,
   transformReadout,
 } from '../../../../src/demos/gizmos/state';
+import { formatFixed } from '../../../../src/notation/print';
 
 const deg = degToRad;
 
@@ -114,9 +114,9 @@ describe('readouts', () => {
   });
 
   test('numbers are formatted with a real minus sign and no −0', () => {
-    expect(formatNumber(-0.5)).toBe('−0.500');
-    expect(formatNumber(-0.0001)).toBe('0.000');
-    expect(formatNumber(1, 1)).toBe('1.0');
+    expect(formatFixed(-0.5, 3)).toBe('−0.500');
+    expect(formatFixed(-0.0001, 3)).toBe('0.000');
+    expect(formatFixed(1, 1)).toBe('1.0');
   });
 });
 
