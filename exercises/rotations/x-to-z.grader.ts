@@ -6,8 +6,9 @@
  */
 import { quat, type Q } from '../../src/notation';
 import { formatNumber } from '../../src/notation/print';
-import { closeVerdict, fmtApart, readStudent } from '../../src/exercises/grading/common';
-import { judgePrecision } from '../../src/exercises/grading/precision';
+import { fmtApart } from '../../src/exercises/grading/common';
+import { closeVerdict, judgePrecision } from '../../src/exercises/grading/precision';
+import { readStudent } from '../../src/exercises/grading/read';
 import type { CustomGrader, Verdict } from '../../src/exercises/types';
 
 const TOLERANCE = 1e-6;

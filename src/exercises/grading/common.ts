@@ -1,31 +1,13 @@
 /**
- * Pieces every grader shares: reading the student's text at the sample points, and matching the
- * exercise's own misconceptions (`equals` an answer, or `pattern` on the input without spaces).
+ * Pieces every grader shares after the answer is read (./read): the expected values, the exercise's
+ * own misconceptions (`equals` an answer, or `pattern` on the input without spaces), tolerances and
+ * the numbers of feedback.
  */
-import { parse, type Env, type Node, type Q } from '../../notation/index.ts';
+import { type Env, type Q } from '../../notation/index.ts';
 import { formatNumber, formatNumberApart, formatQuaternion, type NumberStyle } from '../../notation/print.ts';
-import type { AnswerForm, FeedbackItem, GradeContext, Misconception, QuaternionPart, Tolerance, VectorPart, Verdict } from '../types.ts';
-import { forbiddenForm, forbiddenVerdict } from './forbid.ts';
-import { coarseMessage, type PrecisionJudgement } from './precision.ts';
-import { DEFAULT_TOLERANCE, instructorNames, instructorValues, partTolerance, samplePoints, valuesAt } from './sample.ts';
+import type { FeedbackItem, GradeContext, Misconception, Tolerance } from '../types.ts';
+import { DEFAULT_TOLERANCE, instructorNames, instructorValues } from './sample.ts';
 
-/** The student's answer read at every point, or the `unreadable` verdict that says why not. */
-export type StudentRead = { ok: true; node: Node; values: Q[]; text: string } | { ok: false; verdict: Verdict };
-
-/** Parses and evaluates the student's text; an error becomes `unreadable` (no attempt counted). */
-export function readStudent(text: string, variables: readonly string[], points: readonly Env[]): StudentRead {
-  if (text.trim() === '') return { ok: false, verdict: { status: 'unreadable', message: 'the answer is empty: type an answer first' } };
-  const parsed = parse(text, { variables });
-  if (!parsed.ok) return { ok: false, verdict: unreadable(parsed.error.message, parsed.error.position) };
-  const values = valuesAt(parsed.node, points);
-  if (!values.ok) return { ok: false, verdict: unreadable(values.error.message, values.error.position) };
-  return { ok: true, node: parsed.node, values: values.values, text };
-}
-
-/** An `unreadable` verdict with its 1-based position. */
-export function unreadable(message: string, position?: number): Verdict {
-  return position === undefined ? { status: 'unreadable', message } : { status: 'unreadable', message, position };
-}
 
 /** An instructor's expression that does not work is the exercise's bug, not the student's: say so. */
 export class ExerciseError extends Error {
@@ -102,37 +84,6 @@ export function fmtQ(a: Q): string {
   return formatQuaternion(a, { ...FEEDBACK, minus: 'true' });
 }
 
-/** What the quaternion and vector graders compare: both sides at the same sample points. */
-export type SampledAnswer =
-  | { ok: true; tolerance: Tolerance; points: Env[]; expected: Q[]; student: Extract<StudentRead, { ok: true }> }
-  | { ok: false; verdict: Verdict };
-
-/**
- * Evaluates the expected answer and the student's text at the part's sample points (seeded by the
- * variant), with the part's tolerance or the default one; an unreadable answer gives its verdict.
- */
-export function sampleAnswer(part: QuaternionPart | VectorPart, text: string, ctx: GradeContext): SampledAnswer {
-  const tolerance = partTolerance(part.tolerance);
-  const points = samplePoints(part.variables, ctx, part.id);
-  const expected = expectedValues(part.expected, part.variables, ctx, points, `${part.id}: the expected answer`);
-  const student = readStudent(text, part.variables, points);
-  if (!student.ok) return { ok: false, verdict: student.verdict };
-  const restated = restatedForm(part, student.node, points, ctx);
-  if (restated) return { ok: false, verdict: restated };
-  return { ok: true, tolerance, points, expected, student };
-}
-
-/** The `forbidden` verdict if the answer restates the question (the part's `forbid:`), else undefined. */
-export function restatedForm(part: AnswerForm & { variables?: readonly string[] }, node: Node, points: readonly Env[], ctx: GradeContext): Verdict | undefined {
-  if (!part.forbid?.length) return undefined;
-  const names = instructorNames(part.variables ?? [], ctx);
-  const items = part.forbid.map((text) => {
-    const parsed = text === '/' ? undefined : parse(text, { variables: names });
-    return { text, node: parsed?.ok ? parsed.node : undefined };
-  });
-  const what = forbiddenForm(node, points, items);
-  return what === undefined ? undefined : forbiddenVerdict(what);
-}
 
 /** The part's absolute tolerance at the expected values (a relative one scaled by their size). */
 export function absoluteTolerance(tolerance: Tolerance, expected: readonly Q[]): number {
@@ -141,13 +92,6 @@ export function absoluteTolerance(tolerance: Tolerance, expected: readonly Q[]):
   return Math.max(abs, (tolerance.rel ?? 0) * size);
 }
 
-/** The verdict for an answer that is right to the digits typed, but with too few of them. */
-export function closeVerdict(judgement: Extract<PrecisionJudgement, { kind: 'coarse' }>): Verdict {
-  return { status: 'unreadable', lead: CLOSE_LEAD, message: coarseMessage(judgement) };
-}
-
-/** The lead of a "close" verdict. */
-export const CLOSE_LEAD = 'Close:';
 
 /** Component differences of two quaternion lists, flattened (the residual a precision check compares with 0). */
 export function differences(as: readonly Q[], bs: readonly Q[]): number[] {

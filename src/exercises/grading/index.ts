@@ -40,31 +40,38 @@ export function gradePart(part: AnswerPart, answer: StudentAnswer, ctx: GradeCon
 
 /** Like `gradePart`, but a broken exercise throws `ExerciseError` (for check-exercises). */
 export function gradeUnsafe(part: AnswerPart, answer: StudentAnswer, ctx: GradeContext): Verdict {
+  // A turned model and ticked choices are values already; anything else is text, taken once.
+  if (part.kind === 'orientation' && answer.kind === 'rotation') return gradeOrientation(part, answer.q, ctx);
+  if (part.kind === 'choice' && answer.kind === 'choices') return gradeChoice(part, answer.selected);
+  return gradeText(part, textOf(answer), ctx);
+}
+
+/** Grades an answer given as text: the kind's grader reads it once (./read) and compares the value. */
+function gradeText(part: AnswerPart, text: string, ctx: GradeContext): Verdict {
   switch (part.kind) {
     case 'quaternion':
-      return gradeQuaternion(part, textOf(answer), ctx);
+      return gradeQuaternion(part, text, ctx);
     case 'vector':
-      return gradeVector(part, textOf(answer), ctx);
+      return gradeVector(part, text, ctx);
     case 'number':
-      return gradeNumber(part, textOf(answer), ctx);
+      return gradeNumber(part, text, ctx);
     case 'choice':
-      return gradeChoice(part, answer.kind === 'choices' ? answer.selected : splitChoices(textOf(answer)));
+      return gradeChoice(part, splitChoices(text));
     case 'explain':
-      return textOf(answer).trim() === ''
+      return text.trim() === ''
         ? { status: 'unreadable', message: 'write your explanation first, then compare it with the model answer' }
         : { status: 'self-assessed' };
     case 'orientation': {
-      if (answer.kind === 'rotation') return gradeOrientation(part, answer.q, ctx);
-      const r = read(textOf(answer));
+      const r = read(text);
       if (!r.ok) return { status: 'unreadable', message: r.error.message, position: r.error.position };
       return gradeOrientation(part, r.value, ctx);
     }
     case 'matrix':
-      return gradeMatrix(part, textOf(answer), ctx);
+      return gradeMatrix(part, text, ctx);
     case 'euler':
-      return gradeEuler(part, textOf(answer), ctx);
+      return gradeEuler(part, text, ctx);
     case 'axis-angle':
-      return gradeAxisAngle(part, textOf(answer), ctx);
+      return gradeAxisAngle(part, text, ctx);
   }
 }
 

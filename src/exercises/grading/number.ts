@@ -4,8 +4,9 @@
  */
 import { quat as Qm, usesDegrees, type Q } from '../../notation/index.ts';
 import type { FeedbackItem, GradeContext, NumberPart, Verdict } from '../types.ts';
-import { absoluteTolerance, closeVerdict, expectedValues, exerciseMisconceptions, readStudent, restatedForm, unreadable } from './common.ts';
-import { judgePrecision } from './precision.ts';
+import { absoluteTolerance, expectedValues, exerciseMisconceptions } from './common.ts';
+import { closeVerdict, judgePrecision } from './precision.ts';
+import { readStudent, restatedForm, unreadable } from './read.ts';
 import { numberRules } from './rules.ts';
 import { closeTo, instructorNames, partTolerance, samplePoints } from './sample.ts';
 import { parse } from '../../notation/index.ts';
@@ -23,9 +24,8 @@ export function gradeNumber(part: NumberPart, text: string, ctx: GradeContext): 
   const student = readStudent(text, [], points);
   if (!student.ok) return student.verdict;
   const [s] = student.values;
-  if (!(s.x === 0 && s.y === 0 && s.z === 0)) {
-    if (Math.hypot(s.x, s.y, s.z) > 1e-12) return unreadable('this answer is a single number, but yours has i, j or k parts');
-  }
+  // A number first, then the question restated: "1 + 0.5 i" says it is not a number before anything else.
+  if (Math.hypot(s.x, s.y, s.z) > 1e-12) return unreadable('this answer is a single number, but yours has i, j or k parts');
   const restated = restatedForm(part, student.node, points, ctx);
   if (restated) return restated;
   const explicitDegrees = usesDegrees(student.node);

@@ -9,6 +9,7 @@
  */
 import { ungroup, type Env, type Node } from '../../notation/index.ts';
 import type { Q } from '../../notation/index.ts';
+import type { Verdict } from '../types.ts';
 import { valuesAt } from './sample.ts';
 
 /** The default floor: a typed decimal needs at least this many significant digits. */
@@ -135,3 +136,12 @@ export function coarseMessage(judgement: Extract<PrecisionJudgement, { kind: 'co
   const need = Math.max(judgement.coarsest.decimals + (d - judgement.coarsest.significant), 1);
   return `give at least ${need} decimals (${d} significant digits) where you typed ${typed}, or an exact value such as sqrt(2)/2`;
 }
+
+/** The verdict for an answer that is right to the digits typed, but with too few of them. */
+export function closeVerdict(judgement: Extract<PrecisionJudgement, { kind: 'coarse' }>): Verdict {
+  return { status: 'unreadable', lead: CLOSE_LEAD, message: coarseMessage(judgement) };
+}
+
+/** The lead of a "close" verdict. */
+export const CLOSE_LEAD = 'Close:';
+

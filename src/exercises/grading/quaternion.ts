@@ -5,8 +5,9 @@
  */
 import { parse, quat as Qm } from '../../notation/index.ts';
 import type { FeedbackItem, GradeContext, QuaternionPart, Verdict } from '../types.ts';
-import { absoluteTolerance, closeVerdict, differences, exerciseMisconceptions, sampleAnswer } from './common.ts';
-import { judgePrecision } from './precision.ts';
+import { absoluteTolerance, differences, exerciseMisconceptions } from './common.ts';
+import { closeVerdict, judgePrecision } from './precision.ts';
+import { sampleAnswer } from './read.ts';
 import { describeAnswer, pointRules, roundedRule, rotationRules, type RuleInput } from './rules.ts';
 import { allClose, instructorNames } from './sample.ts';
 
@@ -60,8 +61,7 @@ export function gradeQuaternion(part: QuaternionPart, text: string, ctx: GradeCo
   builtin.push(...roundedRule(input));
   // An exercise's diagnosis of how the answer was typed (a pattern) beats the engine's generic reading
   // of its value (normalize((1 + j)/2) "interpolated toward j", not "the full angle"); form rules stay.
-  const compact = text.replace(/\s+/g, '');
-  const diagnosed = part.misconceptions.some((m) => m.pattern !== undefined && safeTest(m.pattern, compact));
+  const diagnosed = part.misconceptions.some((m) => m.pattern !== undefined && safeTest(m.pattern, student.compact));
   for (const item of builtin) if (!feedback.some((f) => f.rule === item.rule) && !(diagnosed && VALUE_DIAGNOSES.has(item.rule))) feedback.push(item);
   if (feedback.length === 0 && part.unit && part.variables.length === 0) feedback.push(describeAnswer(s[0], true));
   return { status: 'incorrect', feedback };
