@@ -7,7 +7,7 @@
 import { quat as Qm, type Env, type Q } from '../../notation/index.ts';
 import type { AxisAnglePart, FeedbackItem, GradeContext, Tolerance, Verdict } from '../types.ts';
 import { ExerciseError, fmt, ownMisconceptions } from './common.ts';
-import { sameRotation } from './euler.ts';
+import { roundedRotation, sameRotation } from './euler.ts';
 import { degrees, readAngle, readExpression, readReal, splitTopLevel, trimPiece, type PieceResult, type ReadAngle } from './pieces.ts';
 import { describeRotation } from './rules.ts';
 import { instructorNames, partTolerance, samplePoints } from './sample.ts';
@@ -80,10 +80,7 @@ export function axisAngleRules(student: AxisAngle, expected: Q, tolerance: Toler
   } else if (near(axisAngleRotation(axis, angle.rad / 2)) && expectedAngle > 1e-6) {
     out.push({ rule: 'full-angle', text: 'That is twice the angle: the rotation angle α is twice the half angle α/2 that the quaternion holds (slide 55).' });
   }
-  const s = axisAngleRotation(axis, angle.rad);
-  if (out.length === 0 && !sameRotation(s, expected, tolerance) && sameRotation(s, expected, { abs: 5e-3, rel: 5e-3 })) {
-    out.push({ rule: 'rounded', text: 'Very close, but not within the tolerance: type exact values, e.g. 1/sqrt(3) instead of 0.577, or acos(1/3) rad.' });
-  }
+  if (out.length === 0) out.push(...roundedRotation(axisAngleRotation(axis, angle.rad), expected, tolerance, 'type exact values, e.g. 1/sqrt(3) instead of 0.577, or acos(1/3) rad'));
   return out;
 }
 

@@ -97,11 +97,14 @@ export function eulerRules(student: EulerTriple, expected: Q, seq: EulerSequence
       text: 'Every angle has the wrong sign, as in a left-handed frame: here the axes are right-handed, so a positive angle turns counter-clockwise seen from the tip of its axis (about +Y: to the left).',
     });
   }
-  const s = eulerRotation(rad, seq);
-  if (out.length === 0 && !sameRotation(s, expected, tolerance) && sameRotation(s, expected, { abs: 5e-3, rel: 5e-3 })) {
-    out.push({ rule: 'rounded', text: 'Very close, but not within the tolerance: give the angles exactly, e.g. 35.26° is too coarse, write atan(1/sqrt(2)) rad or more digits.' });
-  }
+  if (out.length === 0) out.push(...roundedRotation(eulerRotation(rad, seq), expected, tolerance, 'give the angles exactly, e.g. 35.26° is too coarse, write atan(1/sqrt(2)) rad or more digits'));
   return out;
+}
+
+/** The `rounded` rule: the rotation misses the tolerance but is within 0.5 % of the expected one; `how` says how to type it exactly. */
+export function roundedRotation(s: Q, expected: Q, tolerance: Tolerance, how: string): FeedbackItem[] {
+  if (sameRotation(s, expected, tolerance) || !sameRotation(s, expected, { abs: 5e-3, rel: 5e-3 })) return [];
+  return [{ rule: 'rounded', text: `Very close, but not within the tolerance: ${how}.` }];
 }
 
 /** The expected orientation of a part for one variant (a broken expected is the exercise's error). */

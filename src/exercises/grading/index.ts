@@ -49,14 +49,10 @@ export function gradeUnsafe(part: AnswerPart, answer: StudentAnswer, ctx: GradeC
 /** Grades an answer given as text: the kind's grader reads it once (./read) and compares the value. */
 function gradeText(part: AnswerPart, text: string, ctx: GradeContext): Verdict {
   switch (part.kind) {
-    case 'quaternion':
-      return gradeQuaternion(part, text, ctx);
-    case 'vector':
-      return gradeVector(part, text, ctx);
-    case 'number':
-      return gradeNumber(part, text, ctx);
-    case 'choice':
-      return gradeChoice(part, splitChoices(text));
+    case 'quaternion': return gradeQuaternion(part, text, ctx);
+    case 'vector': return gradeVector(part, text, ctx);
+    case 'number': return gradeNumber(part, text, ctx);
+    case 'choice': return gradeChoice(part, splitChoices(text));
     case 'explain':
       return text.trim() === ''
         ? { status: 'unreadable', message: 'write your explanation first, then compare it with the model answer' }
@@ -66,12 +62,9 @@ function gradeText(part: AnswerPart, text: string, ctx: GradeContext): Verdict {
       if (!r.ok) return { status: 'unreadable', message: r.error.message, position: r.error.position };
       return gradeOrientation(part, r.value, ctx);
     }
-    case 'matrix':
-      return gradeMatrix(part, text, ctx);
-    case 'euler':
-      return gradeEuler(part, text, ctx);
-    case 'axis-angle':
-      return gradeAxisAngle(part, text, ctx);
+    case 'matrix': return gradeMatrix(part, text, ctx);
+    case 'euler': return gradeEuler(part, text, ctx);
+    case 'axis-angle': return gradeAxisAngle(part, text, ctx);
   }
 }
 
