@@ -395,15 +395,15 @@ function buildKindPart(raw: RawPart, id: string, where: string, p: Params, rende
     ...(r.digits === undefined ? {} : { digits: r.digits }),
     ...(r.forbid === undefined ? {} : { forbid: r.forbid.map((f, k) => fill(f, `${where}.forbid[${k}]`, p)) }),
   });
+  // What every kind with an expected answer starts with: the part's id and label, its own misconceptions and the expected answer.
+  const graded = <R extends { kind: string; misconceptions?: Parameters<typeof misconceptions>[0]; expected: string }>(r: R) => ({
+    kind: r.kind as R['kind'], id, label, misconceptions: misconceptions(r.misconceptions), expected: fill(r.expected, `${where}.expected`, p),
+  });
   switch (raw.kind) {
     case 'quaternion': {
       const equivalence = raw.equivalence ?? 'rotation';
       return {
-        kind: 'quaternion',
-        id,
-        label,
-        misconceptions: misconceptions(raw.misconceptions),
-        expected: fill(raw.expected, `${where}.expected`, p),
+        ...graded(raw),
         equivalence,
         tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
         variables: raw.variables ?? [],
@@ -414,11 +414,7 @@ function buildKindPart(raw: RawPart, id: string, where: string, p: Params, rende
     }
     case 'vector':
       return {
-        kind: 'vector',
-        id,
-        label,
-        misconceptions: misconceptions(raw.misconceptions),
-        expected: fill(raw.expected, `${where}.expected`, p),
+        ...graded(raw),
         tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
         variables: raw.variables ?? [],
         ...form(raw),
@@ -426,11 +422,7 @@ function buildKindPart(raw: RawPart, id: string, where: string, p: Params, rende
       };
     case 'number':
       return {
-        kind: 'number',
-        id,
-        label,
-        misconceptions: misconceptions(raw.misconceptions),
-        expected: fill(raw.expected, `${where}.expected`, p),
+        ...graded(raw),
         tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
         unit: raw.unit,
         ...form(raw),
@@ -455,42 +447,26 @@ function buildKindPart(raw: RawPart, id: string, where: string, p: Params, rende
       return { kind: 'explain', id, label, misconceptions: [], modelHtml: render(raw.model, `${where}.model`, p, 'block') };
     case 'orientation':
       return {
-        kind: 'orientation',
-        id,
-        label,
-        misconceptions: misconceptions(raw.misconceptions),
-        expected: fill(raw.expected, `${where}.expected`, p),
+        ...graded(raw),
         toleranceDeg: raw.tolerance ?? DEFAULT_ORIENTATION_TOLERANCE_DEG,
         start: raw.start === undefined ? undefined : fill(raw.start, `${where}.start`, p),
       };
     case 'matrix':
       return {
-        kind: 'matrix',
-        id,
-        label,
-        misconceptions: misconceptions(raw.misconceptions),
-        expected: fill(raw.expected, `${where}.expected`, p),
+        ...graded(raw),
         equivalence: raw.equivalence ?? 'rotation',
         tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
       };
     case 'euler':
       return {
-        kind: 'euler',
-        id,
-        label,
-        misconceptions: misconceptions(raw.misconceptions),
+        ...graded(raw),
         sequence: raw.sequence,
-        expected: fill(raw.expected, `${where}.expected`, p),
         unit: raw.unit ?? 'deg',
         tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
       };
     case 'axis-angle':
       return {
-        kind: 'axis-angle',
-        id,
-        label,
-        misconceptions: misconceptions(raw.misconceptions),
-        expected: fill(raw.expected, `${where}.expected`, p),
+        ...graded(raw),
         unit: raw.unit ?? 'deg',
         unitAxis: raw['unit-axis'] ?? false,
         tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),

@@ -157,11 +157,11 @@ const answerForm = {
 const valueMisconceptions = (example: string) => ({ misconceptions: v.optional(list(misconception(valuesText(example)))) });
 const angleUnit = () => v.optional(pick(['deg', 'rad']));
 
+/** The start of the kinds typed in the answer language (quaternion, vector, number): misconceptions and the answer's form. */
+const expressionPart = <K extends string>(kind: K) => ({ kind: v.literal(kind), ...partBase, ...misconceptions, ...answerForm });
+
 const quaternionPart = fields({
-  kind: v.literal('quaternion'),
-  ...partBase,
-  ...misconceptions,
-  ...answerForm,
+  ...expressionPart('quaternion'),
   expected: answerText(),
   equivalence: v.optional(pick(['exact', 'rotation'])),
   tolerance: v.optional(tolerance()),
@@ -169,20 +169,14 @@ const quaternionPart = fields({
   unit: v.optional(bool()),
 });
 const vectorPart = fields({
-  kind: v.literal('vector'),
-  ...partBase,
-  ...misconceptions,
-  ...answerForm,
+  ...expressionPart('vector'),
   point: v.optional(answerText()),
   expected: answerText(),
   tolerance: v.optional(tolerance()),
   variables: v.optional(variables()),
 });
 const numberPart = fields({
-  kind: v.literal('number'),
-  ...partBase,
-  ...misconceptions,
-  ...answerForm,
+  ...expressionPart('number'),
   expected: answerText(),
   tolerance: v.optional(tolerance()),
   unit: v.optional(pick(['deg', 'rad'])),
@@ -214,33 +208,32 @@ const orientationPart = fields({
   start: v.optional(answerText()),
 });
 
+/** The start of the kinds with their own reader (matrix, Euler angles, axis + angle): misconceptions and the expected answer, with one example of how to write it. */
+const valuePart = <K extends string>(kind: K, example: string) => ({
+  kind: v.literal(kind),
+  ...partBase,
+  ...valueMisconceptions(example),
+  expected: valuesText(example),
+});
+
 const MATRIX_EXAMPLE = '"[[0, 0, 1], [0, 1, 0], [-1, 0, 0]]"';
 const matrixPart = fields({
-  kind: v.literal('matrix'),
-  ...partBase,
-  ...valueMisconceptions(MATRIX_EXAMPLE),
-  expected: valuesText(MATRIX_EXAMPLE),
+  ...valuePart('matrix', MATRIX_EXAMPLE),
   equivalence: v.optional(pick(['exact', 'rotation'])),
   tolerance: v.optional(tolerance()),
 });
 const EULER_EXAMPLE = '"90°, 0°, 45°"';
 const eulerPart = fields({
-  kind: v.literal('euler'),
-  ...partBase,
-  ...valueMisconceptions(EULER_EXAMPLE),
+  ...valuePart('euler', EULER_EXAMPLE),
   sequence: v.picklist(EULER_SEQUENCES, (i) =>
     `must be one of the 24 Euler sequences: XYZ, XZY, YXZ, YZX, ZXY, ZYX, XYX, XZX, YXY, YZY, ZXZ, ZYZ (intrinsic, upper case) or the same in lower case (extrinsic), got ${quote(i.input)}`,
   ),
-  expected: valuesText(EULER_EXAMPLE),
   unit: angleUnit(),
   tolerance: v.optional(tolerance()),
 });
 const AXIS_ANGLE_EXAMPLE = '"(1, 1, 1), 120°"';
 const axisAnglePart = fields({
-  kind: v.literal('axis-angle'),
-  ...partBase,
-  ...valueMisconceptions(AXIS_ANGLE_EXAMPLE),
-  expected: valuesText(AXIS_ANGLE_EXAMPLE),
+  ...valuePart('axis-angle', AXIS_ANGLE_EXAMPLE),
   unit: angleUnit(),
   'unit-axis': v.optional(bool()),
   tolerance: v.optional(tolerance()),
