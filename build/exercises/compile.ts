@@ -367,7 +367,7 @@ function tolerance(t: number | { abs?: number; rel?: number } | undefined, fallb
   return typeof t === 'number' ? { abs: t } : { abs: t.abs, rel: t.rel };
 }
 
-/** Default per-component tolerance (exercises issue: 1e-6 absolute, not PrairieLearn's loose 1%). */
+/** Default per-component tolerance: 1e-6 absolute, because PrairieLearn's 1 % would pass a wrong fourth decimal of a component. */
 export const DEFAULT_TOLERANCE: Tolerance = { abs: 1e-6 };
 /** Default tolerance of an orientation part, in degrees. */
 export const DEFAULT_ORIENTATION_TOLERANCE_DEG = 5;

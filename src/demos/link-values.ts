@@ -30,8 +30,3 @@ export function readFlag(query: Readonly<Record<string, string>>, key: string, f
   if (raw === undefined) return fallback;
   return raw !== '0' && raw !== 'false';
 }
-
-/** True if `name` is one of the keys of `presets` (its own keys: not `toString` and the like). */
-export function isKeyOf<T extends object>(presets: T, name: string): name is Extract<keyof T, string> {
-  return Object.prototype.hasOwnProperty.call(presets, name);
-}

@@ -23,7 +23,7 @@ import {
 } from 'three';
 import { Quaternion, Vec3, type Vec3Like } from '../math';
 
-/** Axis colours (DESIGN.md / issue 5: X red, Y green, Z blue), as in the page's --x/--y/--z. */
+/** Axis colours (X red, Y green, Z blue, the convention of three.js helpers and most editors), as in the page's --x/--y/--z. */
 export const AXIS_COLORS = { x: AXIS_COLOR.x.hex, y: AXIS_COLOR.y.hex, z: AXIS_COLOR.z.hex } as const;
 
 /**

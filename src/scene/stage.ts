@@ -1,5 +1,5 @@
 /**
- * The three.js stage every 3D demo shares (issue 5, "The stage they share"; DESIGN.md, "Three.js stage rules").
+ * The three.js stage every 3D demo shares (DESIGN.md, "Three.js stage rules": one context per stage, render on demand, dispose).
  *
  * One stage = one `WebGLRenderer` = one WebGL context, created when the demo is mounted (the
  * `<rotation-demo>` element mounts only while visible) and destroyed by `dispose()`
@@ -35,7 +35,7 @@ import type { QuaternionLike } from '../math';
 import { h } from '../ui/dom';
 import './demo.css';
 
-/** Highest device pixel ratio the stage renders at: sharper costs fill rate for little gain (issue 5). */
+/** Highest device pixel ratio the stage renders at: sharper costs fill rate for little gain. */
 export const MAX_PIXEL_RATIO = 2;
 
 /** Counters for tests and the site benchmark, on `window.__demoStats`. */

@@ -24,7 +24,7 @@
  */
 import { Quaternion, Vec3, degToRad, radToDeg, type QuaternionLike, type Vec3Like } from '../../math';
 import { formatAngle } from '../../notation/print';
-import { readChoice, readNumberIn, isKeyOf } from '../link-values';
+import { readChoice, readNumberIn } from '../link-values';
 import type { DemoStateModule, ParsedState } from '../types';
 
 /** The largest angle the slider reaches: two full turns, where q comes back to q₀. */
@@ -51,9 +51,6 @@ export const AXIS_PRESETS = {
 
 /** A key of `AXIS_PRESETS`. */
 export type AxisPreset = keyof typeof AXIS_PRESETS;
-
-/** True if `name` is one of the presets. */
-export const isAxisPreset = (name: string): name is AxisPreset => isKeyOf(AXIS_PRESETS, name);
 
 /** No turn, about +Y, no copy, the belt not swung. */
 export function defaultDoubleCoverState(): DoubleCoverState {

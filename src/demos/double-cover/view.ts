@@ -24,7 +24,7 @@ import {
   Vector3,
 } from 'three';
 import { Quaternion, Vec3, degToRad, type Vec3Like } from '../../math';
-import { createStage, placeCamera, setQuaternion } from '../../scene/stage';
+import { placeCamera, setQuaternion } from '../../scene/stage';
 import { button, checkbox, select, slider, formatNumber } from '../../scene/controls';
 import { lineReadout, quaternionReadout } from '../../scene/readouts';
 import { createAircraft, createArrow, createLabel, createLights } from '../../scene/model';

@@ -33,7 +33,7 @@ import { button, formatNumber, select, slider, type Slider } from '../../scene/c
 import { AXIS_COLORS, createAircraft, createAxes, createLabel, createLights } from '../../scene/model';
 import { quaternionReadout, readout, vectorReadout } from '../../scene/readouts';
 import { attachTrackball, screenBasis } from '../../scene/trackball';
-import { createStage, disposeObject, placeCamera, setQuaternion } from '../../scene/stage';
+import { disposeObject, placeCamera, setQuaternion } from '../../scene/stage';
 import { defineDemo } from '../contract';
 import { meta } from './meta';
 

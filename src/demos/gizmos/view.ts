@@ -14,7 +14,7 @@ import { GridHelper, Vector3, type Sprite } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { Quaternion, Vec3, degToRad, type EulerSequence } from '../../math';
-import { createStage, placeCamera, setQuaternion } from '../../scene/stage';
+import { placeCamera, setQuaternion } from '../../scene/stage';
 import { button, checkbox, formatNumber, select } from '../../scene/controls';
 import { formatNumber as printNumber } from '../../notation/print';
 import { lineReadout, quaternionReadout, readout, vectorReadout } from '../../scene/readouts';
@@ -23,7 +23,6 @@ import {
   AXES,
   AXIS_COLORS,
   EULER_CHOICES,
-  GIZMO_MODES,
   MODE_INFO,
   NUDGE,
   applyNudge,
@@ -36,7 +35,6 @@ import {
   transformReadout,
   type AxisName,
   type GizmoMode,
-  type Space,
   type Transform,
 } from './state';
 import { h } from '../../ui/dom';

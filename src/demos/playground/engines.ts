@@ -346,7 +346,6 @@ export const ENGINES: Readonly<Record<EngineId, Engine>> = {
       const readSeq = (t.reversed ? seq : t.order) as EulerSequence;
       const r = q.toEuler(readSeq).angles;
       const angles = t.reversed ? [r[2], r[1], r[0]] : r;
-      const rad = angles.map((a) => n(a)).join(', ');
       const deg = angles.map((a) => `${n(a * DEG_PER_RAD)}°`).join(', ');
       const note = isProperEuler(seq)
         ? `three.js has no proper Euler orders such as '${seq}': the Euler line uses 'XYZ'.`

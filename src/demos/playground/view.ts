@@ -1,5 +1,5 @@
 /**
- * The representations playground (issue 8; slides 62–63, 66–68, 72–74): one rotation, shown and
+ * The representations playground (slides 62–63, 66–68, 72–74): one rotation, shown and
  * editable as every representation at once — quaternion (algebraic and labelled components),
  * axis + angle, rotation vector, Euler angles in any of the 24 sequences, the 3×3 matrix, the pilot's
  * yaw/pitch/roll — with the 3D model, the recap table measured, and what each engine would store,

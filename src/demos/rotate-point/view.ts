@@ -25,7 +25,7 @@ import {
 import { button, checkbox, formatNumber, select, slider, type Slider } from '../../scene/controls';
 import { createAxes, createLabel, createLights, createVectorArrow } from '../../scene/model';
 import { lineReadout, quaternionReadout } from '../../scene/readouts';
-import { createStage, placeCamera } from '../../scene/stage';
+import { placeCamera } from '../../scene/stage';
 import { defineDemo } from '../contract';
 import { meta } from './meta';
 

@@ -12,7 +12,7 @@
  */
 import { Quaternion, Vec3, degToRad, lerp, nlerp, radToDeg, slerp, slerpAngle, type QuaternionLike, type Vec3Like } from '../../math';
 import { formatNumber } from '../../notation/print';
-import { readChoice, readFlag, readNumberIn, isKeyOf } from '../link-values';
+import { readChoice, readFlag, readNumberIn } from '../link-values';
 import type { DemoStateModule, ParsedState } from '../types';
 
 /** The three interpolation methods of slide 58. */
@@ -58,9 +58,6 @@ export const PRESETS = {
 
 /** A key of `PRESETS`. */
 export type PresetName = keyof typeof PRESETS;
-
-/** True if `name` is one of the presets. */
-export const isPresetName = (name: string): name is PresetName => isKeyOf(PRESETS, name);
 
 /** What a deep link can set: the pair of keys, the parameter t and the shortest-path switch. */
 export interface SlerpNlerpState {

@@ -19,7 +19,6 @@ import {
   Group,
   InstancedMesh,
   Line,
-  LineBasicMaterial,
   LineDashedMaterial,
   Matrix4,
   Mesh,
@@ -29,7 +28,7 @@ import {
   Vector3,
 } from 'three';
 import { Quaternion, degToRad, radToDeg, type EulerSequence } from '../../math';
-import { createStage, placeCamera, setQuaternion, type StageView } from '../../scene/stage';
+import { placeCamera, setQuaternion, type StageView } from '../../scene/stage';
 import { button, checkbox, formatNumber, select, slider, type Slider } from '../../scene/controls';
 import { lineReadout, quaternionReadout } from '../../scene/readouts';
 import { createAircraft, createLabel, createLights } from '../../scene/model';

@@ -81,11 +81,6 @@ export function rotationOfMatrix(rows: Rows, eps = 1e-6): Q | undefined {
   return { x: q.x, y: q.y, z: q.z, w: q.w };
 }
 
-/** The matrix of a rotation (rows). */
-export function matrixOfRotation(q: Q): Rows {
-  return new Quaternion(q.x, q.y, q.z, q.w).toMatrix3().toRows();
-}
-
 const transpose = (m: Rows): Rows => [0, 1, 2].map((r) => [0, 1, 2].map((c) => m[c][r]));
 const columnOf = (m: Rows, c: number): number[] => [m[0][c], m[1][c], m[2][c]];
 const dot = (a: readonly number[], b: readonly number[]): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];

@@ -2,14 +2,14 @@
  * The built-in misconception rules: mistakes every quaternion student makes, recognized from the
  * value (and, where needed, from how the answer was built). Each rule says whether it fits and, if
  * so, what to tell the student. They run after the exercise's own misconceptions, for every
- * exercise where they fit (issue: "the engine also knows the general ones").
+ * exercise where they fit, so an instructor need not write the common mistakes again for each one.
  *
  * Rule names (FeedbackItem.rule), as listed in exercises/README.md: identity, not-unit, full-angle,
  * half-angle, sign, axis-not-unit, degrees-for-radians, radians-for-degrees, product-not-sandwich,
  * sandwich-reversed, unrotated, not-a-point, length, rounded, negated (on an accepted −q),
  * negated-exact, orientation-off, describe; the graders add choice, choice-count and exercise.
  */
-import { productFactors, quat as Qm, ungroup, walk, type Env, type Node, type Q } from '../../notation/index.ts';
+import { productFactors, quat as Qm, walk, type Env, type Node, type Q } from '../../notation/index.ts';
 import type { FeedbackItem, Tolerance } from '../types.ts';
 import { fmt, fmtApart, fmtQ } from './common.ts';
 import { allClose, closeQ, closeTo, valuesAt } from './sample.ts';

@@ -14,7 +14,7 @@ export { mulberry32 };
 /** How many random points a symbolic answer is checked at. */
 export const SAMPLE_POINTS = 5;
 
-/** Default tolerance: tight enough for quaternion components (issue: not PrairieLearn's 1 %). */
+/** Default tolerance: tight enough for quaternion components, where 1 % (PrairieLearn's default) would pass a wrong fourth decimal. */
 export const DEFAULT_TOLERANCE: Required<Pick<Tolerance, 'abs'>> = { abs: 1e-6 };
 
 /**

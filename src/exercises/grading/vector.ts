@@ -6,7 +6,7 @@
  */
 import { evaluate, formatNumber, formatVector, quat as Qm, type Node, type NumberStyle, type Q } from '../../notation/index.ts';
 import type { FeedbackItem, GradeContext, VectorPart, Verdict } from '../types.ts';
-import { absoluteTolerance, differences, exerciseMisconceptions, expectedValues, FEEDBACK, fmt, fmtQ } from './common.ts';
+import { absoluteTolerance, differences, exerciseMisconceptions, expectedValues, FEEDBACK, fmtQ } from './common.ts';
 import { closeVerdict, judgePrecision } from './precision.ts';
 import { sampleAnswer } from './read.ts';
 import { pointRules, roundedRule, type RuleInput } from './rules.ts';

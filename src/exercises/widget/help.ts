@@ -5,7 +5,7 @@
  * exercise. The convention line (Y up, left is positive) is only shown where an answer is a rotation,
  * a point or an orientation; plain algebra (complex numbers, the product table) does not need it.
  */
-import { evaluate, parse, quat as Qm } from '../../notation/index.ts';
+import { evaluate, parse } from '../../notation/index.ts';
 import type { AnswerPart, Params } from '../types.ts';
 
 /** The help of one part: what to type, with example forms. */
@@ -76,10 +76,3 @@ export function needsConvention(parts: readonly AnswerPart[]): boolean {
   return parts.some((p) => (p.kind === 'quaternion' ? p.unit || p.variables.length > 0 : p.kind !== 'explain'));
 }
 
-/** For tests and the leak check: the examples' values (undefined where an example has variables). */
-export function exampleValue(example: string): ReturnType<typeof Qm.q> | undefined {
-  const parsed = parse(example);
-  if (!parsed.ok) return undefined;
-  const value = evaluate(parsed.node);
-  return value.ok ? value.value : undefined;
-}

@@ -10,7 +10,7 @@ import { h, setTrustedHtml } from '../../ui/dom';
 import { gradeAnswer } from '../custom-grader';
 import { NOT_SAVED_MESSAGE, progressStore, type ProgressResult, type ProgressStore } from '../progress';
 import { exerciseScore, formatScore } from '../score';
-import type { AnswerPart, CustomGrader, Exercise, ExerciseVariant, GradeContext, StudentAnswer, Verdict } from '../types';
+import type { CustomGrader, Exercise, ExerciseVariant, GradeContext, Verdict } from '../types';
 import { needsConvention } from './help';
 import { createPartUI, type PartEnv, type PartUI } from './parts';
 import { announceAttempt, answerText } from '../attempt-event';
