@@ -456,6 +456,7 @@ function buildKindPart(raw: RawPart, id: string, where: string, p: Params, rende
         ...graded(raw),
         equivalence: raw.equivalence ?? 'rotation',
         tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
+        ...form(raw),
       };
     case 'euler':
       return {
@@ -463,6 +464,7 @@ function buildKindPart(raw: RawPart, id: string, where: string, p: Params, rende
         sequence: raw.sequence,
         unit: raw.unit ?? 'deg',
         tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
+        ...form(raw),
       };
     case 'axis-angle':
       return {
@@ -470,6 +472,7 @@ function buildKindPart(raw: RawPart, id: string, where: string, p: Params, rende
         unit: raw.unit ?? 'deg',
         unitAxis: raw['unit-axis'] ?? false,
         tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
+        ...form(raw),
       };
   }
 }

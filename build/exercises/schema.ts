@@ -208,12 +208,13 @@ const orientationPart = fields({
   start: v.optional(answerText()),
 });
 
-/** The start of the kinds with their own reader (matrix, Euler angles, axis + angle): misconceptions and the expected answer, with one example of how to write it. */
+/** The start of the kinds with their own reader (matrix, Euler angles, axis + angle): misconceptions, the expected answer (with one example of how to write it) and the digits it counts to. */
 const valuePart = <K extends string>(kind: K, example: string) => ({
   kind: v.literal(kind),
   ...partBase,
   ...valueMisconceptions(example),
   expected: valuesText(example),
+  digits: answerForm.digits,
 });
 
 const MATRIX_EXAMPLE = '"[[0, 0, 1], [0, 1, 0], [-1, 0, 0]]"';

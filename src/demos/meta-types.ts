@@ -47,15 +47,12 @@ export interface MetaSpec {
   /** Defaults to the title with " demo" after its first phrase: "Gimbal lock" → "Gimbal lock demo". */
   readonly label?: string;
   readonly description: string;
-  /** `[wide, medium, narrow]` in rem; defaults to 22 at every width (demos whose panel sets the height). */
-  readonly placeholder?: readonly [wide: number, medium: number, narrow: number];
+  /** `[wide, medium, narrow]` in rem, measured on the demo's slide. */
+  readonly placeholder: readonly [wide: number, medium: number, narrow: number];
   /** Each deep-link key and what it accepts (Markdown, one line), in the order of the README table. */
   readonly keys: Readonly<Record<string, string>>;
   readonly keysNote?: string;
 }
-
-/** The placeholder height when a demo names none (rem). */
-export const DEFAULT_PLACEHOLDER_REM = 22;
 
 /** "Double cover: q and −q" → "Double cover demo: q and −q"; "Gimbal lock" → "Gimbal lock demo". */
 export function defaultLabel(title: string): string {
@@ -63,9 +60,9 @@ export function defaultLabel(title: string): string {
   return colon < 0 ? `${title} demo` : `${title.slice(0, colon)} demo${title.slice(colon)}`;
 }
 
-/** A demo's `meta.ts` exports `meta = defineMeta('<folder name>', { … })`: the spec with its defaults filled in. */
+/** A demo's `meta.ts` exports `meta = defineMeta('<folder name>', { … })`: the spec with the label and the key list filled in. */
 export function defineMeta(name: string, spec: MetaSpec): DemoMeta {
-  const [wide, medium, narrow] = spec.placeholder ?? [DEFAULT_PLACEHOLDER_REM, DEFAULT_PLACEHOLDER_REM, DEFAULT_PLACEHOLDER_REM];
+  const [wide, medium, narrow] = spec.placeholder;
   return {
     name,
     slide: spec.slide,

@@ -25,5 +25,6 @@ export {
 export { lerp, nlerp, slerp, slerpAngle, slerpInto, type InterpolationOptions } from './interpolate.ts';
 export { Mat3, ORTHONORMAL_TOLERANCE } from './mat3.ts';
 export { Quaternion, type AxisAngle, type QuaternionLike } from './quaternion.ts';
+export { antipodalInverse, inverseStereographic, stereographic } from './stereographic.ts';
 export { length3, Vec3, type Vec3Like } from './vec3.ts';
 export { hashString, mulberry32 } from './random.ts';

@@ -2,7 +2,7 @@
 import { defineMeta } from '../meta-types';
 
 export const meta = defineMeta('slerp-nlerp', {
-  slide: 58, title: 'LERP, NLERP and SLERP',
+  slide: 58, title: 'LERP, NLERP and SLERP', placeholder: [59.3, 64.3, 78.4],
   description: 'Two key orientations and a slider t: three copies move by LERP (loses unit length), NLERP (re-normalized, uneven speed) and SLERP (constant angular speed), with a plot of the angle travelled against t and a shortest-path toggle.',
   keys: { preset: '`quarter` \\| `wide` \\| `negative` \\| `tilted` (the two keys)', t: '0…1', shortest: '`0` \\| `1` (shortest path, default 1)' },
 });

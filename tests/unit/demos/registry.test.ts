@@ -39,13 +39,13 @@ describe('the demo registry', () => {
     expect(readme.includes(table), `README table out of date; it should read:\n${table}`).toBe(true);
   });
 
-  test('defineMeta fills in the label, the placeholder and the keys in their order', () => {
+  test('defineMeta fills in the label and the keys in their order', () => {
     expect(defaultLabel('Gimbal lock')).toBe('Gimbal lock demo');
     expect(defaultLabel('Double cover: q and −q')).toBe('Double cover demo: q and −q');
-    const meta = defineMeta('fixture', { slide: 40, title: 'Fixture', description: 'd', keys: { b: 'second', a: 'first' } });
+    const meta = defineMeta('fixture', { slide: 40, title: 'Fixture', description: 'd', placeholder: [30, 40, 50], keys: { b: 'second', a: 'first' } });
     expect(meta).toEqual({
       name: 'fixture', slide: 40, title: 'Fixture', label: 'Fixture demo', description: 'd',
-      placeholder: { wide: 22, medium: 22, narrow: 22 },
+      placeholder: { wide: 30, medium: 40, narrow: 50 },
       keys: [{ key: 'b', doc: 'second' }, { key: 'a', doc: 'first' }],
     });
   });
