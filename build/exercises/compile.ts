@@ -399,33 +399,31 @@ function buildKindPart(raw: RawPart, id: string, where: string, p: Params, rende
   const graded = <R extends { kind: string; misconceptions?: Parameters<typeof misconceptions>[0]; expected: string }>(r: R) => ({
     kind: r.kind as R['kind'], id, label, misconceptions: misconceptions(r.misconceptions), expected: fill(r.expected, `${where}.expected`, p),
   });
+  // The kinds compared with a tolerance: also the tolerance (the default one when the file gives none) and the answer's form.
+  const compared = <R extends Parameters<typeof graded>[0] & Parameters<typeof form>[0] & { tolerance?: Parameters<typeof tolerance>[0] }>(r: R) => ({
+    ...graded(r), tolerance: tolerance(r.tolerance, DEFAULT_TOLERANCE), ...form(r),
+  });
   switch (raw.kind) {
     case 'quaternion': {
       const equivalence = raw.equivalence ?? 'rotation';
       return {
-        ...graded(raw),
+        ...compared(raw),
         equivalence,
-        tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
         variables: raw.variables ?? [],
         // A rotation answer must be unit length unless the file says otherwise.
         unit: raw.unit ?? equivalence === 'rotation',
-        ...form(raw),
       };
     }
     case 'vector':
       return {
-        ...graded(raw),
-        tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
+        ...compared(raw),
         variables: raw.variables ?? [],
-        ...form(raw),
         ...(raw.point === undefined ? {} : { point: fill(raw.point, `${where}.point`, p) }),
       };
     case 'number':
       return {
-        ...graded(raw),
-        tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
+        ...compared(raw),
         unit: raw.unit,
-        ...form(raw),
       };
     case 'choice':
       return {
@@ -453,26 +451,20 @@ function buildKindPart(raw: RawPart, id: string, where: string, p: Params, rende
       };
     case 'matrix':
       return {
-        ...graded(raw),
+        ...compared(raw),
         equivalence: raw.equivalence ?? 'rotation',
-        tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
-        ...form(raw),
       };
     case 'euler':
       return {
-        ...graded(raw),
+        ...compared(raw),
         sequence: raw.sequence,
         unit: raw.unit ?? 'deg',
-        tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
-        ...form(raw),
       };
     case 'axis-angle':
       return {
-        ...graded(raw),
+        ...compared(raw),
         unit: raw.unit ?? 'deg',
         unitAxis: raw['unit-axis'] ?? false,
-        tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
-        ...form(raw),
       };
   }
 }

@@ -24,6 +24,7 @@
  */
 import { Quaternion, Vec3, degToRad, radToDeg, type QuaternionLike, type Vec3Like } from '../../math';
 import { formatAngle } from '../../notation/print';
+import { CARDINAL_AXES } from '../axes';
 import { readChoice, readNumberIn } from '../link-values';
 import type { DemoStateModule, ParsedState } from '../types';
 
@@ -43,9 +44,7 @@ export interface DoubleCoverState {
 
 /** Rotation axes the demo offers (unit vectors; names for the buttons and the description). */
 export const AXIS_PRESETS = {
-  y: { label: 'Y (up)', axis: new Vec3(0, 1, 0) },
-  x: { label: 'X', axis: new Vec3(1, 0, 0) },
-  z: { label: 'Z', axis: new Vec3(0, 0, 1) },
+  ...CARDINAL_AXES,
   diagonal: { label: 'diagonal (1, 1, 1)/√3', axis: new Vec3(1, 1, 1).normalize() },
 } as const;
 

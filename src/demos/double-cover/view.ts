@@ -25,7 +25,7 @@ import {
 } from 'three';
 import { Quaternion, Vec3, degToRad, type Vec3Like } from '../../math';
 import { placeCamera, setQuaternion } from '../../scene/stage';
-import { button, checkbox, jumpButtons, presetSelect, slider, formatNumber } from '../../scene/controls';
+import { button, checkbox, jumpButtons, presetSelect, slider, formatNumber, viewFromSlider } from '../../scene/controls';
 import { lineReadout, quaternionReadout } from '../../scene/readouts';
 import { createAircraft, createArrow, createLabel, createLights } from '../../scene/model';
 import {
@@ -192,17 +192,10 @@ export const { mount } = defineDemo({
     const swingButton = button('Try to untangle', () => swing());
     // What the belt shows, in words next to its controls (the full description may be for screen readers only).
     const beltNote = h('p', { class: 'demo-note', 'aria-live': 'polite' });
-    const viewSlider = slider({
-      label: 'View from',
-      min: -180,
-      max: 180,
-      step: 5,
-      value: 0,
-      onInput: (v) => {
-        viewDeg = v;
-        placeView();
-        stage.requestRender();
-      },
+    const viewSlider = viewFromSlider((v) => {
+      viewDeg = v;
+      placeView();
+      stage.requestRender();
     });
     // The turn slider and play sit right under the status line (next to the picture on a phone).
     layout.readouts.append(
