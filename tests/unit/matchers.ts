@@ -27,6 +27,17 @@ export function rotationDistance(a: QuatLike, b: QuatLike): number {
   return Math.min(maxDiff(a, b, 1), maxDiff(a, b, -1));
 }
 
+/** The result of a "within eps" matcher: pass when the largest difference d is at most eps, printed with `show`. */
+function within<T>(d: number, eps: number, received: T, expected: T, show: (v: T) => string) {
+  const pass = d <= eps;
+  return {
+    pass,
+    message: () => `expected ${show(received)} ${pass ? 'not ' : ''}to equal ${show(expected)} within ${eps}; largest difference ${d}`,
+    actual: received,
+    expected,
+  };
+}
+
 expect.extend({
   /** The received quaternion is the expected rotation within eps per component, as q or as −q. */
   toEqualRotation(received: unknown, expected: QuatLike, eps: number = DEFAULT_EPS) {
@@ -50,13 +61,7 @@ expect.extend({
       return { pass: false, message: () => 'toEqualQuaternion: expected two {x, y, z, w} objects' };
     }
     const d = maxDiff(received, expected, 1);
-    const pass = d <= eps;
-    return {
-      pass,
-      message: () => `expected ${q4(received)} ${pass ? 'not ' : ''}to equal ${q4(expected)} within ${eps}; largest difference ${d}`,
-      actual: received,
-      expected,
-    };
+    return within(d, eps, received, expected, q4);
   },
   /** The received vector equals the expected one within eps per component. */
   toEqualVec3(received: unknown, expected: VecLike, eps: number = DEFAULT_EPS) {
@@ -64,13 +69,7 @@ expect.extend({
       return { pass: false, message: () => 'toEqualVec3: expected two {x, y, z} objects' };
     }
     const d = Math.max(Math.abs(received.x - expected.x), Math.abs(received.y - expected.y), Math.abs(received.z - expected.z));
-    const pass = d <= eps;
-    return {
-      pass,
-      message: () => `expected ${v3(received)} ${pass ? 'not ' : ''}to equal ${v3(expected)} within ${eps}; largest difference ${d}`,
-      actual: received,
-      expected,
-    };
+    return within(d, eps, received, expected, v3);
   },
   /** The received quaternion has norm 1 within eps. */
   toBeUnitQuaternion(received: unknown, eps: number = 1e-15) {

@@ -64,19 +64,21 @@ describe('slide 67: one rotation, four representations', () => {
   });
 });
 
+/** A property: an engine's quaternion and vector, both converted, rotate as they did in the engine. */
+const carriesEveryRotation = (quatFrom: (q: Quaternion) => Quaternion, vecFrom: (v: Vec3Like) => Vec3Like) => () =>
+  fc.assert(
+    fc.property(unitQuaternion, vector, (q, v) => {
+      expect(close(quatFrom(q).rotate(vecFrom(v)), vecFrom(q.rotate(v)), 1e-8)).toBe(true);
+    }),
+    { numRuns: 300 },
+  );
+
 describe('slide 72: Unity ↔ this project', () => {
   // Unity is left-handed (Z forward); mirroring Z maps it to this project's right-handed frame.
   const vecFromUnity = (v: Vec3Like) => ({ x: v.x, y: v.y, z: -v.z });
   const quatFromUnity = (q: Quaternion) => new Quaternion(-q.x, -q.y, q.z, q.w);
 
-  test('the written conversion carries every rotation of every vector', () => {
-    fc.assert(
-      fc.property(unitQuaternion, vector, (qUnity, v) => {
-        expect(close(quatFromUnity(qUnity).rotate(vecFromUnity(v)), vecFromUnity(qUnity.rotate(v)), 1e-8)).toBe(true);
-      }),
-      { numRuns: 300 },
-    );
-  });
+  test('the written conversion carries every rotation of every vector', carriesEveryRotation(quatFromUnity, vecFromUnity));
   test('a positive turn about +Y is a right turn in Unity and a left turn here', () => {
     const q = Quaternion.fromAxisAngle({ x: 0, y: 1, z: 0 }, degToRad(90)); // same numbers as Quaternion.Euler(0, 90, 0)
     // Unity: forward is +Z, right is +X.
@@ -97,14 +99,7 @@ describe('slide 73: Unreal ↔ this project', () => {
   const vecFromUnreal = (v: Vec3Like) => ({ x: v.y, y: v.z, z: -v.x });
   const quatFromUnreal = (q: Quaternion) => new Quaternion(-q.y, -q.z, q.x, q.w);
 
-  test('the written conversion carries every rotation of every vector', () => {
-    fc.assert(
-      fc.property(unitQuaternion, vector, (qUe, v) => {
-        expect(close(quatFromUnreal(qUe).rotate(vecFromUnreal(v)), vecFromUnreal(qUe.rotate(v)), 1e-8)).toBe(true);
-      }),
-      { numRuns: 300 },
-    );
-  });
+  test('the written conversion carries every rotation of every vector', carriesEveryRotation(quatFromUnreal, vecFromUnreal));
   test('forward, right and up land where they should', () => {
     expect(vecFromUnreal({ x: 1, y: 0, z: 0 })).toEqual({ x: 0, y: 0, z: -1 });
     expect(vecFromUnreal({ x: 0, y: 1, z: 0 })).toEqual({ x: 1, y: 0, z: -0 });
