@@ -367,7 +367,7 @@ function tolerance(t: number | { abs?: number; rel?: number } | undefined, fallb
   return typeof t === 'number' ? { abs: t } : { abs: t.abs, rel: t.rel };
 }
 
-/** Default per-component tolerance (exercises issue: 1e-6 absolute, not PrairieLearn's loose 1%). */
+/** Default per-component tolerance: 1e-6 absolute, because PrairieLearn's 1 % would pass a wrong fourth decimal of a component. */
 export const DEFAULT_TOLERANCE: Tolerance = { abs: 1e-6 };
 /** Default tolerance of an orientation part, in degrees. */
 export const DEFAULT_ORIENTATION_TOLERANCE_DEG = 5;
@@ -395,45 +395,35 @@ function buildKindPart(raw: RawPart, id: string, where: string, p: Params, rende
     ...(r.digits === undefined ? {} : { digits: r.digits }),
     ...(r.forbid === undefined ? {} : { forbid: r.forbid.map((f, k) => fill(f, `${where}.forbid[${k}]`, p)) }),
   });
+  // What every kind with an expected answer starts with: the part's id and label, its own misconceptions and the expected answer.
+  const graded = <R extends { kind: string; misconceptions?: Parameters<typeof misconceptions>[0]; expected: string }>(r: R) => ({
+    kind: r.kind as R['kind'], id, label, misconceptions: misconceptions(r.misconceptions), expected: fill(r.expected, `${where}.expected`, p),
+  });
+  // The kinds compared with a tolerance: also the tolerance (the default one when the file gives none) and the answer's form.
+  const compared = <R extends Parameters<typeof graded>[0] & Parameters<typeof form>[0] & { tolerance?: Parameters<typeof tolerance>[0] }>(r: R) => ({
+    ...graded(r), tolerance: tolerance(r.tolerance, DEFAULT_TOLERANCE), ...form(r),
+  });
   switch (raw.kind) {
     case 'quaternion': {
       const equivalence = raw.equivalence ?? 'rotation';
       return {
-        kind: 'quaternion',
-        id,
-        label,
-        misconceptions: misconceptions(raw.misconceptions),
-        expected: fill(raw.expected, `${where}.expected`, p),
+        ...compared(raw),
         equivalence,
-        tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
         variables: raw.variables ?? [],
         // A rotation answer must be unit length unless the file says otherwise.
         unit: raw.unit ?? equivalence === 'rotation',
-        ...form(raw),
       };
     }
     case 'vector':
       return {
-        kind: 'vector',
-        id,
-        label,
-        misconceptions: misconceptions(raw.misconceptions),
-        expected: fill(raw.expected, `${where}.expected`, p),
-        tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
+        ...compared(raw),
         variables: raw.variables ?? [],
-        ...form(raw),
         ...(raw.point === undefined ? {} : { point: fill(raw.point, `${where}.point`, p) }),
       };
     case 'number':
       return {
-        kind: 'number',
-        id,
-        label,
-        misconceptions: misconceptions(raw.misconceptions),
-        expected: fill(raw.expected, `${where}.expected`, p),
-        tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
+        ...compared(raw),
         unit: raw.unit,
-        ...form(raw),
       };
     case 'choice':
       return {
@@ -455,48 +445,26 @@ function buildKindPart(raw: RawPart, id: string, where: string, p: Params, rende
       return { kind: 'explain', id, label, misconceptions: [], modelHtml: render(raw.model, `${where}.model`, p, 'block') };
     case 'orientation':
       return {
-        kind: 'orientation',
-        id,
-        label,
-        misconceptions: misconceptions(raw.misconceptions),
-        expected: fill(raw.expected, `${where}.expected`, p),
+        ...graded(raw),
         toleranceDeg: raw.tolerance ?? DEFAULT_ORIENTATION_TOLERANCE_DEG,
         start: raw.start === undefined ? undefined : fill(raw.start, `${where}.start`, p),
       };
     case 'matrix':
       return {
-        kind: 'matrix',
-        id,
-        label,
-        misconceptions: misconceptions(raw.misconceptions),
-        expected: fill(raw.expected, `${where}.expected`, p),
+        ...compared(raw),
         equivalence: raw.equivalence ?? 'rotation',
-        tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
-        ...form(raw),
       };
     case 'euler':
       return {
-        kind: 'euler',
-        id,
-        label,
-        misconceptions: misconceptions(raw.misconceptions),
+        ...compared(raw),
         sequence: raw.sequence,
-        expected: fill(raw.expected, `${where}.expected`, p),
         unit: raw.unit ?? 'deg',
-        tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
-        ...form(raw),
       };
     case 'axis-angle':
       return {
-        kind: 'axis-angle',
-        id,
-        label,
-        misconceptions: misconceptions(raw.misconceptions),
-        expected: fill(raw.expected, `${where}.expected`, p),
+        ...compared(raw),
         unit: raw.unit ?? 'deg',
         unitAxis: raw['unit-axis'] ?? false,
-        tolerance: tolerance(raw.tolerance, DEFAULT_TOLERANCE),
-        ...form(raw),
       };
   }
 }

@@ -40,7 +40,37 @@ export interface DemoMeta {
   readonly keysNote?: string;
 }
 
-/** A demo's `meta.ts` exports `meta`; this checks the shape at compile time and returns it unchanged. */
-export function defineMeta<const M extends DemoMeta>(meta: M): M {
-  return meta;
+/** What a `meta.ts` writes: only what differs from one demo to the next (see `defineMeta`). */
+export interface MetaSpec {
+  readonly slide: number;
+  readonly title: string;
+  /** Defaults to the title with " demo" after its first phrase: "Gimbal lock" → "Gimbal lock demo". */
+  readonly label?: string;
+  readonly description: string;
+  /** `[wide, medium, narrow]` in rem, measured on the demo's slide. */
+  readonly placeholder: readonly [wide: number, medium: number, narrow: number];
+  /** Each deep-link key and what it accepts (Markdown, one line), in the order of the README table. */
+  readonly keys: Readonly<Record<string, string>>;
+  readonly keysNote?: string;
+}
+
+/** "Double cover: q and −q" → "Double cover demo: q and −q"; "Gimbal lock" → "Gimbal lock demo". */
+export function defaultLabel(title: string): string {
+  const colon = title.indexOf(':');
+  return colon < 0 ? `${title} demo` : `${title.slice(0, colon)} demo${title.slice(colon)}`;
+}
+
+/** A demo's `meta.ts` exports `meta = defineMeta('<folder name>', { … })`: the spec with the label and the key list filled in. */
+export function defineMeta(name: string, spec: MetaSpec): DemoMeta {
+  const [wide, medium, narrow] = spec.placeholder;
+  return {
+    name,
+    slide: spec.slide,
+    title: spec.title,
+    label: spec.label ?? defaultLabel(spec.title),
+    description: spec.description,
+    placeholder: { wide, medium, narrow },
+    keys: Object.entries(spec.keys).map(([key, doc]) => ({ key, doc })),
+    ...(spec.keysNote === undefined ? {} : { keysNote: spec.keysNote }),
+  };
 }

@@ -24,6 +24,7 @@ import {
   type ComplexPlaneState,
 } from './state';
 import { button, checkbox, formatNumber, slider } from '../../scene/controls';
+import { formatComplex } from '../../notation/print';
 import { lineReadout } from '../../scene/readouts';
 import { animationFrames, prefersReducedMotion } from '../../scene/timeline';
 import { defineDemo } from '../contract';
@@ -47,13 +48,8 @@ function set(el: SVGElement, attrs: SvgAttrs): void {
   for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, String(v));
 }
 
-/** a + bi with a true minus sign, e.g. "0.707 − 0.707i". */
-export function complexText(z: Complex, digits = 3): string {
-  const re = formatNumber(z.re, digits);
-  const im = formatNumber(Math.abs(z.im), digits);
-  const negative = formatNumber(z.im, digits).startsWith('−');
-  return `${re} ${negative ? '−' : '+'} ${im}i`;
-}
+/** a + bi with fixed decimals and a true minus sign, e.g. "0.707 − 0.707i". */
+const complexText = (z: Complex, digits = 3): string => formatComplex(z, { digits, fixed: true });
 
 /** SVG path of an arc of radius r from angle 0 to `angleDeg` (plane coordinates, y up). */
 function arcPath(r: number, angleDeg: number): string {
@@ -76,8 +72,7 @@ interface Move {
 }
 
 export const { mount } = defineDemo({
-  meta,
-  state: complexPlaneState,
+  meta, state: complexPlaneState,
   layout: { classes: ['demo-complex'] },
   build(ctx) {
   const initial = ctx.state;
@@ -124,10 +119,7 @@ export const { mount } = defineDemo({
   plane.append(grid, axes, unitCircle, trailLine, trailDots, arcZ, arcC, arcP, mirror, vecConj, dotConj, vecZ, vecC, vecP, dotP, cHandle.g, zHandle.g);
 
   const text = (cls: string, content: string): SVGTextElement => svg('text', { class: `cp-label ${cls}` }, content);
-  const labelZ = text('cp-z', 'z');
-  const labelC = text('cp-c', 'c');
-  const labelP = text('cp-p', 'z·c');
-  const labelConj = text('cp-conj', 'z̄');
+  const [labelZ, labelC, labelP, labelConj] = ([['cp-z', 'z'], ['cp-c', 'c'], ['cp-p', 'z·c'], ['cp-conj', 'z̄']] as const).map(([cls, content]) => text(cls, content));
   const fixedLabels = svg(
     'g',
     { class: 'cp-fixed', 'aria-hidden': 'true' },
@@ -200,10 +192,7 @@ export const { mount } = defineDemo({
     const cells = [h('td', {}), h('td', {}), h('td', {})];
     return { tr: h('tr', { class: cls }, h('th', { scope: 'row' }, name), ...cells), cells };
   };
-  const zRow = row('z', 'cp-row-z');
-  const cRow = row('c', 'cp-row-c');
-  const pRow = row('z·c', 'cp-row-p');
-  const conjRow = row('z̄', 'cp-row-conj');
+  const [zRow, cRow, pRow, conjRow] = ([['z', 'cp-row-z'], ['c', 'cp-row-c'], ['z·c', 'cp-row-p'], ['z̄', 'cp-row-conj']] as const).map(([name, cls]) => row(name, cls));
   const table = h(
     'table',
     { class: 'cp-table' },

@@ -23,27 +23,13 @@
  * @module
  */
 import { Quaternion, Vec3, degToRad, radToDeg, type QuaternionLike, type Vec3Like } from '../../math';
+import { formatAngle } from '../../notation/print';
+import { CARDINAL_AXES } from '../axes';
 import { readChoice, readNumberIn } from '../link-values';
 import type { DemoStateModule, ParsedState } from '../types';
 
 /** The largest angle the slider reaches: two full turns, where q comes back to q₀. */
 export const MAX_ALPHA_DEG = 720;
-
-/** Rotation axes the demo offers (unit vectors; names for the buttons and the description). */
-export const AXIS_PRESETS = {
-  y: { label: 'Y (up)', axis: new Vec3(0, 1, 0) },
-  x: { label: 'X', axis: new Vec3(1, 0, 0) },
-  z: { label: 'Z', axis: new Vec3(0, 0, 1) },
-  diagonal: { label: 'diagonal (1, 1, 1)/√3', axis: new Vec3(1, 1, 1).normalize() },
-} as const;
-
-/** A key of `AXIS_PRESETS`. */
-export type AxisPreset = keyof typeof AXIS_PRESETS;
-
-/** True if `name` is one of the axis presets. */
-export function isAxisPreset(name: string): name is AxisPreset {
-  return Object.prototype.hasOwnProperty.call(AXIS_PRESETS, name);
-}
 
 /** What a deep link can set: the turn α, the axis, the −q copy and the belt's swing. */
 export interface DoubleCoverState {
@@ -55,6 +41,15 @@ export interface DoubleCoverState {
   /** How far the belt is swung round the model, 0…1. */
   readonly untangle: number;
 }
+
+/** Rotation axes the demo offers (unit vectors; names for the buttons and the description). */
+export const AXIS_PRESETS = {
+  ...CARDINAL_AXES,
+  diagonal: { label: 'diagonal (1, 1, 1)/√3', axis: new Vec3(1, 1, 1).normalize() },
+} as const;
+
+/** A key of `AXIS_PRESETS`. */
+export type AxisPreset = keyof typeof AXIS_PRESETS;
 
 /** No turn, about +Y, no copy, the belt not swung. */
 export function defaultDoubleCoverState(): DoubleCoverState {
@@ -126,7 +121,7 @@ export function coverReadout(axis: Vec3Like, alphaDeg: number): CoverReadout {
   if (modelBack && sign === -1) status = 'q = −q₀: the model is back where it started, but the quaternion is the opposite one';
   else if (modelBack && alphaDeg > 0) status = 'q = q₀: after two full turns the quaternion is back too';
   else if (modelBack) status = 'q = q₀: the starting orientation';
-  else status = `q ≠ ±q₀: the model is turned by ${formatDeg(alphaDeg % 360)} from the start`;
+  else status = `q ≠ ±q₀: the model is turned by ${formatAngle(degToRad(alphaDeg % 360), { digits: 1 })} from the start`;
   return { alphaDeg, q, sign, modelBack, status };
 }
 
@@ -255,8 +250,4 @@ export function beltCentreLine(path: readonly Quaternion[], along: Vec3Like, sta
   }
   const miss = Vec3.from(end).sub(raw[n]);
   return raw.map((p, i) => p.add(miss.scale(i / n)));
-}
-
-function formatDeg(v: number): string {
-  return `${Math.round(v * 10) / 10}°`;
 }

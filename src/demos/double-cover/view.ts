@@ -24,8 +24,8 @@ import {
   Vector3,
 } from 'three';
 import { Quaternion, Vec3, degToRad, type Vec3Like } from '../../math';
-import { createStage, placeCamera, setQuaternion } from '../../scene/stage';
-import { button, checkbox, jumpButtons, presetSelect, slider, formatNumber } from '../../scene/controls';
+import { placeCamera, setQuaternion } from '../../scene/stage';
+import { button, checkbox, jumpButtons, presetSelect, slider, formatNumber, viewFromSlider } from '../../scene/controls';
 import { lineReadout, quaternionReadout } from '../../scene/readouts';
 import { createAircraft, createArrow, createLabel, createLights } from '../../scene/model';
 import {
@@ -62,8 +62,7 @@ const REDUCED_STEP_MS = 500;
 const HOLD_AT_360_MS = 1500;
 
 export const { mount } = defineDemo({
-  meta,
-  state: doubleCoverState,
+  meta, state: doubleCoverState,
   layout: { viewCaptions: ['Model, belt and fixed plate'], classes: ['demo-double-cover'] },
   build(ctx) {
     let { alphaDeg, untangle, showCopy } = ctx.state;
@@ -193,17 +192,10 @@ export const { mount } = defineDemo({
     const swingButton = button('Try to untangle', () => swing());
     // What the belt shows, in words next to its controls (the full description may be for screen readers only).
     const beltNote = h('p', { class: 'demo-note', 'aria-live': 'polite' });
-    const viewSlider = slider({
-      label: 'View from',
-      min: -180,
-      max: 180,
-      step: 5,
-      value: 0,
-      onInput: (v) => {
-        viewDeg = v;
-        placeView();
-        stage.requestRender();
-      },
+    const viewSlider = viewFromSlider((v) => {
+      viewDeg = v;
+      placeView();
+      stage.requestRender();
     });
     // The turn slider and play sit right under the status line (next to the picture on a phone).
     layout.readouts.append(
@@ -381,7 +373,6 @@ export const { mount } = defineDemo({
         holdMs: HOLD_AT_360_MS,
         button: playButton,
         labels: { play: 'Play to 720°', pause: 'Pause', again: 'Play again from 0°' },
-        frames: (step) => stage.animate(step),
         onStart() {
           stopSwing?.();
           stopSwing = null;

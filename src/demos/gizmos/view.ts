@@ -14,21 +14,20 @@ import { GridHelper, Vector3, type Sprite } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { Quaternion, Vec3, degToRad, type EulerSequence } from '../../math';
-import { createStage, placeCamera, setQuaternion } from '../../scene/stage';
-import { button, checkbox, select } from '../../scene/controls';
+import { placeCamera, setQuaternion } from '../../scene/stage';
+import { button, checkbox, formatNumber, select } from '../../scene/controls';
+import { formatNumber as printNumber } from '../../notation/print';
 import { lineReadout, quaternionReadout, readout, vectorReadout } from '../../scene/readouts';
 import { createAircraft, createLabel, createLights } from '../../scene/model';
 import {
   AXES,
   AXIS_COLORS,
   EULER_CHOICES,
-  GIZMO_MODES,
   MODE_INFO,
   NUDGE,
   applyNudge,
   clampPosition,
   clampScale,
-  formatNumber,
   gizmosState,
   identityTransform,
   keyAction,
@@ -36,7 +35,6 @@ import {
   transformReadout,
   type AxisName,
   type GizmoMode,
-  type Space,
   type Transform,
 } from './state';
 import { h } from '../../ui/dom';
@@ -51,12 +49,11 @@ const GIZMO_SIZE = 1.1;
 const SNAP = { rotateDeg: 15, translate: 0.25, scale: 0.25 } as const;
 
 export const { mount } = defineDemo({
-  meta,
-  state: gizmosState,
+  meta, state: gizmosState,
   layout: { viewCaptions: ['3D editor view'], classes: ['demo-gizmos'] },
   build(ctx) {
-    let { mode, space, sequence } = ctx.state;
     const layout = ctx.layout;
+    let { mode, space, sequence } = ctx.state;
     let transform: Transform = identityTransform();
     let dragging = false;
 
@@ -334,7 +331,7 @@ export const { mount } = defineDemo({
         label.firstElementChild!.textContent = `${seqLetters[i]} (°)`;
       });
       if (!dragging && document.activeElement && !eulerInputs.includes(document.activeElement as HTMLInputElement)) {
-        eulerInputs.forEach((input, i) => (input.value = formatNumber(r.eulerDeg[i]!, 1).replace('−', '-')));
+        eulerInputs.forEach((input, i) => (input.value = printNumber(r.eulerDeg[i]!, { digits: 1, fixed: true, minus: 'ascii' })));
       }
       placeLetters();
       ctx.describe(

@@ -1,5 +1,5 @@
 /**
- * The representations playground (issue 8; slides 62–63, 66–68, 72–74): one rotation, shown and
+ * The representations playground (slides 62–63, 66–68, 72–74): one rotation, shown and
  * editable as every representation at once — quaternion (algebraic and labelled components),
  * axis + angle, rotation vector, Euler angles in any of the 24 sequences, the 3×3 matrix, the pilot's
  * yaw/pitch/roll — with the 3D model, the recap table measured, and what each engine would store,
@@ -15,7 +15,7 @@ import { DEG_PER_RAD, EULER_SEQUENCES, Quaternion, isProperEuler, type EulerSequ
 import { h, setText } from '../../ui/dom';
 import {
   ENGINE_IDS,
-  ENGINE_NAMES,
+  ENGINES,
   engineView,
   readEngineText,
   type EngineId,
@@ -66,8 +66,7 @@ const PRESETS: readonly { label: string; q: () => Quaternion; title: string }[] 
 
 /** The playground: every representation of one rotation, editable. */
 export const { mount } = defineDemo({
-  meta,
-  state: playgroundState,
+  meta, state: playgroundState,
   layout: (_state, embedded) => ({ wrapper: `playground ${embedded ? 'playground--embedded' : ''}` }),
   build(ctx) {
     let state: PlaygroundState = ctx.state;
@@ -384,7 +383,7 @@ export const { mount } = defineDemo({
       'select',
       { id: pasteAsId },
       h('option', { value: 'auto' }, 'Detect from the text'),
-      ...ENGINE_IDS.map((id) => h('option', { value: id }, ENGINE_NAMES[id])),
+      ...ENGINE_IDS.map((id) => h('option', { value: id }, ENGINES[id].name)),
     );
     const pasteButton = h('button', { type: 'button', class: 'demo-button', title: 'Ctrl+Enter in the text box does the same' }, 'Read');
     const pasteMessage = h('p', { class: 'pg-message', id: pasteMessageId, 'aria-live': 'polite', hidden: true });

@@ -59,11 +59,6 @@ export const PRESETS = {
 /** A key of `PRESETS`. */
 export type PresetName = keyof typeof PRESETS;
 
-/** True if `name` is one of the presets. */
-export function isPresetName(name: string): name is PresetName {
-  return Object.prototype.hasOwnProperty.call(PRESETS, name);
-}
-
 /** What a deep link can set: the pair of keys, the parameter t and the shortest-path switch. */
 export interface SlerpNlerpState {
   readonly preset: PresetName;

@@ -7,9 +7,9 @@
  */
 import { quat as Qm, type Env, type Node, type Q } from '../../notation/index.ts';
 import type { AxisAnglePart, FeedbackItem, GradeContext, Tolerance, Verdict } from '../types.ts';
-import { closeVerdict, ExerciseError, fmt, ownMisconceptions } from './common.ts';
-import { judgeRotationPrecision, sameRotation } from './euler.ts';
-import { EXACT_ANGLE_EXAMPLES, judgePiecesPrecision } from './precision.ts';
+import { ExerciseError, fmt, ownMisconceptions } from './common.ts';
+import { judgeRotationPrecision, sameRotation, veryCloseRotation } from './euler.ts';
+import { closeVerdict, EXACT_ANGLE_EXAMPLES, judgePiecesPrecision } from './precision.ts';
 import { degrees, readAngle, readExpression, readReal, splitTopLevel, trimPiece, type PieceResult, type ReadAngle } from './pieces.ts';
 import { describeRotation } from './rules.ts';
 import { instructorNames, partTolerance, samplePoints } from './sample.ts';
@@ -87,10 +87,7 @@ export function axisAngleRules(student: AxisAngle, expected: Q, tolerance: Toler
   } else if (near(axisAngleRotation(axis, angle.rad / 2)) && expectedAngle > 1e-6) {
     out.push({ rule: 'full-angle', text: 'That is twice the angle: the rotation angle α is twice the half angle α/2 that the quaternion holds (slide 55).' });
   }
-  const s = axisAngleRotation(axis, angle.rad);
-  if (out.length === 0 && !sameRotation(s, expected, tolerance) && sameRotation(s, expected, { abs: 5e-3, rel: 5e-3 })) {
-    out.push({ rule: 'rounded', text: 'Very close, but not this rotation even to the digits you typed: check the last digits (rounding in the middle of a calculation adds up), or type exact values such as 1/sqrt(3) or acos(1/3) rad.' });
-  }
+  if (out.length === 0) out.push(...veryCloseRotation(axisAngleRotation(axis, angle.rad), expected, tolerance, 'Very close, but not this rotation even to the digits you typed: check the last digits (rounding in the middle of a calculation adds up), or type exact values such as 1/sqrt(3) or acos(1/3) rad.'));
   return out;
 }
 

@@ -8,9 +8,9 @@
 import { isProperEuler, Quaternion, type EulerSequence } from '../../math/index.ts';
 import { evaluate, quat as Qm, type Env, type Node, type Q } from '../../notation/index.ts';
 import type { EulerPart, FeedbackItem, GradeContext, Tolerance, Verdict } from '../types.ts';
-import { absoluteTolerance, closeVerdict, differences, ExerciseError, fmt, ownMisconceptions } from './common.ts';
+import { absoluteTolerance, differences, ExerciseError, fmt, ownMisconceptions } from './common.ts';
 import { degrees, insideBrackets, readAngle, splitTopLevel, trimPiece, type PieceResult, type ReadAngle } from './pieces.ts';
-import { EXACT_ANGLE_EXAMPLES, judgePiecesPrecision, type PrecisionJudgement } from './precision.ts';
+import { closeVerdict, EXACT_ANGLE_EXAMPLES, judgePiecesPrecision, type PrecisionJudgement } from './precision.ts';
 import { describeRotation } from './rules.ts';
 import { closeQ, instructorNames, partTolerance, samplePoints } from './sample.ts';
 
@@ -138,11 +138,14 @@ export function eulerRules(student: EulerTriple, expected: Q, seq: EulerSequence
       text: 'Every angle has the wrong sign, as in a left-handed frame: here the axes are right-handed, so a positive angle turns counter-clockwise seen from the tip of its axis (about +Y: to the left).',
     });
   }
-  const s = eulerRotation(rad, seq);
-  if (out.length === 0 && !sameRotation(s, expected, tolerance) && sameRotation(s, expected, { abs: 5e-3, rel: 5e-3 })) {
-    out.push({ rule: 'rounded', text: 'Very close, but not this orientation even to the digits you typed: check the last digits of each angle (rounding in the middle of a calculation adds up), or type exact values such as atan(1/sqrt(2)) rad.' });
-  }
+  if (out.length === 0) out.push(...veryCloseRotation(eulerRotation(rad, seq), expected, tolerance, 'Very close, but not this orientation even to the digits you typed: check the last digits of each angle (rounding in the middle of a calculation adds up), or type exact values such as atan(1/sqrt(2)) rad.'));
   return out;
+}
+
+/** The `rounded` rule: the rotation misses the tolerance but is within 0.5 % of the expected one (`text` says what to do). */
+export function veryCloseRotation(s: Q, expected: Q, tolerance: Tolerance, text: string): FeedbackItem[] {
+  if (sameRotation(s, expected, tolerance) || !sameRotation(s, expected, { abs: 5e-3, rel: 5e-3 })) return [];
+  return [{ rule: 'rounded', text }];
 }
 
 /** The expected orientation of a part for one variant (a broken expected is the exercise's error). */

@@ -3,7 +3,7 @@
  * exercise's own. `gradePart` is what the widget calls; `gradeTestAnswer` is what
  * `npm run check-exercises` calls for the `correct:`/`wrong:` answers written in an exercise file.
  */
-import { parse, read } from '../../notation/index.ts';
+import { formatNumber, parse, read } from '../../notation/index.ts';
 import type { AnswerPart, GradeContext, StudentAnswer, Verdict } from '../types.ts';
 import { expectedAxisAngle, gradeAxisAngle, readAxisAngle } from './axis-angle.ts';
 import { gradeChoice } from './choice.ts';
@@ -40,31 +40,31 @@ export function gradePart(part: AnswerPart, answer: StudentAnswer, ctx: GradeCon
 
 /** Like `gradePart`, but a broken exercise throws `ExerciseError` (for check-exercises). */
 export function gradeUnsafe(part: AnswerPart, answer: StudentAnswer, ctx: GradeContext): Verdict {
+  // A turned model and ticked choices are values already; anything else is text, taken once.
+  if (part.kind === 'orientation' && answer.kind === 'rotation') return gradeOrientation(part, answer.q, ctx);
+  if (part.kind === 'choice' && answer.kind === 'choices') return gradeChoice(part, answer.selected);
+  return gradeText(part, textOf(answer), ctx);
+}
+
+/** Grades an answer given as text: the kind's grader reads it once (./read) and compares the value. */
+function gradeText(part: AnswerPart, text: string, ctx: GradeContext): Verdict {
   switch (part.kind) {
-    case 'quaternion':
-      return gradeQuaternion(part, textOf(answer), ctx);
-    case 'vector':
-      return gradeVector(part, textOf(answer), ctx);
-    case 'number':
-      return gradeNumber(part, textOf(answer), ctx);
-    case 'choice':
-      return gradeChoice(part, answer.kind === 'choices' ? answer.selected : splitChoices(textOf(answer)));
+    case 'quaternion': return gradeQuaternion(part, text, ctx);
+    case 'vector': return gradeVector(part, text, ctx);
+    case 'number': return gradeNumber(part, text, ctx);
+    case 'choice': return gradeChoice(part, splitChoices(text));
     case 'explain':
-      return textOf(answer).trim() === ''
+      return text.trim() === ''
         ? { status: 'unreadable', message: 'write your explanation first, then compare it with the model answer' }
         : { status: 'self-assessed' };
     case 'orientation': {
-      if (answer.kind === 'rotation') return gradeOrientation(part, answer.q, ctx);
-      const r = read(textOf(answer));
+      const r = read(text);
       if (!r.ok) return { status: 'unreadable', message: r.error.message, position: r.error.position };
       return gradeOrientation(part, r.value, ctx);
     }
-    case 'matrix':
-      return gradeMatrix(part, textOf(answer), ctx);
-    case 'euler':
-      return gradeEuler(part, textOf(answer), ctx);
-    case 'axis-angle':
-      return gradeAxisAngle(part, textOf(answer), ctx);
+    case 'matrix': return gradeMatrix(part, text, ctx);
+    case 'euler': return gradeEuler(part, text, ctx);
+    case 'axis-angle': return gradeAxisAngle(part, text, ctx);
   }
 }
 
@@ -151,7 +151,7 @@ function validateReadPart(part: Extract<AnswerPart, { kind: 'matrix' | 'euler' |
       if (part.kind === 'matrix') {
         const m = toMat3(expectedMatrix(part, ctx));
         if (part.equivalence === 'rotation' && !m.isRotation(1e-6))
-          problems.push(`${part.id}: expected is not a rotation matrix (determinant ${Number(m.determinant().toFixed(4))}, largest |MᵀM − I| entry ${Number(m.orthonormalityError().toPrecision(3))}); write equivalence: exact for a matrix that is not a rotation`);
+          problems.push(`${part.id}: expected is not a rotation matrix (determinant ${formatNumber(m.determinant(), { minus: 'ascii' })}, largest |MᵀM − I| entry ${formatNumber(m.orthonormalityError(), { significant: 3 })}); write equivalence: exact for a matrix that is not a rotation`);
       } else if (part.kind === 'euler') expectedEuler(part, ctx);
       else expectedAxisAngle(part, ctx);
     } catch (error) {

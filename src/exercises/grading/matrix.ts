@@ -8,9 +8,9 @@
 import { Mat3, Quaternion } from '../../math/index.ts';
 import { quat as Qm, type Env, type Node, type Q } from '../../notation/index.ts';
 import type { FeedbackItem, GradeContext, MatrixPart, Tolerance, Verdict } from '../types.ts';
-import { absoluteTolerance, closeVerdict, ExerciseError, fmt, ownMisconceptions } from './common.ts';
+import { absoluteTolerance, ExerciseError, fmt, ownMisconceptions } from './common.ts';
 import { insideBrackets, readReal, splitTopLevel, type Piece, type PieceResult } from './pieces.ts';
-import { judgePiecesPrecision, type PrecisionJudgement } from './precision.ts';
+import { closeVerdict, judgePiecesPrecision, type PrecisionJudgement } from './precision.ts';
 import { describeRotation } from './rules.ts';
 import { closeTo, instructorNames, partTolerance, samplePoints } from './sample.ts';
 
@@ -155,11 +155,6 @@ function nearestRotation(rows: Rows): Q | undefined {
   } catch {
     return undefined;
   }
-}
-
-/** The matrix of a rotation (rows). */
-export function matrixOfRotation(q: Q): Rows {
-  return new Quaternion(q.x, q.y, q.z, q.w).toMatrix3().toRows();
 }
 
 const transpose = (m: Rows): Rows => [0, 1, 2].map((r) => [0, 1, 2].map((c) => m[c][r]));

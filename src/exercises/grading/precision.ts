@@ -9,6 +9,7 @@
  */
 import { ungroup, type Env, type Node } from '../../notation/index.ts';
 import type { Q } from '../../notation/index.ts';
+import type { Verdict } from '../types.ts';
 import { valuesAt } from './sample.ts';
 
 /** The default floor: a typed decimal needs at least this many significant digits. */
@@ -184,3 +185,11 @@ export interface ExactExamples {
 export const EXACT_EXAMPLES: ExactExamples = { short: 'sqrt(2)/2', long: 'sqrt(2)/2 or cos(22.5°)' };
 /** For answers that are angles (Euler angles, an axis and an angle). */
 export const EXACT_ANGLE_EXAMPLES: ExactExamples = { short: 'atan(1/sqrt(2)) rad', long: 'atan(1/sqrt(2)) rad or 1/sqrt(3)' };
+
+/** The verdict for an answer that is right to the digits typed, but with too few of them. */
+export function closeVerdict(judgement: Extract<PrecisionJudgement, { kind: 'coarse' }>, exact: ExactExamples = EXACT_EXAMPLES): Verdict {
+  return { status: 'unreadable', lead: CLOSE_LEAD, message: coarseMessage(judgement, exact) };
+}
+
+/** The lead of a "close" verdict. */
+export const CLOSE_LEAD = 'Close:';
