@@ -5,7 +5,7 @@
 import type { Locator, Page } from '@playwright/test';
 import { pageSharingTest as test, expect, showRoute } from '../fixtures';
 import { pictureSettled } from '../demo-pixels';
-import { demoRegion, expectNotBlank, expectPictureChanges, picture, readoutTitled } from './open-demo';
+import { demoRegion, expectNotBlank, expectPictureChanges, openDemo, picture, readoutTitled, valuesWhilePlaying } from './open-demo';
 
 test.describe('double-cover', () => {
   const region = (page: Page) => demoRegion(page, /Double cover demo/);
@@ -114,12 +114,7 @@ test.describe('double-cover', () => {
   });
 
   test('embedded in slide 56: renders and reports q = −q₀ at 360°', async ({ page }) => {
-    await showRoute(page, '#/slide/56');
-    const element = page.locator('rotation-demo[name="double-cover"]');
-    await element.scrollIntoViewIfNeeded();
-    await expect(element).toHaveAttribute('data-state', 'mounted');
-    const root = region(page);
-    await pictureSettled(root);
+    const root = await openDemo(page, 'double-cover', 56);
     await expectNotBlank(root);
     const before = await picture(root);
     await root.getByRole('button', { name: 'Go to α = 360°' }).press('Enter');
@@ -136,14 +131,7 @@ test.describe('reduced motion', () => {
     await page.waitForTimeout(300);
     await expect(alpha).toHaveValue('0');
     await root.getByRole('button', { name: /^Play/ }).press('Enter');
-    const seen = new Set<number>();
-    await expect
-      .poll(async () => {
-        const v = Number(await alpha.inputValue());
-        seen.add(v);
-        return v;
-      }, { timeout: 20_000, intervals: [100] })
-      .toBe(720);
+    const seen = await valuesWhilePlaying(alpha, (v) => v === 720, 20_000);
     for (const v of seen) expect(v % 45, `α = ${v} is a 45° step`).toBe(0);
     await expect(root.getByRole('button', { name: 'Play again from 0°' })).toBeVisible();
   });});

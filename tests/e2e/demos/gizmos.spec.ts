@@ -5,7 +5,7 @@
 import type { Locator, Page } from '@playwright/test';
 import { pageSharingTest as test, expect, showRoute } from '../fixtures';
 import { pictureSettled } from '../demo-pixels';
-import { demoRegion, expectNotBlank, expectPictureChanges, picture, readoutTitled } from './open-demo';
+import { demoRegion, expectNotBlank, expectPictureChanges, openDemo, picture, readoutTitled } from './open-demo';
 
 test.describe('gizmos', () => {
   const region = (page: Page) => demoRegion(page, /Gizmos demo/);
@@ -120,12 +120,7 @@ test.describe('gizmos', () => {
 
   for (const [slide, mode, key] of [[69, 'Rotate', 'E'], [70, 'Translate', 'W'], [71, 'Scale', 'R']] as const) {
     test(`embedded in slide ${slide}: opens with the ${mode.toLowerCase()} gizmo and responds`, async ({ page }) => {
-      await showRoute(page, `#/slide/${slide}`);
-      const element = page.locator('rotation-demo[name="gizmos"]');
-      await element.scrollIntoViewIfNeeded();
-      await expect(element).toHaveAttribute('data-state', 'mounted');
-      const root = region(page);
-      await pictureSettled(root);
+      const root = await openDemo(page, 'gizmos', slide);
       await expectNotBlank(root);
       await expect(root.getByRole('button', { name: `${mode} (${key})` })).toHaveAttribute('aria-pressed', 'true');
       const before = await picture(root);

@@ -6,7 +6,7 @@
 import type { Locator, Page } from '@playwright/test';
 import { pageSharingTest as test, expect, showRoute } from '../fixtures';
 import { pictureSettled, pixelStats } from '../demo-pixels';
-import { demoRegion, expectPictureChanges, picture } from './open-demo';
+import { demoRegion, expectNotBlank, expectPictureChanges, openDemo, picture, valuesWhilePlaying } from './open-demo';
 
 const region = (page: Page): Locator => demoRegion(page, /Hypersphere demo/);
 
@@ -153,14 +153,7 @@ test.describe('hypersphere', () => {
     await drawn(root);
     const angle = root.getByLabel('Turn α');
     await root.getByRole('button', { name: /^Play/ }).press('Enter');
-    const seen = new Set<number>();
-    await expect
-      .poll(async () => {
-        const v = Number(await angle.inputValue());
-        seen.add(v);
-        return v;
-      }, { timeout: 15_000, intervals: [100] })
-      .toBeGreaterThanOrEqual(405);
+    const seen = await valuesWhilePlaying(angle, (v) => v >= 405, 15_000);
     expect([...seen].filter((v) => v !== 300 && v % 45 !== 0), 'only 45° steps').toEqual([]);
     expect(seen.has(360)).toBe(true);
     await root.getByRole('button', { name: 'Pause' }).press('Enter');
@@ -170,12 +163,8 @@ test.describe('hypersphere', () => {
 
   for (const slide of [57, 58]) {
     test(`embedded in slide ${slide}: mounts, draws and responds`, async ({ page }) => {
-      await showRoute(page, `#/slide/${slide}`);
-      const element = page.locator('rotation-demo[name="hypersphere"]');
-      await element.scrollIntoViewIfNeeded();
-      await expect(element).toHaveAttribute('data-state', 'mounted');
-      const root = region(page);
-      await drawn(root);
+      const root = await openDemo(page, 'hypersphere', slide);
+      await expectNotBlank(root);
       const before = await picture(root);
       await root.getByRole('button', { name: 'Go to α = 360°' }).press('Enter');
       await expect(root.getByTestId('hypersphere-status')).toHaveText(/^q = −q₀/);

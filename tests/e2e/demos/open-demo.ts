@@ -54,3 +54,22 @@ export async function expectNotBlank(root: Locator): Promise<void> {
   expect(stats.distinct, 'the 3D view shows many colours, not a flat background').toBeGreaterThan(40);
   expect(stats.black, 'the canvas drew (an undrawn WebGL canvas is black)').toBeLessThan(0.05);
 }
+
+/**
+ * The values a slider passes through while a demo plays, read every 100 ms until `done(value)`
+ * holds (fails after `timeout` ms): to check that reduced motion moves in steps.
+ */
+export async function valuesWhilePlaying(slider: Locator, done: (value: number) => boolean, timeout: number): Promise<Set<number>> {
+  const seen = new Set<number>();
+  await expect
+    .poll(
+      async () => {
+        const v = Number(await slider.inputValue());
+        seen.add(v);
+        return done(v);
+      },
+      { timeout, intervals: [100] },
+    )
+    .toBe(true);
+  return seen;
+}

@@ -5,7 +5,7 @@
 import type { Locator, Page } from '@playwright/test';
 import { pageSharingTest as test, expect, showRoute } from '../fixtures';
 import { pictureSettled } from '../demo-pixels';
-import { demoRegion, expectNotBlank, expectPictureChanges, picture, readoutTitled } from './open-demo';
+import { demoRegion, expectNotBlank, expectPictureChanges, openDemo, picture, readoutTitled } from './open-demo';
 
 test.describe('slerp-nlerp', () => {
   const region = (page: Page) => demoRegion(page, /LERP, NLERP and SLERP demo/);
@@ -91,12 +91,7 @@ test.describe('slerp-nlerp', () => {
   });
 
   test('embedded in slide 58: renders and responds to t', async ({ page }) => {
-    await showRoute(page, '#/slide/58');
-    const element = page.locator('rotation-demo[name="slerp-nlerp"]');
-    await element.scrollIntoViewIfNeeded();
-    await expect(element).toHaveAttribute('data-state', 'mounted');
-    const root = region(page);
-    await pictureSettled(root);
+    const root = await openDemo(page, 'slerp-nlerp', 58);
     await expectNotBlank(root);
     const before = await picture(root);
     const line = methodLine(root, 2);
