@@ -8,6 +8,7 @@
  */
 import type { Locator, Page } from '@playwright/test';
 import { demoFolderNames, slidesWithDemo } from '../../../build/demo-folders';
+import type { DemoMeta } from '../../../src/demos/meta-types';
 import { test, expect, openRoute, goToRoute } from '../fixtures';
 import { demoNumbers, demoStats, pictureSettled, pixelStats } from '../demo-pixels';
 
@@ -103,11 +104,12 @@ async function everyControlFromTheKeyboard(page: Page, root: Locator): Promise<v
   }
 }
 
-/** The first documented deep-link key of a demo, read from its meta.ts text. */
+/** The first documented deep-link key of a demo, from its meta.ts. */
 async function firstKey(name: string): Promise<string> {
-  const { readFileSync } = await import('node:fs');
-  const source = readFileSync(new URL(`../../../src/demos/${name}/meta.ts`, import.meta.url), 'utf8');
-  return /key: '([^']+)'/.exec(source)![1]!;
+  const { meta } = (await import(`../../../src/demos/${name}/meta.ts`)) as { meta: DemoMeta };
+  const keys = meta.keys.map((k) => k.key);
+  expect(keys.length, `${name} documents its deep-link keys`).toBeGreaterThan(0);
+  return keys[0]!;
 }
 
 for (const name of demoFolderNames()) {
