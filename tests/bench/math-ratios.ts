@@ -81,7 +81,7 @@ export function printSummary(): void {
     `Rotation math, ops per millisecond (higher is better). Each sample runs the operation on ${N} different inputs;`,
     'ops/ms come from the best sample of each benchmark (least disturbed by other processes); the last column compares 75th-percentile samples.',
     'value = this module\'s value-style API (a new object per call); *Into = its allocation-free twins; peers write into a preallocated output.',
-    'Ratio = this module / the faster of three.js and gl-matrix; ≥ 1.00× meets the goal of issue 3.',
+    'Ratio = this module / the faster of three.js and gl-matrix; ≥ 1.00× meets the goal (at least as fast as the faster peer).',
     '',
     line(head),
     line(w.map((n) => '-'.repeat(n))),

@@ -1,4 +1,4 @@
-// `npm run bench`: src/math against gl-matrix and three.js on the same inputs (issue 3).
+// `npm run bench`: src/math against gl-matrix and three.js on the same inputs.
 // Each iteration runs the operation on N different inputs and sums one output component into a
 // sink, the same for every library, so nothing can be optimized away and the work is identical.
 // Peers use their fastest idiomatic form (write into a preallocated output); this module is

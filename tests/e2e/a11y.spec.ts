@@ -1,5 +1,5 @@
 /**
- * Accessibility audit (hardening issue): axe-core on every route kind, in light and dark themes.
+ * Accessibility audit: axe-core on every route kind, in light and dark themes.
  * Fails on any violation of serious or critical impact.
  *
  * Each page is opened once and audited in both themes (the theme changes colours only, through the

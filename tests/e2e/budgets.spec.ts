@@ -1,5 +1,5 @@
 /**
- * Bundle budgets (hardening issue): what a student's browser actually downloads, gzipped, per page kind.
+ * Bundle budgets: what a student's browser actually downloads, gzipped, per page kind.
  * Measured from the network responses of the built site, so lazy loading is what is checked.
  */
 import { gzipSync } from 'node:zlib';

@@ -1,5 +1,5 @@
 /**
- * The lecture deck end to end (issue 4): keyboard walk through every slide and back, deep links, the
+ * The lecture deck end to end: keyboard walk through every slide and back, deep links, the
  * overview, the product table, presenter and print views, the phone layout and keyboard accessibility.
  */
 import type { Page } from '@playwright/test';

@@ -1,5 +1,5 @@
 /**
- * The WebGL rules of the demo stage (issue 5, DESIGN.md "Three.js stage rules"): a canvas really
+ * The WebGL rules of the demo stage (DESIGN.md "Three.js stage rules"): a canvas really
  * draws; visiting every slide with a demo or an exercise forward and back twice never exceeds
  * Chromium's context budget; without WebGL the demo says so in words and its numbers keep working; a lost context shows
  * a message and the demo recovers when it is restored.

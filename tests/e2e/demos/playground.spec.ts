@@ -2,7 +2,7 @@ import { pageSharingTest as test, test as freshPageTest, expect, openRoute, show
 import type { Locator, Page } from '@playwright/test';
 import { axeViolations } from '../axe';
 
-// The representations playground (issue 8): one rotation, every field, the model, the URL, the engines.
+// The representations playground: one rotation, every field, the model, the URL, the engines.
 
 const S = '0.7071';
 

@@ -25,7 +25,7 @@ function formulas(markdown: string): { tex: string; display: boolean }[] {
 
 /**
  * Deliberate differences from the seed's titles: the deck showed the engine's logo where the text
- * extraction left a gap (issue 4: "Slides 72–73 name their engines").
+ * extraction left a gap (slides 72–73 name their engines).
  */
 const ENGINE_IN_TITLE: Record<number, string> = { 72: 'Unity', 73: 'Unreal Engine' };
 

@@ -3,7 +3,7 @@
 import fc from 'fast-check';
 import { Quaternion, Vec3 } from '../../../src/math';
 
-/** Property runs per test: "thousands of random cases each" (issue 3). */
+/** Property runs per test: thousands of random cases each, enough to reach the rare branches (near-zero angles, antipodes). */
 export const RUNS = 3000;
 
 /** A finite double in [min, max]. */

@@ -1,4 +1,4 @@
-// "No NaN from any finite input that the API accepts; invalid input gets a RangeError/TypeError" (issue 3).
+// No NaN from any finite input that the API accepts; invalid input gets a RangeError/TypeError instead.
 // Inputs range over magnitudes 1e-300…1e150 (beyond that, products of two components overflow to
 // ±Infinity, as in any double-precision library), including zeros and subnormals.
 import fc from 'fast-check';

@@ -1,6 +1,6 @@
 /**
  * Matrix, Euler-angle and axis-angle answers count typed decimals to the precision typed, as
- * quaternion, vector and number answers do (issue 14): `0.866` is √3/2, `35.26°` is 35.2644°,
+ * quaternion, vector and number answers do: `0.866` is √3/2, `35.26°` is 35.2644°,
  * `(0.577, 0.577, 0.577)` is the unit axis (1, 1, 1)/√3; a rounding with fewer than 3 significant
  * digits is "Close" (no attempt), and a rounded mistake is still named.
  */
