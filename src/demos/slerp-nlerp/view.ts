@@ -2,6 +2,8 @@
  * `slerp-nlerp` (slide 58): three aircraft interpolate between the same two key orientations a and b
  * by LERP (no renormalization), NLERP and SLERP. Each view traces the nose on a sphere with a dot
  * every Δt = 0.05, so equal steps in t show as equal (SLERP) or uneven (NLERP) steps on the sphere.
+ * Each view also shows the method it is compared with (SLERP in the LERP and NLERP views, NLERP in
+ * SLERP's) as see-through ghost dots at the same steps of t, and says how many degrees it is behind or ahead.
  * Plots: the rotation angle travelled against t (SLERP a straight line, NLERP an S-curve) and |q| of
  * LERP (loss of normality). A shortest-path toggle with a preset pair whose dot product is negative
  * shows the long way round. All numbers come from slerp-nlerp-state.ts (src/math).
@@ -54,6 +56,7 @@ import {
 import { createPlot } from '../../scene/plot';
 import { h } from '../../ui/dom';
 import '../../scene/plot.css';
+import './style.css';
 import { defineDemo } from '../contract';
 import { meta } from './meta';
 
@@ -83,7 +86,16 @@ interface MethodView {
   readonly keyB: Mesh;
   readonly labelA: ReturnType<typeof createLabel>;
   readonly labelB: ReturnType<typeof createLabel>;
+  /** The other method's nose at the same t (SLERP's in the LERP and NLERP views, NLERP's in SLERP's). */
+  readonly ghost: Mesh;
+  /** The other method's dots at the same equal steps of t, see-through, on the same sphere. */
+  readonly ghostTicks: InstancedMesh;
+  /** Words over the view: how far this method is behind or ahead of the other at this t. */
+  readonly gapBadge: HTMLElement;
 }
+
+/** The method each view is compared with: SLERP for LERP and NLERP, NLERP for SLERP. */
+const COMPARED: Readonly<Record<Method, Method>> = { lerp: 'slerp', nlerp: 'slerp', slerp: 'nlerp' };
 
 export const { mount } = defineDemo({
   meta,
@@ -122,8 +134,26 @@ export const { mount } = defineDemo({
       const keyB = new Mesh(new SphereGeometry(0.06, 12, 10), keyMaterial);
       const labelA = createLabel('a', '#111827', 0.34);
       const labelB = createLabel('b', '#111827', 0.34);
-      view.scene.add(model, sphere, tickMesh, current, pathLine, keyA, keyB, labelA, labelB);
-      return { method, view, model, tickMesh, current, pathGeometry, pathPositions, pathLine, keyA, keyB, labelA, labelB };
+      const other = METHOD_COLORS[COMPARED[method]];
+      // The ghost: a hollow-looking, see-through dot in the other method's colour, a little larger than
+      // this view's own nose dot so both show where they coincide.
+      const ghost = new Mesh(
+        new SphereGeometry(0.11, 16, 12),
+        new MeshBasicMaterial({ color: other, transparent: true, opacity: 0.45, depthWrite: false }),
+      );
+      const ghostTicks = new InstancedMesh(
+        tickGeometry,
+        new MeshBasicMaterial({ color: other, transparent: true, opacity: 0.4, depthWrite: false }),
+        TICKS,
+      );
+      ghostTicks.count = 0;
+      const gapBadge = h('span', { class: `demo-gap-badge method-${method}`, 'aria-hidden': 'true' });
+      layout.views[i]!.append(gapBadge);
+      view.scene.add(model, sphere, tickMesh, current, pathLine, keyA, keyB, labelA, labelB, ghost, ghostTicks);
+      return {
+        method, view, model, tickMesh, current, pathGeometry, pathPositions, pathLine, keyA, keyB, labelA, labelB,
+        ghost, ghostTicks, gapBadge,
+      };
     });
     // The tick geometry is shared by three meshes: dispose it once, with the stage.
     stage.track(tickGeometry);
@@ -273,6 +303,7 @@ export const { mount } = defineDemo({
         const distance = FIT_RADIUS / (tanHalf * Math.min(1, aspect));
         const eye = VIEW_DIRECTION.clone().multiplyScalar(distance);
         placeCamera(mv.view.camera, [eye.x, eye.y, eye.z]);
+        drawGap(mv);
       }
       stage.requestRender();
     }
@@ -303,12 +334,46 @@ export const { mount } = defineDemo({
       mv.tickMesh.count = n;
       mv.tickMesh.instanceMatrix.needsUpdate = true;
       mv.tickMesh.computeBoundingSphere();
+      for (let i = 0; i < n; i++) {
+        const p = interpolate(COMPARED[mv.method], pair, i * TICK_DT, shortest).normalize().rotate(NOSE);
+        scratch.makeTranslation(p.x * SPHERE_RADIUS, p.y * SPHERE_RADIUS, p.z * SPHERE_RADIUS);
+        mv.ghostTicks.setMatrixAt(i, scratch);
+      }
+      mv.ghostTicks.count = n;
+      mv.ghostTicks.instanceMatrix.needsUpdate = true;
+      mv.ghostTicks.computeBoundingSphere();
       mv.current.position.copy(toVector(q.normalize().rotate(NOSE)));
       const a = pair.a.rotate(NOSE), b = pair.b.normalize().rotate(NOSE);
       mv.keyA.position.copy(toVector(a));
       mv.keyB.position.copy(toVector(b));
       mv.labelA.position.copy(toVector(a, SPHERE_RADIUS + 0.25));
       mv.labelB.position.copy(toVector(b, SPHERE_RADIUS + 0.25));
+      drawGap(mv);
+    }
+
+    /**
+     * The gap between this view's method and the one it is compared with, at the same t: the other's nose
+     * as a see-through ghost dot (its equal-t dots too, drawn in drawView), and the difference of the
+     * angles travelled in words (54.3° vs 59.5° at t = 0.35 for the wide preset: "5.2° behind SLERP").
+     */
+    function drawGap(mv: MethodView): void {
+      const other = COMPARED[mv.method];
+      const theirs = interpolate(other, pair, t, shortest).normalize();
+      mv.ghost.position.copy(toVector(theirs.rotate(NOSE)));
+      const gapDeg = radToDeg(angleTravelled(mv.method, pair, t, shortest) - angleTravelled(other, pair, t, shortest));
+      const otherName = METHOD_LABELS[other];
+      const size = formatNumber(Math.abs(gapDeg), 1);
+      mv.gapBadge.textContent =
+        Math.abs(gapDeg) < 0.05 ? `level with ${otherName}` : gapDeg < 0 ? `${size}° behind ${otherName}` : `${size}° ahead of ${otherName}`;
+      // How far apart the two noses are drawn, in CSS px (for tests: the gap must be visible, not only in numbers).
+      const el = mv.view.element;
+      mv.view.camera.updateMatrixWorld();
+      const screen = (v: Vector3): [number, number] => {
+        const p = v.clone().project(mv.view.camera);
+        return [((p.x + 1) / 2) * el.clientWidth, ((1 - p.y) / 2) * el.clientHeight];
+      };
+      const [ax, ay] = screen(mv.current.position), [bx, by] = screen(mv.ghost.position);
+      el.dataset.gapPx = String(Math.round(Math.hypot(ax - bx, ay - by)));
     }
 
     function update(): void {
@@ -344,6 +409,7 @@ export const { mount } = defineDemo({
         [
           `Key a and key b are ${formatNumber(total, 1)}° apart along this path (${pathSummary(pair, shortest)}).`,
           `At t = ${formatNumber(t, 2)}: ${lines.join('; ')}.`,
+          `The gap at this t: NLERP is ${views[1]!.gapBadge.textContent}, with SLERP's nose and its dots at the same steps of t drawn see-through on NLERP's sphere (and NLERP's on SLERP's): NLERP's dots lag behind SLERP's until t = 0.5 and run ahead after it.`,
           'All three visit the same orientations (their noses follow the same dashed trace on the sphere, from a to b); the dots mark every 0.05 of t: evenly spaced for SLERP (constant speed, a straight line in the plot), bunched at the ends for NLERP and LERP (an S-curve).',
           `LERP does not renormalize: |q| drops to ${formatNumber(minNorm, 3)} half-way, and its aircraft, drawn with q·p·q̄, shrinks by |q|².`,
           shortest || pair.a.dot(pair.b) >= 0 ? '' : 'With the shortest path off and a·b < 0, all three go the long way round: turn the shortest path on to flip b to −b.',

@@ -32,6 +32,33 @@ test.describe('slerp-nlerp', () => {
     await expectPictureChanges(root, before);
   });
 
+  test('alone: the NLERP/SLERP gap at the same t is drawn in the views, not only in numbers', async ({ page }) => {
+    await showRoute(page, '#/demo/slerp-nlerp?preset=wide&t=0.35');
+    const root = region(page);
+    await pictureSettled(root);
+    await expect(methodLine(root, 1)).toContainText('turned 54.3°');
+    await expect(methodLine(root, 2)).toContainText('turned 59.5°');
+    const views = root.locator('.demo-view');
+    // Each view says how far it is from the other method, over the picture.
+    await expect(views.nth(1).locator('.demo-gap-badge')).toHaveText('5.2° behind SLERP');
+    await expect(views.nth(1).locator('.demo-gap-badge')).toBeVisible();
+    await expect(views.nth(2).locator('.demo-gap-badge')).toHaveText('5.2° ahead of NLERP');
+    await expect(views.nth(0).locator('.demo-gap-badge')).toHaveText('5.2° behind SLERP');
+    // The ghost of the other method's nose is drawn visibly apart from this view's own nose.
+    for (const i of [1, 2]) await expect.poll(async () => Number(await views.nth(i).getAttribute('data-gap-px')), { message: `view ${i}: the noses drawn apart` }).toBeGreaterThan(6);
+    const before = await picture(root);
+    // Half-way, NLERP meets SLERP: no gap, and the picture changes (the arc goes).
+    const t = root.getByLabel('Interpolation t');
+    await t.focus();
+    await page.keyboard.press('PageUp'); // 0.45
+    for (let i = 0; i < 5; i++) await page.keyboard.press('ArrowRight');
+    await expect(t).toHaveValue('0.5');
+    await expect(views.nth(1).locator('.demo-gap-badge')).toHaveText('level with SLERP');
+    await expect(views.nth(1)).toHaveAttribute('data-gap-px', '0');
+    await expectPictureChanges(root, before);
+    await expect(root.locator('.demo-description')).toContainText('NLERP is level with SLERP');
+  });
+
   test('alone: the negative pair goes the long way without the shortest path', async ({ page }) => {
     await showRoute(page, '#/demo/slerp-nlerp?preset=negative&t=1');
     const root = region(page);
