@@ -8,7 +8,7 @@ export const meta = defineMeta({
   label: 'Gimbal lock demo',
   description:
     'Three nested gimbal rings driven by Euler angles; when the middle angle reaches its singular value (±90° for sequences of three different axes such as XYZ, 0° or 180° for sequences such as ZXZ) two rings line up, one degree of freedom is lost and the readout says “Gimbal lock”.',
-  placeholder: { wide: 43.15, medium: 43.85, narrow: 67.4 },
+  placeholder: { wide: 46, medium: 46.7, narrow: 72.55 },
   keys: [
     { key: 'seq', doc: 'one of the 12 intrinsic sequences (`XYZ`, `YXZ`, `ZYX`, `ZXZ`, …; any case)' },
     { key: 'a', doc: 'first angle, −180…180' },

@@ -9,6 +9,10 @@
  * the inner axle lies along the outer one. State and rules: `gimbal-lock-state.ts`; rotation math:
  * `src/math`; three.js only draws.
  *
+ * "Show a and c at the lock" goes to the lock and swings a by +45° and back, then c (by ±45°, the sign
+ * that turns the model the same way) and back, through the demo's timeline (reduced motion: each pose
+ * held, no motion), then shows the two orientations side by side: the same quaternion.
+ *
  * State keys (deep link `#/demo/gimbal-lock?seq=ZXZ&a=10&b=0&c=20`, or element attributes):
  * `seq` (an intrinsic sequence such as XYZ, YXZ, ZYX, ZXZ), `a`, `b`, `c` (degrees).
  */
@@ -36,6 +40,7 @@ import { attachTrackball, screenBasis } from '../../scene/trackball';
 import { createStage, disposeObject, placeCamera, setQuaternion } from '../../scene/stage';
 import { defineDemo } from '../contract';
 import { meta } from './meta';
+import './style.css';
 
 const RING_RADII = [2.1, 1.78, 1.46] as const;
 const CAMERA_POSITION: [number, number, number] = [5.6, 3.9, 6.6];
@@ -45,6 +50,11 @@ type Letter = keyof typeof AXIS_INDEX;
 const LETTERS: readonly Letter[] = ['X', 'Y', 'Z'];
 const SLIDER_NAMES = ['a', 'b', 'c'] as const;
 const RING_NAMES = ['outer', 'middle', 'inner'] as const;
+/** "Show a and c at the lock" swings a, then c, by this much and back. */
+const SWING_DEG = 45;
+/** Each of the four moves (a out, a back, c out, c back) takes this long; reduced motion holds each pose instead. */
+const SWING_MS = 900;
+const REDUCED_HOLD_MS = 700;
 
 function axisColor(letter: Letter): number {
   return AXIS_COLORS[letter.toLowerCase() as 'x' | 'y' | 'z'];
@@ -150,7 +160,7 @@ export const { mount } = defineDemo({
       basis: () => basis,
       listen: (target, type, handler) => stage.listen(target, type, handler),
       onRotate: (delta) => {
-        stopTween();
+        stopAll();
         orientation = delta.mul(orientation).normalize();
         state = stateFromQuaternion(orientation, state.seq);
         update({ fromSliders: false });
@@ -164,7 +174,7 @@ export const { mount } = defineDemo({
       GIMBAL_SEQUENCES.map((s) => ({ value: s, label: `${s}${isProperEuler(s) ? ' (proper Euler)' : ''}` })),
       state.seq,
       (seq) => {
-        stopTween();
+        stopAll();
         // Same orientation, new angles: the lock depends on the sequence, not on the orientation.
         state = stateFromQuaternion(orientation, seq);
         rebuildRings();
@@ -180,7 +190,7 @@ export const { mount } = defineDemo({
         step: 1,
         value: state.anglesDeg[i]!,
         onInput: (value) => {
-          stopTween();
+          stopAll();
           const next = [...state.anglesDeg] as [number, number, number];
           next[i] = value;
           state = { seq: state.seq, anglesDeg: next };
@@ -202,8 +212,13 @@ export const { mount } = defineDemo({
     };
 
     let stopTween: () => void = () => {};
-    const goToLock = button('Go to gimbal lock', () => {
+    // Any other change (slider, drag, menu, buttons) stops the swing where it is.
+    const stopAll = (): void => {
       stopTween();
+      swingTimeline.stop();
+    };
+    const goToLock = button('Go to gimbal lock', () => {
+      stopAll();
       const target = nearestLockAngleDeg(state.seq, state.anglesDeg[1]);
       const from = state.anglesDeg[1];
       const setB = (b: number): void => {
@@ -224,8 +239,98 @@ export const { mount } = defineDemo({
         return t < 1;
       });
     });
+    // --- "Show a and c at the lock": at the lock, swing a by +45° and back, then c by ±45° and back (the
+    // sign that turns the model the same way), through the timeline, and show both results side by side.
+    const showButton = button('Show a and c at the lock', () => {});
+    const swingA = quaternionReadout(`a + ${SWING_DEG}°`);
+    const swingC = quaternionReadout(`c + ${SWING_DEG}°`);
+    const swingVerdict = h('p', { class: 'demo-note demo-swing-verdict' });
+    const swingBox = h('div', { class: 'demo-swing', hidden: true }, swingA.element, swingC.element, swingVerdict);
+    let swing: { base: [number, number, number]; sign: number; elapsed: number; qa: Quaternion; qc: Quaternion; phase: number } | null = null;
+    const setAngles = (angles: [number, number, number]): void => {
+      state = { seq: state.seq, anglesDeg: angles };
+      orientation = stateQuaternion(state);
+      update({ fromSliders: false });
+    };
+    const swingPhaseText = (phase: number, sign: number): string =>
+      phase < 2
+        ? `Swinging a (the outer ring) by +${SWING_DEG}° and back…`
+        : `Now c (the inner ring) by ${sign > 0 ? '+' : '−'}${SWING_DEG}° and back: the aircraft makes the same move as for a.`;
+    const swingTimeline = ctx.timeline({
+      button: showButton,
+      labels: { play: 'Show a and c at the lock', pause: 'Stop' },
+      frames: (step) => stage.animate(step),
+      onStart() {
+        stopTween();
+        const b = nearestLockAngleDeg(state.seq, state.anglesDeg[1]);
+        const base: [number, number, number] = [Math.round(state.anglesDeg[0]), b, Math.round(state.anglesDeg[2])];
+        setAngles(base);
+        const axes = lockStatus(state).axes;
+        // At the lock the axes of a and c are one line, the same way round or opposite.
+        const sign = axes[0].dot(axes[2]) >= 0 ? 1 : -1;
+        const qa = stateQuaternion({ seq: state.seq, anglesDeg: [base[0] + SWING_DEG, b, base[2]] });
+        const qc = stateQuaternion({ seq: state.seq, anglesDeg: [base[0], b, base[2] + sign * SWING_DEG] });
+        swing = { base, sign, elapsed: 0, qa, qc, phase: 0 };
+        swingA.element.querySelector('.demo-readout-title')!.textContent = `a ${formatNumber(base[0] + SWING_DEG, 0)}°`;
+        swingC.element.querySelector('.demo-readout-title')!.textContent = `c ${formatNumber(base[2] + sign * SWING_DEG, 0)}°`;
+        swingA.element.hidden = true;
+        swingC.element.hidden = true;
+        swingVerdict.textContent = swingPhaseText(0, sign);
+        swingBox.hidden = false;
+      },
+      step(dt, reduced) {
+        if (!swing) return false;
+        swing.elapsed += dt;
+        const { base, sign } = swing;
+        const length = reduced ? REDUCED_HOLD_MS : SWING_MS;
+        const phase = Math.min(4, Math.floor(swing.elapsed / length));
+        const u = reduced ? 1 : Math.min(1, (swing.elapsed - phase * length) / length);
+        const eased = u < 0.5 ? 2 * u * u : 1 - (2 - 2 * u) ** 2 / 2;
+        // Phases: 0 a out, 1 a back, 2 c out, 3 c back; reduced motion shows each pose at once and holds it.
+        const out = phase === 0 || phase === 2 ? eased : phase === 1 || phase === 3 ? 1 - eased : 0;
+        const angles: [number, number, number] = [
+          base[0] + (phase < 2 ? out * SWING_DEG : 0),
+          base[1],
+          base[2] + (phase >= 2 && phase < 4 ? out * sign * SWING_DEG : 0),
+        ];
+        if (phase >= 4) {
+          setAngles(base);
+          return false;
+        }
+        setAngles(angles);
+        if (phase !== swing.phase) {
+          // A pose was reached: show its quaternion next to the other one.
+          if (phase >= 1) {
+            swingA.setQuaternion(swing.qa);
+            swingA.element.hidden = false;
+          }
+          if (phase >= 3) {
+            swingC.setQuaternion(swing.qc);
+            swingC.element.hidden = false;
+          }
+          swing.phase = phase;
+          swingVerdict.textContent = swingPhaseText(phase, sign);
+        }
+        return true;
+      },
+      onStop() {
+        if (!swing) return;
+        const done = swing.phase >= 3;
+        if (done) {
+          swingA.setQuaternion(swing.qa);
+          swingC.setQuaternion(swing.qc);
+          swingA.element.hidden = false;
+          swingC.element.hidden = false;
+          const same = swing.qa.dot(swing.qc) ** 2 > 1 - 1e-9;
+          swingVerdict.textContent = same
+            ? `The same orientation: at the lock, a and c turn the aircraft about one line. One degree of freedom is lost.`
+            : `Different orientations.`;
+        }
+        swing = null;
+      },
+    });
     const reset = button('Reset', () => {
-      stopTween();
+      stopAll();
       state = parseGimbalState({ seq: state.seq }).state;
       orientation = stateQuaternion(state);
       update({ fromSliders: false });
@@ -241,7 +346,8 @@ export const { mount } = defineDemo({
       status,
       seqSelect.element,
       ...sliders.map((s) => s.element),
-      h('div', { class: 'demo-buttons' }, goToLock, reset),
+      h('div', { class: 'demo-buttons' }, goToLock, showButton, reset),
+      swingBox,
     );
     layout.readouts.append(eulerReadout.element, quatReadout.element, axisA.element, axisC.element, between.element);
     // Status first: it is the one thing to notice.

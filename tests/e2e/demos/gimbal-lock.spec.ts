@@ -70,6 +70,44 @@ test.describe('gimbal-lock', () => {
     await expect(q).not.toHaveText(afterKey);
   });
 
+  test('"Show a and c at the lock" goes to the lock, swings a then c, and both give the same orientation', async ({ page }) => {
+    const root = await openDemo(page, 'gimbal-lock', 'alone', '?seq=XYZ&a=20&b=30&c=15');
+    await expect(status(root)).toHaveText(/^No gimbal lock/);
+    const slider = (name: string) => root.getByRole('slider', { name: new RegExp(`^${name}:`) });
+    await root.getByRole('button', { name: 'Show a and c at the lock' }).press('Enter');
+    await expect(slider('b')).toHaveValue('90');
+    await expect(status(root)).toHaveText(/^Gimbal lock/);
+    await expect(root.getByRole('button', { name: 'Stop' })).toHaveAttribute('aria-pressed', 'true');
+    // a swings first (c stays), then c (a is back).
+    await expect.poll(async () => Number(await slider('a').inputValue()), { message: 'a swings' }).toBeGreaterThan(25);
+    await expect(slider('c')).toHaveValue('15');
+    const verdict = root.locator('.demo-swing-verdict');
+    await expect(verdict).toContainText('Now c');
+    await expect.poll(async () => Number(await slider('c').inputValue()), { message: 'c swings' }).toBeGreaterThan(20);
+    await expect(slider('a')).toHaveValue('20');
+    await expect(verdict).toHaveText(/^The same orientation/, { timeout: 15_000 });
+    await expect(root.getByRole('button', { name: 'Show a and c at the lock' })).toHaveAttribute('aria-pressed', 'false');
+    const swingA = root.locator('.demo-swing .demo-readout').nth(0);
+    const swingC = root.locator('.demo-swing .demo-readout').nth(1);
+    await expect(swingA).toBeVisible();
+    await expect(swingC).toBeVisible();
+    await expect(swingA.locator('.demo-readout-title')).toHaveText('a 65°');
+    await expect(swingC.locator('.demo-readout-title')).toHaveText('c 60°');
+    expect(await swingA.locator('.demo-readout-items').innerText()).toBe(await swingC.locator('.demo-readout-items').innerText());
+    // Back where it started, still locked; the rings keep their axis colours (no tint at the lock).
+    await expect(slider('a')).toHaveValue('20');
+    await expect(slider('c')).toHaveValue('15');
+    await expect(status(root)).toHaveText(/^Gimbal lock/);
+  });
+
+  test('XYZ locked at b = −90°: c swings the opposite way to make the same move', async ({ page }) => {
+    const root = await openDemo(page, 'gimbal-lock', 'alone', '?seq=XYZ&a=20&b=-90&c=15');
+    await expect(status(root)).toHaveText(/^Gimbal lock/);
+    await root.getByRole('button', { name: 'Show a and c at the lock' }).click();
+    await expect(root.locator('.demo-swing-verdict')).toHaveText(/^The same orientation/, { timeout: 15_000 });
+    await expect(root.locator('.demo-swing .demo-readout-title').nth(1)).toHaveText('c −30°');
+  });
+
   test('a bad deep link is ignored with a message, not an error', async ({ page }) => {
     const root = await openDemo(page, 'gimbal-lock', 'alone', '?seq=QQQ&b=abc');
     await expect(root.getByRole('note')).toContainText('seq="QQQ" is not one of');
@@ -100,6 +138,26 @@ test('with reduced motion, "Go to gimbal lock" jumps there at once', async ({ pa
   await page.waitForTimeout(500);
   // One frame for the jump, maybe one more when the longer status text resizes the figure; the animation would take ~40.
   expect((await demoStats(page)).frames - before.frames, 'frames for the jump').toBeLessThanOrEqual(3);
+});
+test('with reduced motion, "Show a and c at the lock" holds each pose instead of moving', async ({ page }) => {
+  await page.emulateMedia({ reducedMotion: 'reduce' });
+  const root = await openDemo(page, 'gimbal-lock', 'alone', '?seq=XYZ&a=20&b=90&c=15');
+  const slider = (name: string) => root.getByRole('slider', { name: new RegExp(`^${name}:`) });
+  const seen = { a: new Set<string>(), c: new Set<string>() };
+  await root.getByRole('button', { name: 'Show a and c at the lock' }).click();
+  const verdict = root.locator('.demo-swing-verdict');
+  await expect
+    .poll(async () => {
+      seen.a.add(await slider('a').inputValue());
+      seen.c.add(await slider('c').inputValue());
+      return verdict.innerText();
+    }, { timeout: 15_000, intervals: [100] })
+    .toMatch(/^The same orientation/);
+  // Only the poses, no values in between.
+  expect([...seen.a].every((v) => v === '20' || v === '65'), `a took ${[...seen.a]}`).toBe(true);
+  expect([...seen.c].every((v) => v === '15' || v === '60'), `c took ${[...seen.c]}`).toBe(true);
+  expect(seen.a.has('65') && seen.c.has('60')).toBe(true);
+  await page.emulateMedia({ reducedMotion: null });
 });
 test('embedded demos mount when scrolled near and the page never holds more than a few contexts', async ({ page }) => {
   await showRoute(page, '#/slide/62');
