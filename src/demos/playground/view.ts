@@ -35,6 +35,7 @@ import {
 import { formatCounts, recapRows } from './recap';
 import { DIGIT_CHOICES, playgroundState, stateHash, type PlaygroundState } from './state';
 import { createPlaygroundView, type PlaygroundView } from './view3d';
+import { createGuide } from './guide';
 import './style.css';
 import { defineDemo } from '../contract';
 import { meta } from './meta';
@@ -121,6 +122,26 @@ export const { mount } = defineDemo({
       h('div', { class: 'demo-select' }, h('label', { for: digitsId }, 'Decimals shown'), digitsSelect),
       h('p', { class: 'pg-share' }, shareLink, ' ', copyLink, ' ', shareStatus),
     );
+    // The guided example opens the panel on the playground's own page until the student hides it
+    // (guide.ts). Not inside a slide: there the slide is the guide, and the demo keeps the height its
+    // placeholder holds whether or not the guide was hidden.
+    const guide = createGuide({
+      show: !embedded,
+      focusAxisAngle: () => {
+        const box = fieldById('axisAngle').inputs[3];
+        box?.scrollIntoView({ block: 'center' });
+        box?.focus();
+        box?.select();
+      },
+      showEngines: () => {
+        if (enginesSection instanceof HTMLDetailsElement) enginesSection.open = true;
+        const heading = enginesSection.querySelector<HTMLElement>(`#${enginesHeadingId}`)?.closest<HTMLElement>('h2, summary');
+        heading?.setAttribute('tabindex', heading.tagName === 'SUMMARY' ? '0' : '-1');
+        engineCards.scrollIntoView({ block: 'start' });
+        heading?.focus({ preventScroll: true });
+      },
+    });
+    layout.panel.prepend(guide.element);
     layout.readouts.append(
       h(
         'p',
@@ -498,6 +519,7 @@ export const { mount } = defineDemo({
       if (rotvecNote) setText(rotvecNote, `Length |v| = θ = ${formatNumber(rv.length(), state.digits)} rad = ${formatNumber(rv.length() * DEG_PER_RAD, 2)}°; direction = the axis.`);
       if (eulerDescription) setText(eulerDescription, describeSequence(state.seq));
       view?.show(state.q);
+      guide.update(state.q);
       if (heavyTimer !== undefined) clearTimeout(heavyTimer);
       if (dragging) heavyTimer = setTimeout(renderHeavy, 150);
       else renderHeavy();

@@ -206,3 +206,78 @@ test.describe('accessibility', () => {
     });
   }
 });
+
+test.describe('the guided example', () => {
+  const guideOf = (page: Page) => page.getByRole('complementary', { name: 'Try this first' });
+
+  test('opens the playground: 90° about Y in axis + angle, the quaternion, the engines, by keyboard; hidden for good', async ({ page }) => {
+    await showRoute(page, '#/demo/playground?q=0,0,0,1');
+    const guide = guideOf(page);
+    await expect(guide).toBeVisible();
+    const steps = guide.getByRole('listitem');
+    await expect(steps).toHaveCount(3);
+    await expect(steps.nth(0)).toHaveAttribute('aria-current', 'step');
+    await expect(steps.nth(0)).toContainText('90° about Y');
+    await expect(steps.nth(1)).toContainText('(0, 0.7071, 0, 0.7071)');
+    // Step 1: the button takes the keyboard to the angle box; type the turn.
+    await guide.getByRole('button', { name: 'Go to axis + angle' }).press('Enter');
+    const boxes = field(page, 'axisAngle').locator('input');
+    await expect(boxes.nth(3)).toBeFocused();
+    await page.keyboard.type('90');
+    for (const [i, v] of [[0, '0'], [1, '1'], [2, '0']] as const) {
+      await boxes.nth(i).focus();
+      await page.keyboard.press('ControlOrMeta+a');
+      await page.keyboard.type(v);
+    }
+    // Step 2: the quaternion shows it, and the guide ticks steps 1 and 2.
+    await expect.poll(() => values(page, 'components')).toEqual(['0', S, '0', S]);
+    await expect(steps.nth(0)).toHaveClass(/is-done/);
+    await expect(steps.nth(1)).toHaveClass(/is-done/);
+    await expect(steps.nth(2)).toHaveAttribute('aria-current', 'step');
+    // Step 3: the engines' lines.
+    await guide.getByRole('button', { name: 'Show the engines' }).press('Enter');
+    await expect(page.locator('.pg-engine').first()).toBeInViewport();
+    await expect(guide.getByRole('status')).toHaveText(/^Done/);
+    // Hidden, and still hidden when the playground opens again.
+    await guide.getByRole('button', { name: 'Hide this guide' }).press('Enter');
+    await expect(guide).toBeHidden();
+    expect(await page.evaluate(() => localStorage.getItem('rotations:playground-guide'))).toBe('hidden');
+    await showRoute(page, '#/slide/63');
+    await showRoute(page, '#/demo/playground');
+    await expect(page.locator('.pg-fields')).toBeVisible();
+    await expect(page.locator('.pg-guide')).toBeHidden();
+  });
+
+  test('corrupted or forbidden storage shows the guide and breaks nothing', async ({ page }) => {
+    await showRoute(page, '#/slide/63');
+    await page.evaluate(() => localStorage.setItem('rotations:playground-guide', '{"not json'));
+    await showRoute(page, '#/demo/playground');
+    await expect(guideOf(page)).toBeVisible();
+    // A storage that throws on every call (sandboxed frames, some privacy modes).
+    await showRoute(page, '#/slide/63');
+    await page.evaluate(() => {
+      const w = window as unknown as { __storage: [unknown, unknown] };
+      w.__storage = [Storage.prototype.getItem, Storage.prototype.setItem];
+      Storage.prototype.getItem = () => {
+        throw new DOMException('denied', 'SecurityError');
+      };
+      Storage.prototype.setItem = () => {
+        throw new DOMException('denied', 'SecurityError');
+      };
+    });
+    try {
+      await showRoute(page, '#/demo/playground?q=0,0,0,1');
+      const guide = guideOf(page);
+      await expect(guide).toBeVisible();
+      await guide.getByRole('button', { name: 'Hide this guide' }).click();
+      await expect(guide).toBeHidden();
+      await field(page, 'components').locator('input').nth(1).fill('1');
+      await expect.poll(() => values(page, 'axisAngle')).toEqual(['0', '1', '0', '90']);
+    } finally {
+      await page.evaluate(() => {
+        const w = window as unknown as { __storage: [typeof Storage.prototype.getItem, typeof Storage.prototype.setItem] };
+        [Storage.prototype.getItem, Storage.prototype.setItem] = w.__storage;
+      });
+    }
+  });
+});
