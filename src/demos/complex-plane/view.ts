@@ -33,6 +33,8 @@ import './style.css';
 const SVG_NS = 'http://www.w3.org/2000/svg';
 /** Half the width of the plane shown, in plane units. */
 const VIEW = 2.5;
+/** The grid and axes reach this far, so a picture wider or taller than the square (or zoomed out) stays gridded. */
+const GRID = 8;
 /** Beyond this |z| the repeat walk stops: the point would leave the picture. */
 const WALK_LIMIT = 3.4;
 
@@ -95,12 +97,12 @@ export const { mount } = defineDemo({
   // --- The plane. Geometry lives in a group flipped so y points up; text is placed unflipped.
   const plane = svg('g', { transform: 'scale(1,-1)' });
   const grid = svg('g', { class: 'cp-grid' });
-  for (let v = -VIEW; v <= VIEW + 1e-9; v += 0.5) {
+  for (let v = -GRID; v <= GRID + 1e-9; v += 0.5) {
     const major = Math.abs(v) < 1e-9;
     if (major) continue;
-    grid.append(svg('line', { x1: v, y1: -VIEW, x2: v, y2: VIEW }), svg('line', { x1: -VIEW, y1: v, x2: VIEW, y2: v }));
+    grid.append(svg('line', { x1: v, y1: -GRID, x2: v, y2: GRID }), svg('line', { x1: -GRID, y1: v, x2: GRID, y2: v }));
   }
-  const axes = svg('g', { class: 'cp-axes' }, svg('line', { x1: -VIEW, y1: 0, x2: VIEW, y2: 0 }), svg('line', { x1: 0, y1: -VIEW, x2: 0, y2: VIEW }));
+  const axes = svg('g', { class: 'cp-axes' }, svg('line', { x1: -GRID, y1: 0, x2: GRID, y2: 0 }), svg('line', { x1: 0, y1: -GRID, x2: 0, y2: GRID }));
   const unitCircle = svg('circle', { class: 'cp-unit', cx: 0, cy: 0, r: 1 });
   const trailLine = svg('polyline', { class: 'cp-trail', points: '' });
   const trailDots = svg('g', { class: 'cp-trail-dots' });
@@ -128,11 +130,13 @@ export const { mount } = defineDemo({
   const labelC = text('cp-c', 'c');
   const labelP = text('cp-p', 'z·c');
   const labelConj = text('cp-conj', 'z̄');
+  const reLabel = svg('text', { class: 'cp-axis-label', x: VIEW - 0.1, y: -0.12, 'text-anchor': 'end' }, 'Re');
+  const imLabel = svg('text', { class: 'cp-axis-label', x: 0.12, y: -VIEW + 0.3 }, 'Im');
   const fixedLabels = svg(
     'g',
     { class: 'cp-fixed', 'aria-hidden': 'true' },
-    svg('text', { class: 'cp-axis-label', x: VIEW - 0.1, y: -0.12, 'text-anchor': 'end' }, 'Re'),
-    svg('text', { class: 'cp-axis-label', x: 0.12, y: -VIEW + 0.3 }, 'Im'),
+    reLabel,
+    imLabel,
     svg('text', { class: 'cp-tick', x: 1.04, y: 0.24 }, '1'),
     svg('text', { class: 'cp-tick', x: 0.08, y: -1.06 }, 'i'),
     svg('text', { class: 'cp-tick', x: -1.2, y: 0.24 }, '−1'),
@@ -146,6 +150,24 @@ export const { mount } = defineDemo({
     labels,
   );
   figureView.append(picture);
+
+  // The viewBox fits the figure's shape (the shorter side spans the content, the longer one shows more
+  // plane instead of blank bands) and the content: z, c, z·c and the trail, in steps of 0.5 so that
+  // dragging does not make the picture breathe. Text keeps its screen size (--cp-scale).
+  let extent = VIEW;
+  function fitView(): void {
+    const points = [state.z, productFacts(state).product, productFacts(state).c, ...trail];
+    const far = Math.max(...points.map((p) => Math.max(Math.abs(p.re), Math.abs(p.im))));
+    extent = Math.max(VIEW, Math.ceil((far + 0.45) * 2) / 2);
+    const w = figureView.clientWidth, h = figureView.clientHeight;
+    const aspect = w > 0 && h > 0 ? w / h : 1;
+    const hw = aspect >= 1 ? extent * aspect : extent, hh = aspect >= 1 ? extent : extent / aspect;
+    picture.setAttribute('viewBox', `${-hw} ${-hh} ${2 * hw} ${2 * hh}`);
+    picture.style.setProperty('--cp-scale', String(extent / VIEW));
+    set(reLabel, { x: hw - 0.1 * (extent / VIEW), y: -0.12 });
+    set(imLabel, { x: 0.12, y: -hh + 0.3 * (extent / VIEW) });
+  }
+  ctx.onResize(() => fitView(), figureView);
 
   // --- Controls.
   const update = (): void => render();
@@ -372,6 +394,7 @@ export const { mount } = defineDemo({
     place(labelConj, conj);
     trailLine.setAttribute('points', [...trail, ...(zShown === state.z ? [] : [zShown])].map((p) => `${p.re},${p.im}`).join(' '));
     trailDots.replaceChildren(...trail.map((p) => svg('circle', { cx: p.re, cy: p.im, r: 0.045 })));
+    fitView();
 
     const deg = (v: number): string => `${formatNumber(v, 1)}°`;
     const num = (v: number): string => formatNumber(v, 3);

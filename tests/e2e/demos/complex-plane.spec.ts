@@ -23,6 +23,30 @@ test.describe('complex-plane', () => {
     await expect(root.locator('.demo-status')).toHaveText(/pure rotation/);
   });
 
+  for (const [label, viewport] of [['desktop', { width: 1280, height: 800 }], ['phone', { width: 375, height: 812 }]] as const) {
+    test(`${label}: the plane fits the figure and its content: grid to every edge, z·c inside even at |z·c| = 3.75`, async ({ page }) => {
+      await page.setViewportSize(viewport);
+      const root = await openDemo(page, 'complex-plane', 'alone', '?z=2,1.5&mag=1.5&angle=40');
+      await expect(root).toContainText('2.500 × 1.500 = 3.750');
+      const rects = await root.locator('.demo-view').evaluate((view) => {
+        const box = (el: Element | null) => {
+          const r = el!.getBoundingClientRect();
+          return { left: r.left, top: r.top, right: r.right, bottom: r.bottom };
+        };
+        return { view: box(view), grid: box(view.querySelector('.cp-grid')), product: box(view.querySelector('.cp-dot.cp-p')), label: box(view.querySelector('.cp-label.cp-p')) };
+      });
+      const inside = (a: typeof rects.view, b: typeof rects.view) => a.left >= b.left - 0.5 && a.right <= b.right + 0.5 && a.top >= b.top - 0.5 && a.bottom <= b.bottom + 0.5;
+      // No blank band: the grid reaches every edge of the picture.
+      expect(rects.grid.left).toBeLessThanOrEqual(rects.view.left);
+      expect(rects.grid.right).toBeGreaterThanOrEqual(rects.view.right);
+      expect(rects.grid.top).toBeLessThanOrEqual(rects.view.top);
+      expect(rects.grid.bottom).toBeGreaterThanOrEqual(rects.view.bottom);
+      expect(inside(rects.product, rects.view), 'the z·c dot is inside the picture').toBe(true);
+      expect(inside(rects.label, rects.view), 'the z·c label is inside the picture').toBe(true);
+      await page.setViewportSize({ width: 1280, height: 800 });
+    });
+  }
+
   test('the conjugate toggle mirrors z across the real axis', async ({ page }) => {
     const root = await openDemo(page, 'complex-plane', 'alone');
     const toggle = root.getByRole('checkbox', { name: /conjugate/ });
