@@ -26,6 +26,7 @@ import {
   PerspectiveCamera,
   Scene,
   Vector2,
+  Vector3,
   WebGLRenderer,
   type Camera,
   type Material,
@@ -83,6 +84,12 @@ export interface StageView {
    * sphere of this radius around the origin fits the view (narrow phone views stay uncropped).
    */
   fitRadius?: number;
+  /**
+   * If set, before each frame the camera keeps its viewing direction but moves and re-aims so that
+   * these points (the content, in world space) fill the view in both directions, centred: no empty
+   * band above or below a scene that is not a ball around the origin. Wins over `fitRadius`.
+   */
+  fitPoints?: () => readonly { x: number; y: number; z: number }[];
 }
 
 /** Options of `createStage`. */
@@ -109,7 +116,10 @@ export interface Stage {
    * Adds a view: a scene and a camera drawn into `element` (a child of `root` placed by CSS).
    * The camera's aspect follows the element's size.
    */
-  addView(element: HTMLElement, options?: { fov?: number; background?: number; fitRadius?: number }): StageView;
+  addView(
+    element: HTMLElement,
+    options?: { fov?: number; background?: number; fitRadius?: number; fitPoints?: () => readonly { x: number; y: number; z: number }[] },
+  ): StageView;
   /** Asks for one frame; many calls before the next animation frame draw once. */
   requestRender(): void;
   /**
@@ -257,7 +267,8 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
       if (rect.width <= 0 || rect.height <= 0) continue;
       const bottom = height - top - rect.height;
       view.camera.aspect = rect.width / rect.height;
-      if (view.fitRadius) fitCamera(view.camera, view.fitRadius);
+      if (view.fitPoints) fitCameraToPoints(view.camera, view.fitPoints());
+      else if (view.fitRadius) fitCamera(view.camera, view.fitRadius);
       view.camera.updateProjectionMatrix();
       renderer.setViewport(left, bottom, rect.width, rect.height);
       renderer.setScissor(left, bottom, rect.width, rect.height);
@@ -308,7 +319,7 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
       const scene = new Scene();
       scene.background = new Color(viewOptions?.background ?? options.background ?? 0xf4f5f7);
       const camera = new PerspectiveCamera(viewOptions?.fov ?? 40, 1, 0.1, 100);
-      const view: StageView = { scene, camera, element, fitRadius: viewOptions?.fitRadius };
+      const view: StageView = { scene, camera, element, fitRadius: viewOptions?.fitRadius, fitPoints: viewOptions?.fitPoints };
       views.push(view);
       requestRender();
       return view;
@@ -406,6 +417,39 @@ function fitCamera(camera: PerspectiveCamera, radius: number): void {
   const length = camera.position.length();
   if (length > 0) camera.position.multiplyScalar(distance / length);
   camera.lookAt(0, 0, 0);
+}
+
+/**
+ * Keeps the camera's viewing direction and moves it so that `points` fit the view with a small margin,
+ * centred on screen (in the plane facing the camera; perspective makes the centring approximate).
+ */
+export function fitCameraToPoints(camera: PerspectiveCamera, points: readonly { x: number; y: number; z: number }[], margin = 0.9): void {
+  if (points.length === 0) return;
+  const forward = camera.getWorldDirection(new Vector3());
+  const back = forward.clone().negate();
+  const right = new Vector3().crossVectors(forward, camera.up).normalize();
+  const up = new Vector3().crossVectors(right, forward);
+  let minR = Infinity, maxR = -Infinity, minU = Infinity, maxU = -Infinity;
+  const p = new Vector3();
+  for (const q of points) {
+    p.set(q.x, q.y, q.z);
+    const r = p.dot(right), u = p.dot(up);
+    minR = Math.min(minR, r);
+    maxR = Math.max(maxR, r);
+    minU = Math.min(minU, u);
+    maxU = Math.max(maxU, u);
+  }
+  const centre = right.clone().multiplyScalar((minR + maxR) / 2).addScaledVector(up, (minU + maxU) / 2);
+  const tanV = Math.tan((camera.fov * Math.PI) / 360) * margin;
+  const tanH = tanV * camera.aspect;
+  let distance = 0;
+  for (const q of points) {
+    p.set(q.x, q.y, q.z).sub(centre);
+    const depth = p.dot(back);
+    distance = Math.max(distance, depth + Math.abs(p.dot(right)) / tanH, depth + Math.abs(p.dot(up)) / tanV);
+  }
+  camera.position.copy(centre).addScaledVector(back, distance);
+  camera.lookAt(centre);
 }
 
 /** Points `camera` at `target` from `position` (three.js positions the camera; no lesson math here). */

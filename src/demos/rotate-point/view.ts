@@ -95,7 +95,9 @@ export const { mount } = defineDemo({
     let state: RotatePointState = ctx.state;
     const layout = ctx.layout;
     const stage = ctx.createStage({ label: 'A point p, a rotation axis and the rotated point q·p·q̄ in 3D' });
-    const view = stage.addView(layout.views[0]!, { fitRadius: 2.15 });
+    // The camera fits what is drawn (floor grid, axes, the axis of q, the points and their labels), not a
+    // ball around the origin: the scene sits on a floor, so a ball would leave a band above it.
+    const view = stage.addView(layout.views[0]!, { fitPoints: () => contentPoints() });
     placeCamera(view.camera, [3.6, 2.2, 4.4]);
     // A floor grid and drop lines give the points a depth cue that a still picture otherwise lacks.
     const grid = new GridHelper(4, 8, 0xc0c6d0, 0xdde1e7);
@@ -123,6 +125,20 @@ export const { mount } = defineDemo({
       pArrow.group, resultArrow.group, arcMain.line, arcFirst.line, arcGhost.line,
       ...[pMarker, resultMarker, resultMarkerComposed, midMarker, ghostMarker].flatMap((m) => [m.mesh, m.label, m.drop]),
     );
+
+    function contentPoints(): { x: number; y: number; z: number }[] {
+      const points: { x: number; y: number; z: number }[] = [];
+      // The floor may run off the sides: it is a depth cue, not content.
+      for (const x of [-1.3, 1.3]) for (const z of [-1.3, 1.3]) points.push({ x, y: 0, z });
+      // The world axes' tips with their letters.
+      points.push({ x: 1.7, y: 0, z: 0 }, { x: 0, y: 1.7, z: 0 }, { x: 0, y: 0, z: 1.7 });
+      const lift = (v: { x: number; y: number; z: number }, up = 0.3) => ({ x: v.x, y: v.y + up, z: v.z });
+      for (const label of [axis0Label, axis1Label]) if (label.visible) points.push(lift(label.position, 0.15), lift(label.position, -0.15));
+      points.push(state.axis0.scale(-AXIS_LENGTH * 0.6));
+      if (axis1Back.group.visible) points.push(state.axis1.scale(-AXIS_LENGTH * 0.6));
+      for (const m of [pMarker, resultMarker, resultMarkerComposed, midMarker, ghostMarker]) if (m.mesh.visible) points.push(lift(m.mesh.position));
+      return points;
+    }
 
     // --- Controls.
     const setState = (patch: Partial<RotatePointState>): void => {

@@ -15,6 +15,23 @@ test.describe('rotate-point', () => {
     await expect(rotated).toContainText('x 0.0000 y 0.5000 z −1.0000 w 0.0000');
   });
 
+  for (const [label, viewport] of [['desktop', { width: 1280, height: 800 }], ['phone', { width: 375, height: 812 }]] as const) {
+    test(`${label}: the camera fits the content, not a ball around the origin (labels spread over the view, centred)`, async ({ page }) => {
+      await page.setViewportSize(viewport);
+      const root = await openDemo(page, 'rotate-point', 'alone');
+      await pictureSettled(root);
+      const view = root.locator('.demo-view');
+      await expect(view).toHaveAttribute('data-label-rects', /axis of q/);
+      const { w, h, rects } = await view.evaluate((v) => ({ w: v.clientWidth, h: v.clientHeight, rects: JSON.parse(v.dataset.labelRects ?? '[]') as { x: number; y: number; w: number; h: number }[] }));
+      const left = Math.min(...rects.map((r) => r.x)), right = Math.max(...rects.map((r) => r.x + r.w));
+      const top = Math.min(...rects.map((r) => r.y)), bottom = Math.max(...rects.map((r) => r.y + r.h));
+      expect((right - left) / w, 'the labels span most of the width').toBeGreaterThan(0.6);
+      if (w / h > 0.8) expect((bottom - top) / h, 'and most of the height of a squarish view').toBeGreaterThan(0.6);
+      expect(Math.abs((top + bottom) / 2 - h / 2) / h, 'centred vertically').toBeLessThan(0.15);
+      await page.setViewportSize({ width: 1280, height: 800 });
+    });
+  }
+
   test('compose: q0·q1 is first q1 then q0, and the other order ends elsewhere', async ({ page }) => {
     const root = await openDemo(page, 'rotate-point', 'alone');
     const toggle = root.getByRole('checkbox', { name: /Compose/ });
