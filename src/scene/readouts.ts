@@ -69,3 +69,11 @@ export function lineReadout(title: string): { element: HTMLElement; set(text: st
     },
   };
 }
+
+/**
+ * The "Numbers" disclosure for a demo with many readouts: a `<details>` (open at first, so nothing is
+ * hidden until the student folds it) around them, so the picture and the controls can come first.
+ */
+export function numbersDisclosure(...children: (Node | null | undefined | false)[]): HTMLDetailsElement {
+  return h('details', { class: 'demo-numbers', open: true }, h('summary', {}, 'Numbers'), ...children);
+}

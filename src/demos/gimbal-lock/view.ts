@@ -35,7 +35,7 @@ import {
 } from './state';
 import { button, formatNumber, select, slider, type Slider } from '../../scene/controls';
 import { AXIS_COLORS, createAircraft, createAxes, createLabel, createLights } from '../../scene/model';
-import { quaternionReadout, readout, vectorReadout } from '../../scene/readouts';
+import { numbersDisclosure, quaternionReadout, readout, vectorReadout } from '../../scene/readouts';
 import { attachTrackball, screenBasis } from '../../scene/trackball';
 import { createStage, disposeObject, placeCamera, setQuaternion } from '../../scene/stage';
 import { defineDemo } from '../contract';
@@ -349,7 +349,7 @@ export const { mount } = defineDemo({
       h('div', { class: 'demo-buttons' }, goToLock, showButton, reset),
       swingBox,
     );
-    layout.readouts.append(eulerReadout.element, quatReadout.element, axisA.element, axisC.element, between.element);
+    layout.readouts.append(numbersDisclosure(eulerReadout.element, quatReadout.element, axisA.element, axisC.element, between.element));
     // Status first: it is the one thing to notice.
     layout.panel.prepend(layout.controls);
 

@@ -16,7 +16,7 @@ import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { Quaternion, Vec3, degToRad, type EulerSequence } from '../../math';
 import { createStage, placeCamera, setQuaternion } from '../../scene/stage';
 import { button, checkbox, select } from '../../scene/controls';
-import { lineReadout, quaternionReadout, readout, vectorReadout } from '../../scene/readouts';
+import { lineReadout, numbersDisclosure, quaternionReadout, readout, vectorReadout } from '../../scene/readouts';
 import { createAircraft, createLabel, createLights } from '../../scene/model';
 import {
   AXES,
@@ -187,10 +187,7 @@ export const { mount } = defineDemo({
     );
     layout.readouts.append(
       h('div', { class: 'demo-main-controls' }, h('div', { class: 'demo-buttons', role: 'group', 'aria-label': 'Gizmo' }, ...modeButtons.values())),
-      rotationReadouts,
-      positionReadout.element,
-      scaleReadout.element,
-      matrix,
+      numbersDisclosure(rotationReadouts, positionReadout.element, scaleReadout.element, matrix),
     );
     layout.controls.append(
       h('p', { class: 'demo-legend' }, 'Colours: ', h('span', { class: 'axis-x-text' }, 'Red = X'), ', ', h('span', { class: 'axis-y-text' }, 'Green = Y'), ', ', h('span', { class: 'axis-z-text' }, 'Blue = Z'), '.'),

@@ -33,7 +33,7 @@ import {
 import { Quaternion, degToRad, radToDeg, type EulerSequence } from '../../math';
 import { createStage, placeCamera, setQuaternion, type StageView } from '../../scene/stage';
 import { button, checkbox, formatNumber, select, slider, type Slider } from '../../scene/controls';
-import { lineReadout, quaternionReadout } from '../../scene/readouts';
+import { lineReadout, numbersDisclosure, quaternionReadout } from '../../scene/readouts';
 import { createAircraft, createLabel, createLights } from '../../scene/model';
 import {
   METHODS,
@@ -285,8 +285,7 @@ export const { mount } = defineDemo({
 
     layout.readouts.append(
       h('div', { class: 'demo-main-controls' }, tSlider.element, h('div', { class: 'demo-buttons' }, playButton), shortestToggle.element),
-      pathLine.element,
-      ...methodReadouts.flatMap((r) => [r.q.element, r.line.element]),
+      numbersDisclosure(pathLine.element, ...methodReadouts.flatMap((r) => [r.q.element, r.line.element])),
       anglePlot.element,
       normPlot.element,
     );

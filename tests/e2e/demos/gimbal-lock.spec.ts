@@ -108,6 +108,16 @@ test.describe('gimbal-lock', () => {
     await expect(root.locator('.demo-swing .demo-readout-title').nth(1)).toHaveText('c −30°');
   });
 
+  test('the five readouts fold under "Numbers"', async ({ page }) => {
+    const root = await openDemo(page, 'gimbal-lock', 'alone');
+    const numbersBox = root.locator('details.demo-numbers');
+    await expect(numbersBox).toHaveAttribute('open', '');
+    await expect(numbersBox.locator('.demo-readout')).toHaveCount(5);
+    await numbersBox.locator('summary').click();
+    await expect(numbersBox.locator('.demo-readout').first()).toBeHidden();
+    await expect(status(root)).toBeVisible();
+  });
+
   test('a bad deep link is ignored with a message, not an error', async ({ page }) => {
     const root = await openDemo(page, 'gimbal-lock', 'alone', '?seq=QQQ&b=abc');
     await expect(root.getByRole('note')).toContainText('seq="QQQ" is not one of');

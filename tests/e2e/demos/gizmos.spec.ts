@@ -33,6 +33,20 @@ test.describe('gizmos', () => {
     await expectPictureChanges(root, before);
   });
 
+  test('alone: q, Euler, axis-angle, position, scale and the matrix fold under "Numbers"; the gizmo buttons stay', async ({ page }) => {
+    await showRoute(page, '#/demo/gizmos');
+    const root = region(page);
+    const numbersBox = root.locator('details.demo-numbers');
+    await expect(numbersBox).toHaveAttribute('open', '');
+    await expect(matrix(root)).toBeVisible();
+    await numbersBox.locator('summary').press('Enter');
+    await expect(matrix(root)).toBeHidden();
+    await expect(qReadout(root)).toBeHidden();
+    await expect(root.getByRole('group', { name: 'Gizmo', exact: true })).toBeVisible();
+    await numbersBox.locator('summary').press('Enter');
+    await expect(matrix(root)).toBeVisible();
+  });
+
   test('alone: keyboard on the view switches gizmos and nudges rotation, position and scale', async ({ page }) => {
     await showRoute(page, '#/demo/gizmos?euler=YXZ');
     const root = region(page);

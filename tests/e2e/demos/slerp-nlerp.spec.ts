@@ -59,6 +59,29 @@ test.describe('slerp-nlerp', () => {
     await expect(root.locator('.demo-description')).toContainText('NLERP is level with SLERP');
   });
 
+  test('alone: the readouts sit in a "Numbers" disclosure (open at first) and the words behind "Describe"', async ({ page }) => {
+    await showRoute(page, '#/demo/slerp-nlerp?preset=wide&t=0.35');
+    const root = region(page);
+    const numbersBox = root.locator('details.demo-numbers');
+    await expect(numbersBox).toHaveAttribute('open', '');
+    await expect(methodLine(root, 2)).toBeVisible();
+    await numbersBox.locator('summary').press('Enter');
+    await expect(numbersBox).not.toHaveAttribute('open');
+    await expect(methodLine(root, 2)).toBeHidden();
+    await expect(readoutTitled(root, 'Keys')).toBeHidden();
+    // The plots and the controls stay.
+    await expect(root.getByLabel('Interpolation t')).toBeVisible();
+    await expect(root.locator('.plot').first()).toBeVisible();
+    await numbersBox.locator('summary').press('Enter');
+    await expect(methodLine(root, 2)).toBeVisible();
+    const describe = root.getByRole('button', { name: 'Describe' });
+    await expect(root.locator('.demo-description')).toHaveClass(/is-collapsed/);
+    await describe.press('Enter');
+    await expect(describe).toHaveAttribute('aria-expanded', 'true');
+    await expect(root.locator('.demo-description')).toBeVisible();
+    await expect(root.locator('.demo-description')).toContainText('5.2° behind SLERP');
+  });
+
   test('alone: the negative pair goes the long way without the shortest path', async ({ page }) => {
     await showRoute(page, '#/demo/slerp-nlerp?preset=negative&t=1');
     const root = region(page);
