@@ -8,7 +8,7 @@ export const meta = defineMeta({
   label: 'LERP, NLERP and SLERP demo',
   description:
     'Two key orientations and a slider t: three copies move by LERP (loses unit length), NLERP (re-normalized, uneven speed) and SLERP (constant angular speed), with a plot of the angle travelled against t and a shortest-path toggle.',
-  placeholder: { wide: 59.3, medium: 64.3, narrow: 78.4 },
+  placeholder: { wide: 59.3, medium: 64.3, narrow: 98.5 },
   keys: [
     { key: 'preset', doc: '`quarter` \\| `wide` \\| `negative` \\| `tilted` (the two keys)' },
     { key: 't', doc: '0…1' },
