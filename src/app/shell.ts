@@ -78,9 +78,13 @@ export function startApp(root: HTMLElement): void {
       settled();
       return;
     }
-    if (current?.kind === route.kind && current.handle.update?.(route)) {
-      settled();
-      return;
+    if (current?.kind === route.kind && current.handle.update) {
+      const shownInPlace = await current.handle.update(route);
+      if (mine !== generation) return; // a newer navigation won the race
+      if (shownInPlace) {
+        settled();
+        return;
+      }
     }
     current?.handle.dispose();
     current = undefined;

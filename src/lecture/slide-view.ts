@@ -135,14 +135,13 @@ function slideExercises(n: number, body: HTMLElement, print: boolean): HTMLEleme
 }
 
 /** Mounts the deck. Keeps the `mountView` contract of src/ui/view.ts: slide changes update in place. */
-export const mountView: MountView = (host, route, app) => {
+export const mountView: MountView = async (host, route, app) => {
   const deck = new Deck(host, app);
-  deck.show(route);
+  await deck.show(route);
   return {
     update(next: PageRoute) {
       if (next.kind !== 'slide') return false;
-      deck.show(next);
-      return true;
+      return deck.show(next).then(() => true);
     },
     dispose: () => deck.dispose(),
   };
@@ -210,8 +209,9 @@ class Deck {
   }
 
   /** Shows the route's slide and modes (called on mount and for every later slide route). */
-  show(route: PageRoute): void {
-    if (route.kind !== 'slide') return;
+  /** Shows the route's slide and modes; settles once the slide is in the page. */
+  show(route: PageRoute): Promise<void> {
+    if (route.kind !== 'slide') return Promise.resolve();
     const modes = modesFromQuery(route.query);
     const slideChanged = route.slide !== this.n || !this.stage.firstChild;
     const modesChanged = modes.presenter !== this.modes.presenter || modes.print !== this.modes.print || modes.large !== this.modes.large;
@@ -219,11 +219,8 @@ class Deck {
     this.n = route.slide;
     this.modes = modes;
     this.applyModes();
-    if (modes.print) {
-      if (slideChanged || modesChanged) void this.renderPrint();
-      return;
-    }
-    if (slideChanged || modesChanged) void this.renderSlide(wasShown && slideChanged);
+    if (!slideChanged && !modesChanged) return Promise.resolve();
+    return modes.print ? this.renderPrint() : this.renderSlide(wasShown && slideChanged);
   }
 
   dispose(): void {

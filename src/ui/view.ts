@@ -33,9 +33,11 @@ export interface AppContext {
 export interface ViewHandle {
   /**
    * Called when the route changes to another route of the same kind; return true if the view
-   * showed it in place (e.g. the next slide), false to be disposed and mounted afresh.
+   * shows it in place (e.g. the next slide), false to be disposed and mounted afresh. A view that
+   * loads the new content returns a promise of true that settles once the content stands (the shell
+   * marks the page ready then).
    */
-  update?(route: PageRoute): boolean;
+  update?(route: PageRoute): boolean | Promise<boolean>;
   /** Frees everything the view made: listeners, WebGL contexts, timers. */
   dispose(): void;
 }

@@ -62,11 +62,12 @@ describe('the deck view', () => {
     expect(app.navigate).not.toHaveBeenCalled();
   });
 
-  test('update() shows the next slide in place and announces it', async () => {
+  test('update() shows the next slide in place, settles once it stands, and announces it', async () => {
     const { host, app } = await mounted(40);
     const deck = host.querySelector('.deck');
-    expect(handle!.update!(slide(41))).toBe(true);
-    await vi.waitFor(() => expect(host.querySelector('h1')!.textContent).toBe('A flashback: Complex Numbers in a nutshell 1/3'));
+    expect(await handle!.update!(slide(41))).toBe(true);
+    // No waiting: the promise settles only once the new slide is in the page (the shell's ready mark).
+    expect(host.querySelector('h1')!.textContent).toBe('A flashback: Complex Numbers in a nutshell 1/3');
     expect(host.querySelector('.deck')).toBe(deck);
     expect(app.announce).toHaveBeenCalledWith(expect.stringContaining('Slide 41'));
     expect(host.querySelectorAll('article.slide')).toHaveLength(1);
