@@ -88,7 +88,7 @@ export async function openRoute(page: Page, hash: string): Promise<void> {
 export async function showRoute(page: Page, hash: string): Promise<void> {
   const onSite = page.url().startsWith(BASE_URL) && (await page.locator('main#main[data-route]').count()) > 0;
   if (!onSite) return openRoute(page, hash);
-  if ((await page.evaluate(() => location.hash)) === asHash(hash) || new URL(page.url()).hash === asHash(hash)) {
+  if ((await page.evaluate(() => location.hash)) === asHash(hash)) {
     await goToRoute(page, '#/e2e-fresh-view');
   }
   await goToRoute(page, hash);

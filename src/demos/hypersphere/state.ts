@@ -21,6 +21,7 @@
  *
  * @module
  */
+import { CARDINAL_AXES } from '../axes';
 import { Quaternion, Vec3, antipodalInverse, degToRad, lerp, nlerp, radToDeg, slerp, stereographic } from '../../math';
 import { formatNumber, formatQuaternion, formatVector } from '../../notation/print';
 import { readChoice, readNumberIn } from '../link-values';
@@ -31,9 +32,7 @@ export const MAX_ANGLE_DEG = 720;
 
 /** The axes offered for the turn (unit vectors; labels for the menu and the description). */
 export const TURN_AXES = {
-  y: { label: 'Y (up)', axis: new Vec3(0, 1, 0) },
-  x: { label: 'X', axis: new Vec3(1, 0, 0) },
-  z: { label: 'Z', axis: new Vec3(0, 0, 1) },
+  ...CARDINAL_AXES,
   xy: { label: '(1, 1, 0)/√2', axis: new Vec3(1, 1, 0).normalize() },
 } as const;
 

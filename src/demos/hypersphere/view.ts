@@ -17,7 +17,7 @@ import { CatmullRomCurve3, Line, LineBasicMaterial, LineDashedMaterial, BufferGe
 import { Quaternion, Vec3, degToRad, type Vec3Like } from '../../math';
 import { formatQuaternion, formatNumber as printNumber } from '../../notation/print';
 import { placeCamera, setQuaternion, disposeObject } from '../../scene/stage';
-import { button, jumpButtons, parameterSlider, presetSelect, select, slider } from '../../scene/controls';
+import { button, jumpButtons, parameterSlider, presetSelect, select, slider, viewFromSlider } from '../../scene/controls';
 import { sweepTimeline, type SweepOptions } from '../../scene/timeline';
 import { lineReadout } from '../../scene/readouts';
 import { AXIS_COLORS, createArrow, createAircraft, createAxes, createLabel, createLights, createVectorArrow } from '../../scene/model';
@@ -225,17 +225,10 @@ export const { mount } = defineDemo({
         update();
       },
     );
-    const viewSlider = slider({
-      label: 'View from',
-      min: -180,
-      max: 180,
-      step: 5,
-      value: 0,
-      onInput: (v) => {
-        viewDeg = v;
-        placeCameras();
-        update();
-      },
+    const viewSlider = viewFromSlider((v) => {
+      viewDeg = v;
+      placeCameras();
+      update();
     });
 
     layout.readouts.append(
