@@ -2,6 +2,7 @@
  * The lazily loaded demo modules, one per folder (`src/demos/<name>/view.ts`). Loading a module is
  * what downloads three.js, so nothing imports a demo's view directly.
  */
+import { warmUpGpu } from '../scene/gpu-warmup';
 import type { DemoName } from './names';
 import type { MountDemo } from './types';
 
@@ -9,10 +10,21 @@ type DemoModule = { mount: MountDemo };
 
 const viewModules = import.meta.glob<DemoModule>('./*/view.ts');
 
-/** Loads a demo's module (downloading three.js the first time) and returns its `mount`. */
+/** Resolves in a new task of the event loop (a microtask would run in the current one). */
+function nextTask(): Promise<void> {
+  return new Promise((resolve) => setTimeout(resolve, 0));
+}
+
+/**
+ * Loads a demo's module (downloading three.js the first time) and returns its `mount`. While the code
+ * downloads, the page connects to the GPU off the main thread (gpu-warmup.ts), so the demo's first
+ * WebGL context does not block the page.
+ */
 export async function loadDemo(name: DemoName): Promise<MountDemo> {
   const load = viewModules[`./${name}/view.ts`];
   if (!load) throw new Error(`The demo "${name}" has no view.ts in its folder`);
-  const module = await load();
+  const [module] = await Promise.all([load(), warmUpGpu()]);
+  // Running three.js's modules is one task; building the demo starts a new one, so neither blocks long.
+  await nextTask();
   return module.mount;
 }

@@ -169,7 +169,8 @@ class Deck {
   private readonly fullscreenButton = h('button', { type: 'button', 'aria-keyshortcuts': 'F', 'aria-pressed': 'false' }, 'Fullscreen');
   private readonly printButton = h('button', { type: 'button', class: 'phone-hidden' }, 'Print all');
   private readonly printBar = h('div', { class: 'print-bar' });
-  private readonly bottomNav = h('nav', { class: 'deck-bottom-nav', 'aria-label': 'Previous and next slide' });
+  // Hidden until the first slide is in: shown under an empty stage, it would jump down when the slide arrives (a layout shift).
+  private readonly bottomNav = h('nav', { class: 'deck-bottom-nav', 'aria-label': 'Previous and next slide', hidden: true });
   private readonly overview: HTMLDialogElement;
 
   constructor(
@@ -274,6 +275,7 @@ class Deck {
     const focusWasInSlide = this.stage.contains(document.activeElement);
     const article = slideArticle(slide, false);
     this.stage.replaceChildren(article);
+    this.bottomNav.hidden = false;
     fitDisplayMath(article);
     this.renderNotes(slide);
     if (focusWasInSlide) article.focus({ preventScroll: true });

@@ -39,6 +39,27 @@ import './demo.css';
 /** Highest device pixel ratio the stage renders at: sharper costs fill rate for little gain. */
 export const MAX_PIXEL_RATIO = 2;
 
+/** Before the first picture (see `shadersReady` in createStage): the main-thread time one frame spends taking up compiled shaders, */
+export const SHADER_SLICE_MS = 25;
+/** how often the compile fence is asked, */
+export const SHADER_POLL_MS = 10;
+/** and the longest the picture waits for the fence. */
+export const SHADER_WAIT_MS = 1000;
+
+/** Calls `done` once the GPU has run every command issued so far (a fence), or after SHADER_WAIT_MS; never blocks. */
+function waitForFence(gl: WebGL2RenderingContext, done: () => void): void {
+  const fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+  gl.flush();
+  const started = performance.now();
+  const poll = (): void => {
+    const signalled = !fence || gl.isContextLost() || gl.getSyncParameter(fence, gl.SYNC_STATUS) === gl.SIGNALED;
+    if (!signalled && performance.now() - started < SHADER_WAIT_MS) return void setTimeout(poll, SHADER_POLL_MS);
+    if (fence && !gl.isContextLost()) gl.deleteSync(fence);
+    done();
+  };
+  setTimeout(poll, SHADER_POLL_MS);
+}
+
 /** Counters for tests and the site benchmark, on `window.__demoStats`. */
 export interface DemoStats {
   /** Frames drawn by all stages since the page loaded (the idle benchmark expects this to stay put). */
@@ -215,6 +236,8 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
     });
     listen(canvas, 'webglcontextrestored', () => {
       contextLost = false;
+      pendingPrograms = null; // the restored context has no programs: prepare them in slices again
+      waitingForShaders = false;
       showStatus(null);
       root.dataset.context = 'ok';
       resize();
@@ -239,6 +262,11 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
 
   function draw(now: number): void {
     if (disposed) return;
+    if (renderer && !contextLost && pendingPrograms?.length !== 0 && !shadersReady()) {
+      // While the fence is pending, its callback asks for the next frame (a render asked for meanwhile waits for it).
+      frameRequest = waitingForShaders ? 0 : requestAnimationFrame(draw);
+      return;
+    }
     // The first frame of an animation has no previous one: count it as one frame at 60 fps.
     const dt = lastTime ? frameDt(now, lastTime) : 16;
     lastTime = now;
@@ -281,6 +309,40 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
     const memory = renderer.info.memory;
     root.dataset.geometries = String(memory.geometries);
     root.dataset.textures = String(memory.textures);
+  }
+
+  // The first picture is prepared in short tasks instead of one long one. The first frame sizes the
+  // drawing buffer and hands every shader of the scenes to the GPU process, which compiles and links
+  // them on its own thread. The picture then waits, off the main thread, until a fence placed after
+  // those commands signals (polled every SHADER_POLL_MS, at most SHADER_WAIT_MS), and each next frame
+  // takes up as many programs as fit in SHADER_SLICE_MS before the first draw. Drawing at once made
+  // the first render wait for the whole compile inside one task: 250–800 ms with SwiftShader.
+  // Where the browser reports shader completion itself (KHR_parallel_shader_compile, on most GPUs),
+  // three.js's compileAsync does the waiting.
+  let pendingPrograms: { getUniforms(): unknown }[] | null = null;
+  let waitingForShaders = false;
+  function shadersReady(): boolean {
+    if (!renderer || !gl) return true;
+    if (waitingForShaders) return false;
+    if (!pendingPrograms) {
+      resize();
+      const known = new Set(renderer.info.programs ?? []);
+      const parallel = renderer.extensions.has('KHR_parallel_shader_compile');
+      const compiled = views.map((view) => (parallel ? renderer!.compileAsync(view.scene, view.camera) : renderer!.compile(view.scene, view.camera)));
+      pendingPrograms = (renderer.info.programs ?? []).filter((program) => !known.has(program));
+      if (pendingPrograms.length === 0) return true;
+      waitingForShaders = true;
+      const done = (): void => {
+        waitingForShaders = false;
+        requestRender();
+      };
+      if (parallel) void Promise.all(compiled).then(done, done);
+      else waitForFence(gl, done);
+      return false;
+    }
+    const start = performance.now();
+    while (pendingPrograms.length > 0 && performance.now() - start < SHADER_SLICE_MS) pendingPrograms.shift()!.getUniforms();
+    return pendingPrograms.length === 0;
   }
 
   function requestRender(): void {
