@@ -73,6 +73,8 @@ const SERIES_THRESHOLD = 1e-4;
  * most 4.4e-16.
  */
 const UNIT_LEN2_SLACK = 2 ** -50;
+const QUARTER_PI = Math.PI / 4;
+const HALF_PI = Math.PI / 2;
 
 /** |q| for (x, y, z, w), with `Math.hypot` only when the squares could under- or overflow. */
 function length4(x: number, y: number, z: number, w: number): number {
@@ -697,21 +699,36 @@ export class Quaternion implements QuaternionLike {
   /** out = the rotation by `angleRad` about `axis` (slide 55); see `fromAxisAngle`. */
   static fromAxisAngleInto<T extends Quaternion>(out: T, axis: Vec3Like, angleRad: number): T {
     const ax = axis.x, ay = axis.y, az = axis.z;
-    const len2 = ax * ax + ay * ay + az * az;
-    const h = 0.5 * angleRad;
-    let s = Math.sin(h); // NaN for a non-finite angle
-    const off = len2 - 1;
-    // A unit axis (within a few rounding steps) skips the square root and the division, so the
-    // common case costs what three.js's setFromAxisAngle costs; a NaN length fails this test too.
-    if (!(off < UNIT_LEN2_SLACK && off > -UNIT_LEN2_SLACK)) {
-      if (!(len2 > TINY_SQ && len2 < HUGE_SQ)) return fromAxisAngleSlow(out, axis, angleRad);
-      s /= Math.sqrt(len2); // the axis need not be unit
+    const h = 0.5 * angleRad, ah = Math.abs(h);
+    // sin and cos of the half angle with one call to Math.sin or Math.cos where |h| ≤ π/2 (|angle| ≤ π,
+    // every angle the lecture and the demos use): the other one is √(1 − v²) of the one computed, which
+    // is ≥ √½ there, so it keeps the precision of a direct call (within an ulp or two), and its sign is
+    // that of cos (≥ 0) or of h (for sin). Other angles, and NaN, call both.
+    let s: number, c: number;
+    if (ah <= QUARTER_PI) {
+      s = Math.sin(h);
+      c = Math.sqrt(1 - s * s);
+    } else if (ah <= HALF_PI) {
+      c = Math.cos(h);
+      s = Math.sqrt(1 - c * c);
+      if (h < 0) s = -s;
+    } else {
+      s = Math.sin(h); // NaN for a non-finite angle
+      c = Math.cos(h);
     }
-    if (s - s !== 0) return fromAxisAngleSlow(out, axis, angleRad);
-    out.x = ax * s;
-    out.y = ay * s;
-    out.z = az * s;
-    out.w = Math.cos(h);
+    // One test for the common case, a unit axis (|axis|² within a few rounding steps of 1) and a
+    // finite angle: s - s is 0, or NaN for a NaN s, and a NaN |axis|² fails too. It skips the square
+    // root and the division of a general axis.
+    if (Math.abs(ax * ax + ay * ay + az * az - 1 + (s - s)) < UNIT_LEN2_SLACK) {
+      out.x = ax * s;
+      out.y = ay * s;
+      out.z = az * s;
+      out.w = c;
+      return out;
+    }
+    // Every other axis and angle. The helper writes into `out` and this returns `out` itself (not
+    // the helper's result), so an optimizing compiler knows which object comes back.
+    fromAxisAngleGeneral(out, axis, angleRad);
     return out;
   }
 
@@ -750,8 +767,25 @@ export class Quaternion implements QuaternionLike {
   }
 }
 
-/** `fromAxisAngleInto` for a tiny, huge, zero or non-finite axis or a non-finite angle (kept apart so the common path inlines). */
-function fromAxisAngleSlow<T extends Quaternion>(out: T, axis: Vec3Like, angleRad: number): T {
+/** `fromAxisAngleInto` off its unit-axis path: a non-unit axis, or a tiny, huge, zero or non-finite axis, or a non-finite angle. */
+function fromAxisAngleGeneral(out: Quaternion, axis: Vec3Like, angleRad: number): void {
+  const ax = axis.x, ay = axis.y, az = axis.z;
+  const len2 = ax * ax + ay * ay + az * az;
+  const h = 0.5 * angleRad;
+  const s = Math.sin(h);
+  if (len2 > TINY_SQ && len2 < HUGE_SQ && s - s === 0) {
+    const f = s / Math.sqrt(len2); // the axis need not be unit
+    out.x = ax * f;
+    out.y = ay * f;
+    out.z = az * f;
+    out.w = Math.cos(h);
+    return;
+  }
+  fromAxisAngleSlow(out, axis, angleRad);
+}
+
+/** `fromAxisAngleInto` for a tiny, huge, zero or non-finite axis or a non-finite angle: rescaled first, or a `RangeError`. */
+function fromAxisAngleSlow(out: Quaternion, axis: Vec3Like, angleRad: number): void {
   assertFiniteNumber(angleRad, 'the angle', 'Quaternion.fromAxisAngle');
   const f = rangeFactor(axis.x, axis.y, axis.z);
   const ax = axis.x * f, ay = axis.y * f, az = axis.z * f;
@@ -765,7 +799,6 @@ function fromAxisAngleSlow<T extends Quaternion>(out: T, axis: Vec3Like, angleRa
   out.y = ay * s;
   out.z = az * s;
   out.w = Math.cos(h);
-  return out;
 }
 
 /** Column `column` of q's matrix, q rescaled first (no overflow, no underflow); `RangeError` naming `method` for q = 0. */

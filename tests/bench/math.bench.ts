@@ -8,7 +8,7 @@ import { mat3, quat, vec3 } from 'gl-matrix';
 import * as THREE from 'three';
 import { bench, describe } from 'vitest';
 import { Mat3, mulberry32, Quaternion as QuaternionImport, slerp as slerpImport, slerpInto as slerpIntoImport, Vec3, type EulerAngles } from '../../src/math';
-import { N, printSummary, track } from './math-ratios';
+import { N as N_IMPORT, printSummary, track } from './math-ratios';
 
 // Every library function called in a loop is read once into a local const: Vitest's module runner
 // reaches imports through getters, and that cost (tens of ns per access) is not the library's.
@@ -16,6 +16,9 @@ type Quaternion = QuaternionImport;
 const Quaternion = QuaternionImport;
 const slerp = slerpImport;
 const slerpInto = slerpIntoImport;
+// N too: every loop below tests k < N, and through the getter that test cost ~13 ns per input, the
+// same for every library, which hid most of the differences between them (all ratios near 1).
+const N = N_IMPORT;
 const glQuatMultiply = quat.multiply, glTransformQuat = vec3.transformQuat, glSlerp = quat.slerp;
 const glNormalize = quat.normalize, glSetAxisAngle = quat.setAxisAngle, glFromQuat = mat3.fromQuat, glFromEuler = quat.fromEuler;
 

@@ -313,6 +313,41 @@ describe('axis–angle and rotation vectors (slides 55, 63, 68)', () => {
     expect(one.toRotationVector()).toEqualVec3(new Vec3(0, 0, 0), 0);
   });
 
+  test('fromAxisAngle on a unit axis: sin and cos of the half angle within 2 ulps of Math.sin and Math.cos, on every branch', () => {
+    // |angle| ≤ π/2 computes sin and takes cos = √(1 − sin²); π/2 < |angle| ≤ π computes cos and takes
+    // sin = ±√(1 − cos²); larger angles call both. The boundaries and both signs of each are here.
+    const ulp = (v: number): number => 2 ** (Math.floor(Math.log2(Math.abs(v) || 1)) - 52);
+    const check = (t: number): void => {
+      const q = Quaternion.fromAxisAngle(X, t);
+      const s = Math.sin(t / 2), c = Math.cos(t / 2);
+      expect(Math.abs(q.x - s)).toBeLessThanOrEqual(2 * ulp(s));
+      expect(Math.abs(q.w - c)).toBeLessThanOrEqual(2 * ulp(c));
+      expect(Math.sign(q.x)).toBe(Math.sign(s));
+      expect(q.y === 0 && q.z === 0).toBe(true);
+      expect(q).toBeUnitQuaternion(2.3e-16);
+    };
+    const edges = [0, 1e-300, 1e-8, Math.PI / 2, Math.PI, 2 * Math.PI, 3 * Math.PI, 1e6];
+    for (const t of edges) for (const f of [1 - 2 ** -52, 1, 1 + 2 ** -52]) { check(t * f); check(-t * f); }
+    fc.assert(fc.property(real(-4 * Math.PI, 4 * Math.PI), (t) => check(t)), opts);
+    expect(Object.is(Quaternion.fromAxisAngle(X, -0).x, -0)).toBe(true);
+    // The slide-55 example exactly: 90° about Y.
+    expect(Quaternion.fromAxisAngle(Y, Math.PI / 2).toArray()).toEqual([0, Math.sin(Math.PI / 4), 0, Math.cos(Math.PI / 4)]);
+  });
+
+  test('fromAxisAngleInto returns out on every path and leaves it alone when it throws', () => {
+    const out = new Quaternion(1, 2, 3, 4);
+    for (const axis of [Y, new Vec3(0, 3, 0), new Vec3(0, 1e-200, 0), new Vec3(0, 1e200, 0)]) {
+      expect(Quaternion.fromAxisAngleInto(out, axis, 1)).toBe(out);
+      expect(out).toEqualQuaternion(Quaternion.fromAxisAngle(Y, 1), 1e-16);
+    }
+    const before = new Quaternion(1, 2, 3, 4);
+    for (const [axis, t] of [[Y, NaN], [Y, Infinity], [new Vec3(0, 3, 0), -Infinity], [new Vec3(NaN, 1, 0), 1], [new Vec3(0, Infinity, 0), 1], [new Vec3(0, 0, 0), 1]] as const) {
+      const o = Quaternion.from(before);
+      expect(() => Quaternion.fromAxisAngleInto(o, axis, t)).toThrow(RangeError);
+      expect(o).toEqualQuaternion(before, 0);
+    }
+  });
+
   test('zero or non-finite axes and angles are rejected', () => {
     expect(() => Quaternion.fromAxisAngle(new Vec3(0, 0, 0), 1)).toThrow(/axis must be a finite non-zero vector/);
     expect(() => Quaternion.fromAxisAngle(Y, Infinity)).toThrow(RangeError);
