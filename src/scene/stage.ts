@@ -123,6 +123,13 @@ export interface Stage {
   /** Asks for one frame; many calls before the next animation frame draw once. */
   requestRender(): void;
   /**
+   * Asks for one frame and calls `callback` once at its end, after the views are drawn (or in their
+   * place when there is no WebGL or the context is lost). DOM writes made there come after the frame's
+   * layout reads (the canvas and view sizes), so they do not force a layout inside the frame: the
+   * browser lays the page out once, after the frame's script. Dropped by `dispose()`.
+   */
+  afterDraw(callback: () => void): void;
+  /**
    * Calls `step(dtMs)` every animation frame until it returns false or the returned stop function is
    * called; each step is followed by a render. Used by play buttons only (nothing starts by itself).
    */
@@ -156,6 +163,7 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
   const resources: { dispose(): void }[] = [];
   const listeners: (() => void)[] = [];
   const animations = new Set<(dtMs: number) => boolean>();
+  const afterDrawCallbacks: (() => void)[] = [];
   let frameRequest = 0;
   let lastTime = 0;
   let disposed = false;
@@ -247,7 +255,12 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
     for (const step of [...animations]) if (!step(dt)) animations.delete(step);
     frameRequest = animations.size > 0 ? requestAnimationFrame(draw) : 0;
     if (animations.size === 0) lastTime = 0;
-    if (!renderer || contextLost) return;
+    if (renderer && !contextLost) drawViews(renderer);
+    // Callbacks asked for during these run after the next frame.
+    for (const callback of afterDrawCallbacks.splice(0)) callback();
+  }
+
+  function drawViews(renderer: WebGLRenderer): void {
     // The demo may have been built before its element was in the page (the <rotation-demo> element
     // mounts off-screen, then swaps it in): size the drawing buffer here rather than trusting that the
     // ResizeObserver ran first.
@@ -325,6 +338,11 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
       return view;
     },
     requestRender,
+    afterDraw(callback) {
+      if (disposed) return;
+      afterDrawCallbacks.push(callback);
+      requestRender();
+    },
     animate(step) {
       animations.add(step);
       requestRender();
@@ -343,6 +361,7 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
       if (frameRequest) cancelAnimationFrame(frameRequest);
       frameRequest = 0;
       animations.clear();
+      afterDrawCallbacks.length = 0;
       resizeObserver?.disconnect();
       for (const remove of listeners.splice(0)) remove();
       // three.js 0.187 keeps one shared lookup texture of its own for physically based materials

@@ -71,10 +71,14 @@ export function attachTrackball(element: HTMLElement, options: TrackballOptions)
   element.setAttribute('role', 'group');
   element.setAttribute('aria-label', options.label);
   let last: { x: number; y: number; id: number } | null = null;
+  // The element's height, read when a drag starts: read on every move, it forced a layout whenever the
+  // page had changed since the last frame (the demos write their readouts on each move).
+  let height = 0;
   options.listen(element, 'pointerdown', (event) => {
     const e = event as PointerEvent;
     if (e.button !== 0) return;
     last = { x: e.clientX, y: e.clientY, id: e.pointerId };
+    height = element.clientHeight;
     element.setPointerCapture?.(e.pointerId);
     e.preventDefault();
     element.focus({ preventScroll: true });
@@ -82,7 +86,7 @@ export function attachTrackball(element: HTMLElement, options: TrackballOptions)
   options.listen(element, 'pointermove', (event) => {
     const e = event as PointerEvent;
     if (!last || e.pointerId !== last.id) return;
-    const delta = trackballDelta(e.clientX - last.x, e.clientY - last.y, element.clientHeight, options.basis());
+    const delta = trackballDelta(e.clientX - last.x, e.clientY - last.y, height, options.basis());
     last = { x: e.clientX, y: e.clientY, id: e.pointerId };
     options.onRotate(delta);
   });

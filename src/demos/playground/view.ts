@@ -364,8 +364,12 @@ export const { mount } = defineDemo({
     );
     root.append(recapSection);
 
+    // The counts depend on the sequence only (recapRows runs every formula with a counting arithmetic,
+    // ~5 ms): computed once per sequence.
+    const recapCache = new Map<EulerSequence, ReturnType<typeof recapRows>>();
     function renderRecap(): void {
-      const rows = recapRows(state.seq);
+      let rows = recapCache.get(state.seq);
+      if (!rows) recapCache.set(state.seq, (rows = recapRows(state.seq)));
       const d = state.digits;
       const n = (v: number): string => formatNumber(v, d);
       const q = state.q;
@@ -487,7 +491,10 @@ export const { mount } = defineDemo({
       state = { ...state, q };
       changed = true;
       renderAll(source, options.dragging ?? false);
-      status.textContent = announce;
+      // A drag writes its words once, not on every move (each rewrite made the page relayout); a
+      // button pressed twice says its words again.
+      if (options.dragging) setText(status, announce);
+      else status.textContent = announce;
     }
 
     // While the model is dragged, the fields and the model follow every move, but the recap table, the
@@ -496,6 +503,7 @@ export const { mount } = defineDemo({
     let heavyTimer: ReturnType<typeof setTimeout> | undefined;
     function renderHeavy(): void {
       heavyTimer = undefined;
+      flushFields(); // in case no frame came (a hidden tab): the fields, recap and engines agree
       renderRecap();
       renderEngines();
       const hash = stateHash(state);
@@ -506,7 +514,18 @@ export const { mount } = defineDemo({
       }
     }
 
-    function renderAll(source: FieldUi | null, dragging = false): void {
+    // While dragging, the fields are written at the end of the 3D view's frame (stage.afterDraw), after
+    // the frame has read the view sizes: written in the pointer handler, they made that read lay the
+    // whole page out inside the frame's script (~3 ms: thirty text boxes change). Every move still
+    // updates every field, one frame later at most; the latest rotation wins when moves come faster.
+    let fieldsPending = false;
+    function flushFields(): void {
+      if (!fieldsPending) return;
+      fieldsPending = false;
+      renderFields(null);
+    }
+
+    function renderFields(source: FieldUi | null): void {
       for (const field of fields) {
         if (field === source) continue;
         field.render(state.q);
@@ -517,8 +536,21 @@ export const { mount } = defineDemo({
       const rv = state.q.toRotationVector();
       if (rotvecNote) setText(rotvecNote, `Length |v| = θ = ${formatNumber(rv.length(), state.digits)} rad = ${formatNumber(rv.length() * DEG_PER_RAD, 2)}°; direction = the axis.`);
       if (eulerDescription) setText(eulerDescription, describeSequence(state.seq));
-      view?.show(state.q);
       guide.update(state.q);
+    }
+
+    function renderAll(source: FieldUi | null, dragging = false): void {
+      if (dragging && view) {
+        if (!fieldsPending) {
+          fieldsPending = true;
+          view.stage.afterDraw(flushFields);
+        }
+      } else {
+        // A typed edit or a button: everything now (a drag move still waiting is superseded).
+        fieldsPending = false;
+        renderFields(source);
+      }
+      view?.show(state.q);
       if (heavyTimer !== undefined) clearTimeout(heavyTimer);
       if (dragging) heavyTimer = setTimeout(renderHeavy, 150);
       else renderHeavy();

@@ -43,6 +43,28 @@ describe('createStage without WebGL (happy-dom has none)', () => {
     stage.dispose();
   });
 
+  test('afterDraw asks for a frame and runs once at its end, also without WebGL; dispose drops it', () => {
+    const stage = createStage(document.createElement('div'), { label: 'x' });
+    const calls: string[] = [];
+    stage.afterDraw(() => calls.push('a'));
+    stage.afterDraw(() => {
+      calls.push('b');
+      stage.afterDraw(() => calls.push('c')); // asked for during a frame: the next frame's
+    });
+    expect(frames).toHaveLength(1);
+    frames.shift()!(16);
+    expect(calls).toEqual(['a', 'b']);
+    expect(frames).toHaveLength(1);
+    frames.shift()!(32);
+    expect(calls).toEqual(['a', 'b', 'c']);
+    expect(frames).toHaveLength(0);
+    stage.afterDraw(() => calls.push('never'));
+    stage.dispose();
+    for (const f of frames.splice(0)) f(48);
+    stage.afterDraw(() => calls.push('never'));
+    expect(calls).toEqual(['a', 'b', 'c']);
+  });
+
   test('animate runs its step every frame until it returns false, then stops asking for frames', () => {
     const stage = createStage(document.createElement('div'), { label: 'x' });
     let calls = 0;

@@ -69,3 +69,41 @@ describe('playground page wiring', () => {
     p.handle.dispose();
   });
 });
+
+describe('dragging the model', () => {
+  test('each move turns the model at once and writes every field at the end of that frame, as a typed edit would', async () => {
+    const { vi } = await import('vitest');
+    const frames: FrameRequestCallback[] = [];
+    vi.stubGlobal('requestAnimationFrame', (cb: FrameRequestCallback) => frames.push(cb));
+    vi.stubGlobal('cancelAnimationFrame', () => {});
+    try {
+      const p = setup({ q: '0,0,0,1' });
+      const runFrames = () => { for (const f of frames.splice(0)) f(16); };
+      runFrames();
+      const view = p.host.querySelector<HTMLElement>('[data-drag="trackball"]')!;
+      Object.defineProperty(view, 'clientHeight', { value: 400 });
+      const figure = view.closest<HTMLElement>('[data-model-quaternion]') ?? p.host.querySelector<HTMLElement>('[data-model-quaternion]')!;
+      const pointer = (type: string, x: number, y: number) => view.dispatchEvent(new PointerEvent(type, { bubbles: true, button: 0, pointerId: 1, clientX: x, clientY: y }));
+      pointer('pointerdown', 100, 100);
+      pointer('pointermove', 140, 110);
+      // The model follows the move now; the boxes wait for the frame.
+      const q = figure.dataset.modelQuaternion!.split(',').map(Number);
+      expect(q[3]).toBeLessThan(0.9999);
+      expect(p.values('components')).toEqual(['0', '0', '0', '1']);
+      pointer('pointermove', 180, 130); // a second move before the frame: the frame shows the latest
+      expect(frames.length).toBeGreaterThan(0);
+      runFrames();
+      const latest = figure.dataset.modelQuaternion!.split(',').map(Number);
+      const shown = p.values('components').map(Number);
+      shown.forEach((v, i) => expect(Math.abs(v - latest[i]!)).toBeLessThanOrEqual(5e-5));
+      // Every other field agrees with the components: the same as after typing them in.
+      const afterDrag = ['axisAngle', 'rotationVector', 'euler', 'matrix', 'rpy', 'algebraic'].map((id) => p.values(id));
+      p.type('components', 0, p.values('components')[0]!);
+      expect(['axisAngle', 'rotationVector', 'euler', 'matrix', 'rpy', 'algebraic'].map((id) => p.values(id))).toEqual(afterDrag);
+      pointer('pointerup', 180, 130);
+      p.handle.dispose();
+    } finally {
+      vi.unstubAllGlobals();
+    }
+  });
+});
