@@ -54,6 +54,9 @@ test('smoke: a WebGL canvas draws pixels that are not all one colour', async ({ 
   expect(stats.distinct).toBeGreaterThan(100);
   expect(stats.dominant).toBeLessThan(0.95);
   expect(stats.black).toBeLessThan(0.05);
+  // The page connected to the GPU from a worker while the demo's code loaded (src/scene/gpu-warmup.ts).
+  const loaded = await page.evaluate(() => performance.getEntriesByType('resource').map((e) => e.name));
+  expect(loaded.filter((url) => /gpu-warmup\.worker-[^/]*\.js$/.test(url)), 'the GPU warm-up worker').toHaveLength(1);
 });
 
 test('context budget: visiting every slide with a demo or an exercise forward and back never exceeds the WebGL context limit', async ({ page, consoleWatch }) => {
