@@ -1,6 +1,6 @@
 import { defineConfig } from '@playwright/test';
 // @ts-expect-error plain ES module without types, shared with scripts/ensure-browser.mjs
-import { findChromium, CHROMIUM_ARGS } from './scripts/browser.mjs';
+import { findChromium, E2E_CHROMIUM_ARGS } from './scripts/browser.mjs';
 
 import { BASE_URL, DEFAULT_VIEWPORT, E2E_PORT as PORT } from './tests/e2e/site-url';
 
@@ -22,7 +22,7 @@ export default defineConfig({
     browserName: 'chromium',
     launchOptions: {
       executablePath: browser?.path,
-      args: CHROMIUM_ARGS,
+      args: E2E_CHROMIUM_ARGS,
     },
     trace: 'off',
     screenshot: 'off',

@@ -59,3 +59,12 @@ export const CHROMIUM_ARGS = [
   '--no-first-run',
   '--no-sandbox',
 ];
+
+/**
+ * The end-to-end tests' flags: CHROMIUM_ARGS, and the page's text and boxes rasterized by Skia on the
+ * CPU instead of through SwiftShader's GL (WebGL still draws through SwiftShader). Measured on the
+ * demo contract and accessibility specs: the GPU process's CPU time fell from 103 s to 73 s and the
+ * specs' wall time from 2 min 21 s to 2 min 03 s, on 2 cores. Benchmarks keep CHROMIUM_ARGS, the
+ * browser a student with a software GPU would have.
+ */
+export const E2E_CHROMIUM_ARGS = [...CHROMIUM_ARGS, '--disable-gpu-rasterization'];
