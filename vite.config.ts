@@ -3,6 +3,9 @@ import { lecturePlugin } from './build/lecture-plugin.ts';
 import { exercisesPlugin } from './build/exercises-plugin.ts';
 import { offlinePlugin } from './build/offline-plugin.ts';
 
+/** Unit tests that need a module graph of their own (vi.mock, vi.resetModules, stubbed globals, customElements.define). */
+const ISOLATED_TESTS = ['tests/unit/demos/element.test.ts', 'tests/unit/demos/playground/view.test.ts', 'tests/unit/scene/gpu-warmup.test.ts', 'tests/unit/scene/stage.test.ts'];
+
 // Relative base: the built site works from any static host and any sub-path (e.g. GitHub Pages).
 export default defineConfig({
   base: './',
@@ -25,10 +28,18 @@ export default defineConfig({
   server: { port: 5173, strictPort: false },
   preview: { port: 4173, strictPort: false },
   test: {
-    include: ['tests/unit/**/*.test.ts'],
     setupFiles: ['tests/unit/setup.ts'],
     environment: 'node',
     benchmark: { include: ['tests/bench/**/*.bench.ts'] },
     testTimeout: 20000,
+    // Worker threads, and test files that share their worker's module cache: starting a fresh module
+    // graph for each of the 81 files was most of the run (70 s → 36 s on 2 cores, tests themselves
+    // about 29 s). The files that mock modules, stub globals or define custom elements get their own.
+    // `npm run bench` runs the benchmarks once, in the shared project.
+    pool: 'threads',
+    projects: [
+      { extends: true, test: { name: 'isolated', include: ISOLATED_TESTS } },
+      { extends: true, test: { name: 'shared', include: ['tests/unit/**/*.test.ts'], exclude: ISOLATED_TESTS, isolate: false } },
+    ],
   },
 });
