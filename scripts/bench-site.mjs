@@ -87,13 +87,14 @@ async function waitForServer() {
     } catch {}
     await new Promise((r) => setTimeout(r, 200));
   }
-  throw new Error(`the preview server did not start on ${BASE}`);
+  throw new Error(`the static server did not start on ${BASE}`);
 }
 
 async function main() {
-  // Vite's own CLI run by this Node (not through npx, whose child would outlive server.kill()).
-  const viteCli = fileURLToPath(new URL('../node_modules/vite/bin/vite.js', import.meta.url));
-  const server = spawn(process.execPath, [viteCli, 'preview', '--outDir', DIST, '--port', String(PORT), '--strictPort', '--host', '127.0.0.1', '--bypass-lock'], { stdio: 'ignore' });
+  // The strict static server the e2e tests use (a missing file is a 404, as on a real host; `vite
+  // preview` answers index.html for it, and Lighthouse then marked robots.txt invalid: SEO 91 vs 100).
+  const staticServer = fileURLToPath(new URL('./static-server.mjs', import.meta.url));
+  const server = spawn(process.execPath, [staticServer, '--dir', DIST, '--port', String(PORT), '--host', '127.0.0.1'], { stdio: 'ignore' });
   try {
     await waitForServer();
     const found = findChromium();
