@@ -34,6 +34,11 @@ export interface DemoMeta {
   /** What the demo shows, in words: printed in place of the demo and read by screen readers. */
   readonly description: string;
   readonly placeholder: PlaceholderHeights;
+  /**
+   * How the demo draws: `webgl` (a three.js stage) or `svg`. A WebGL demo's page connects to the GPU
+   * while its code downloads (src/scene/gpu-warmup.ts); an SVG demo does not wait for that.
+   */
+  readonly draws: 'webgl' | 'svg';
   /** The deep-link keys the demo reads (its `state.ts` parses them); everything else is ignored. */
   readonly keys: readonly DeepLinkKey[];
   /** A note after the keys in the README table (examples, what the demo page adds). */
@@ -49,6 +54,8 @@ export interface MetaSpec {
   readonly description: string;
   /** `[wide, medium, narrow]` in rem, measured on the demo's slide. */
   readonly placeholder: readonly [wide: number, medium: number, narrow: number];
+  /** Defaults to `webgl`. */
+  readonly draws?: 'webgl' | 'svg';
   /** Each deep-link key and what it accepts (Markdown, one line), in the order of the README table. */
   readonly keys: Readonly<Record<string, string>>;
   readonly keysNote?: string;
@@ -70,6 +77,7 @@ export function defineMeta(name: string, spec: MetaSpec): DemoMeta {
     label: spec.label ?? defaultLabel(spec.title),
     description: spec.description,
     placeholder: { wide, medium, narrow },
+    draws: spec.draws ?? 'webgl',
     keys: Object.entries(spec.keys).map(([key, doc]) => ({ key, doc })),
     ...(spec.keysNote === undefined ? {} : { keysNote: spec.keysNote }),
   };

@@ -3,7 +3,7 @@
  * what downloads three.js, so nothing imports a demo's view directly.
  */
 import { warmUpGpu } from '../scene/gpu-warmup';
-import type { DemoName } from './names';
+import { demoMeta, type DemoName } from './names';
 import type { MountDemo } from './types';
 
 type DemoModule = { mount: MountDemo };
@@ -17,13 +17,13 @@ function nextTask(): Promise<void> {
 
 /**
  * Loads a demo's module (downloading three.js the first time) and returns its `mount`. While the code
- * downloads, the page connects to the GPU off the main thread (gpu-warmup.ts), so the demo's first
- * WebGL context does not block the page.
+ * downloads, a WebGL demo's page connects to the GPU off the main thread (gpu-warmup.ts), so the
+ * demo's first context does not block the page; an SVG demo neither starts nor waits for that.
  */
 export async function loadDemo(name: DemoName): Promise<MountDemo> {
   const load = viewModules[`./${name}/view.ts`];
   if (!load) throw new Error(`The demo "${name}" has no view.ts in its folder`);
-  const [module] = await Promise.all([load(), warmUpGpu()]);
+  const [module] = await Promise.all([load(), demoMeta(name).draws === 'webgl' ? warmUpGpu() : undefined]);
   // Running three.js's modules is one task; building the demo starts a new one, so neither blocks long.
   await nextTask();
   return module.mount;

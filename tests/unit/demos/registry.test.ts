@@ -2,7 +2,7 @@
  * A demo is one folder: the names, titles, print descriptions, placeholder sizes and the README's
  * key table all come from the folders' meta.ts files.
  */
-import { readFileSync } from 'node:fs';
+import { readdirSync, readFileSync } from 'node:fs';
 import { describe, expect, test } from 'vitest';
 import { demoFolderNames } from '../../../build/demo-folders';
 import { deepLinkKeysTable } from '../../../src/demos/keys-table';
@@ -28,6 +28,15 @@ describe('the demo registry', () => {
     expect(isDemoName('no-such-demo')).toBe(false);
   });
 
+  test('a demo draws with WebGL exactly when its folder makes a three.js stage (it then warms the GPU up while loading)', () => {
+    for (const meta of DEMO_METAS) {
+      const folder = new URL(`../../../src/demos/${meta.name}/`, import.meta.url);
+      const code = readdirSync(folder).filter((f) => f.endsWith('.ts')).map((f) => readFileSync(new URL(f, folder), 'utf8')).join('\n');
+      expect(meta.draws, meta.name).toBe(/\bcreateStage\(/.test(code) ? 'webgl' : 'svg');
+    }
+    expect(DEMO_METAS.filter((m) => m.draws === 'svg').map((m) => m.name)).toEqual(['complex-plane']);
+  });
+
   test('the menu lists the demos in lecture order', () => {
     const slides = DEMO_METAS.map((m) => m.slide);
     expect(slides).toEqual([...slides].sort((a, b) => a - b));
@@ -39,14 +48,15 @@ describe('the demo registry', () => {
     expect(readme.includes(table), `README table out of date; it should read:\n${table}`).toBe(true);
   });
 
-  test('defineMeta fills in the label and the keys in their order', () => {
+  test('defineMeta fills in the label, the drawing (WebGL unless said) and the keys in their order', () => {
     expect(defaultLabel('Gimbal lock')).toBe('Gimbal lock demo');
     expect(defaultLabel('Double cover: q and −q')).toBe('Double cover demo: q and −q');
     const meta = defineMeta('fixture', { slide: 40, title: 'Fixture', description: 'd', placeholder: [30, 40, 50], keys: { b: 'second', a: 'first' } });
     expect(meta).toEqual({
       name: 'fixture', slide: 40, title: 'Fixture', label: 'Fixture demo', description: 'd',
-      placeholder: { wide: 30, medium: 40, narrow: 50 },
+      placeholder: { wide: 30, medium: 40, narrow: 50 }, draws: 'webgl',
       keys: [{ key: 'b', doc: 'second' }, { key: 'a', doc: 'first' }],
     });
+    expect(defineMeta('fixture', { slide: 40, title: 'Fixture', description: 'd', placeholder: [30, 40, 50], keys: {}, draws: 'svg' }).draws).toBe('svg');
   });
 });
