@@ -2,9 +2,7 @@ import { defineConfig } from 'vitest/config';
 import { lecturePlugin } from './build/lecture-plugin.ts';
 import { exercisesPlugin } from './build/exercises-plugin.ts';
 import { offlinePlugin } from './build/offline-plugin.ts';
-
-/** Unit tests that need a module graph of their own (vi.mock, vi.resetModules, stubbed globals, customElements.define). */
-const ISOLATED_TESTS = ['tests/unit/demos/element.test.ts', 'tests/unit/demos/playground/view.test.ts', 'tests/unit/scene/gpu-warmup.test.ts', 'tests/unit/scene/stage.test.ts'];
+import { ISOLATED_TESTS } from './tests/unit/isolated-tests.ts';
 
 // Relative base: the built site works from any static host and any sub-path (e.g. GitHub Pages).
 export default defineConfig({

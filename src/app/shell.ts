@@ -73,6 +73,9 @@ export function startApp(root: HTMLElement): void {
       main.removeAttribute('aria-busy');
     };
     markCurrentNav(route);
+    // The view's kind is known before its code arrives: main takes that view's width at once (the page
+    // does not shift sideways when the view replaces "Loading…"), and a not-found page drops the deck's.
+    main.dataset.view = route.kind;
     if (route.kind === 'notFound') {
       app.showNotFound(route.path, route.reason);
       settled();
@@ -88,9 +91,6 @@ export function startApp(root: HTMLElement): void {
     }
     current?.handle.dispose();
     current = undefined;
-    // The view's kind is known before its code arrives: main takes that view's width at once, so the
-    // page does not shift sideways when the view replaces "Loading…".
-    main.dataset.view = route.kind;
     main.replaceChildren(h('p', { class: 'loading', role: 'status' }, 'Loading…'));
     try {
       const module = await VIEW_MODULES[route.kind]();

@@ -329,8 +329,10 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
   // them on its own thread. The picture then waits, off the main thread, until a fence placed after
   // those commands signals (polled every SHADER_POLL_MS, at most SHADER_WAIT_MS), and each next frame
   // takes up as many programs as fit in SHADER_SLICE_MS before the first draw. Drawing at once made
-  // the first render wait for the whole compile inside one task: 250–800 ms with SwiftShader.
-  // Where the browser reports shader completion itself (KHR_parallel_shader_compile, on most GPUs),
+  // the first render wait for the whole compile inside one task: 250–800 ms with SwiftShader. The
+  // fence covers the GPU commands, not always the link: in some loads (slerp-nlerp, most materials)
+  // one slice still waited ~550 ms for a program; without KHR_parallel_shader_compile nothing reports
+  // that without blocking. Where the browser reports shader completion itself (KHR_parallel_shader_compile, on most GPUs),
   // three.js's compileAsync does the waiting.
   let pendingPrograms: { getUniforms(): unknown }[] | null = null;
   let waitingForShaders = false;
