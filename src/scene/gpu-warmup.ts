@@ -9,7 +9,7 @@
  * order (connect first, while the code downloads) still takes it off the main thread.
  */
 
-/** How long a demo waits for the warm-up at most: past this it makes its context anyway (no worse than without). */
+/** How long a demo waits for the warm-up at most: past this it makes its context anyway (no worse than without); the worker still ends when it reports. */
 export const GPU_WARMUP_TIMEOUT_MS = 1500;
 
 let warming: Promise<void> | null = null;
@@ -27,12 +27,15 @@ export function warmUpGpu(): Promise<void> {
     } catch {
       return resolve();
     }
+    // The demo stops waiting at the timeout, but the worker is ended only once it has reported: ended
+    // earlier, its script's request could be cut off mid-way (seen on a loaded machine, where the page's
+    // network then never went idle).
+    const timer = setTimeout(resolve, GPU_WARMUP_TIMEOUT_MS);
     const finish = (): void => {
       clearTimeout(timer);
       worker.terminate();
       resolve();
     };
-    const timer = setTimeout(finish, GPU_WARMUP_TIMEOUT_MS);
     worker.addEventListener('message', finish);
     worker.addEventListener('error', (event) => {
       event.preventDefault(); // a worker that cannot start is no page error: the stage simply connects itself

@@ -63,7 +63,9 @@ describe('warmUpGpu', () => {
     expect(done).toBe(false);
     await vi.advanceTimersByTimeAsync(1);
     expect(done).toBe(true);
-    expect(FakeWorker.made[0]!.terminated).toBe(true);
+    expect(FakeWorker.made[0]!.terminated, 'a late worker is not cut off mid-load').toBe(false);
+    FakeWorker.made[0]!.report();
+    expect(FakeWorker.made[0]!.terminated, 'and is ended once it reports').toBe(true);
 
     const again = await freshModule();
     let failed = false;
