@@ -2,7 +2,7 @@ import { defineConfig } from '@playwright/test';
 // @ts-expect-error plain ES module without types, shared with scripts/ensure-browser.mjs
 import { findChromium, E2E_CHROMIUM_ARGS } from './scripts/browser.mjs';
 
-import { BASE_URL, DEFAULT_VIEWPORT, E2E_PORT as PORT } from './tests/e2e/site-url';
+import { BASE_URL, DEFAULT_VIEWPORT, E2E_PORT as PORT, SERVICE_WORKERS } from './tests/e2e/site-url';
 
 const browser = findChromium() as { path: string } | undefined;
 // E2E_DIST lets several working copies of the build be tested side by side (default: dist/).
@@ -24,6 +24,10 @@ export default defineConfig({
       executablePath: browser?.path,
       args: E2E_CHROMIUM_ARGS,
     },
+    // The service worker precaches the whole site (about 200 files, 9 MB) in the background of every
+    // new context: about 1.4 s of CPU per test on two cores, for tests that never go offline. Only
+    // offline.spec.ts, which tests it, lets it register (see SERVICE_WORKERS in tests/e2e/site-url.ts).
+    serviceWorkers: SERVICE_WORKERS,
     trace: 'off',
     screenshot: 'off',
   },

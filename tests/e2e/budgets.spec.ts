@@ -8,6 +8,7 @@ import { demoFolderNames } from '../../build/demo-folders';
 
 const DEMO_NAMES = demoFolderNames();
 import { test, expect, openRoute } from './fixtures';
+import { SERVICE_WORKERS } from './site-url';
 
 const KB = 1024;
 const BUDGET = { textSlideJs: 80 * KB, demoPage: 250 * KB, css: 40 * KB };
@@ -53,7 +54,7 @@ const kb = (n: number) => `${(n / KB).toFixed(1)} KB`;
 test('a text slide loads at most 80 KB of JavaScript gzipped, without three.js', async ({ browser, baseURL }) => {
   for (const slide of [40, 47, 60]) {
     // A fresh context per slide: a cold cache, so everything the slide needs is counted.
-    const context = await browser.newContext();
+    const context = await browser.newContext({ serviceWorkers: SERVICE_WORKERS });
     const page = await context.newPage();
     const loaded = await measure(page, baseURL!, `#/slide/${slide}`, async () => {
       await expect(page.getByRole('heading', { level: 1 }).first()).toBeVisible();

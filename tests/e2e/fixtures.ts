@@ -9,7 +9,7 @@
  * it asks for, with no routes held and empty storage.
  */
 import { test as base, expect, type Page } from '@playwright/test';
-import { BASE_URL, DEFAULT_VIEWPORT } from './site-url';
+import { BASE_URL, DEFAULT_VIEWPORT, SERVICE_WORKERS, SERVICE_WORKER_BLOCKED } from './site-url';
 
 export interface ConsoleWatch {
   /** Messages collected so far (type: text). */
@@ -22,7 +22,8 @@ export const test = base.extend<{ consoleWatch: ConsoleWatch }>({
   consoleWatch: [
     async ({ page }, use, testInfo) => {
       const messages: string[] = [];
-      const allowed: RegExp[] = [];
+      // Playwright's own note when it blocks the service worker (not the site's).
+      const allowed: RegExp[] = [SERVICE_WORKER_BLOCKED];
       const onConsole = (msg: import('@playwright/test').ConsoleMessage): void => {
         const type = msg.type();
         if (type === 'error' || type === 'warning') messages.push(`${type}: ${msg.text()} (${msg.location().url})`);
@@ -57,7 +58,7 @@ export const pageSharingTest = test.extend<object, { workerPage: { page: Page | 
     // A test that crashed or closed the page leaves a new one for the next.
     if (!workerPage.page || workerPage.page.isClosed()) {
       await workerPage.page?.context().close().catch(() => {});
-      const context = await browser.newContext({ baseURL: BASE_URL, viewport: DEFAULT_VIEWPORT });
+      const context = await browser.newContext({ baseURL: BASE_URL, viewport: DEFAULT_VIEWPORT, serviceWorkers: SERVICE_WORKERS });
       workerPage.page = await context.newPage();
     }
     const page = workerPage.page;

@@ -59,6 +59,8 @@ async function checkOffline(page: Page, context: BrowserContext, expectedScope: 
 }
 
 test.describe('offline on a strict static host', () => {
+  // The one spec that lets the site's service worker register (the others block it: playwright.config.ts).
+  test.use({ serviceWorkers: 'allow' });
   // A first visit that precaches the whole site, then three routes offline: slower than most tests.
   test.slow();
   test('at the site root: the worker installs, and offline a slide, an exercise and a demo work', async ({ page, context, baseURL }) => {
@@ -70,7 +72,7 @@ test.describe('offline on a strict static host', () => {
   test('under a sub-path: the worker installs with that scope, and offline the site works', async ({ browser }) => {
     const host = await startStaticServer({ dir: DIST, prefix: SUB_PATH });
     try {
-      const context = await browser.newContext({ baseURL: host.url });
+      const context = await browser.newContext({ baseURL: host.url, serviceWorkers: 'allow' });
       const page = await context.newPage();
       const problems: string[] = [];
       page.on('console', (m) => (m.type() === 'error' || m.type() === 'warning') && problems.push(m.text()));

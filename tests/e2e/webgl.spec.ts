@@ -9,6 +9,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium, type Page } from '@playwright/test';
 import { test, expect, openRoute } from './fixtures';
+import { SERVICE_WORKER_BLOCKED } from './site-url';
 import { demoStats, pixelStats, waitForVisibleDemos } from './demo-pixels';
 import { discoverExercises } from '../../build/exercises/discover';
 import { demoFolderNames } from '../../build/demo-folders';
@@ -146,7 +147,7 @@ test.describe('with WebGL disabled (a separate browser started with --disable-we
       const problems: string[] = [];
       page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
       page.on('console', (m) => {
-        if (m.type() === 'error' || m.type() === 'warning') problems.push(`console ${m.type()}: ${m.text()}`);
+        if ((m.type() === 'error' || m.type() === 'warning') && !SERVICE_WORKER_BLOCKED.test(m.text())) problems.push(`console ${m.type()}: ${m.text()}`);
       });
       await run(page, problems);
       await page.close();
