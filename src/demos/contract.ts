@@ -11,7 +11,9 @@
  */
 import { h } from '../ui/dom';
 import { createLayout, type DemoLayout } from '../scene/layout';
-import { createStage, type Stage, type StageOptions } from '../scene/stage';
+// Only the types: a 3D demo hands its definition createStage itself (DemoDefinition.createStage), so an
+// SVG demo's chunk does not import the stage and three.js with it.
+import type { createStage, Stage, StageOptions } from '../scene/stage';
 import { createTimeline, type Timeline, type TimelineOptions } from '../scene/timeline';
 import type { DemoMeta } from './meta-types';
 import type { DemoHandle, DemoStateModule, MountDemo } from './types';
@@ -56,6 +58,11 @@ export interface DemoDefinition<S> {
   readonly meta: DemoMeta;
   readonly state: DemoStateModule<S>;
   readonly layout?: LayoutSpec | ((state: S, embedded: boolean) => LayoutSpec);
+  /**
+   * `createStage` from `scene/stage`, for a demo whose `build` calls `ctx.createStage`. The demo passes
+   * it so that three.js is in the 3D demos' chunks only, not in the contract every demo loads.
+   */
+  readonly createStage?: typeof createStage;
   build(context: DemoContext<S>): void;
 }
 
@@ -95,7 +102,10 @@ export function defineDemo<S>(definition: DemoDefinition<S>): DemoModule {
       container: wrapper ?? host,
       describe: (text) => layout.describe(problemsText ? `${text} ${problemsText}` : text),
       createStage(stageOptions) {
-        const stage = createStage(layout.figure, stageOptions);
+        if (!definition.createStage) {
+          throw new Error(`Demo "${definition.meta.name}": ctx.createStage needs defineDemo({ createStage }), imported from scene/stage.`);
+        }
+        const stage = definition.createStage(layout.figure, stageOptions);
         stages.push(stage);
         return stage;
       },

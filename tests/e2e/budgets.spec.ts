@@ -4,6 +4,7 @@
  */
 import { gzipSync } from 'node:zlib';
 import type { Page } from '@playwright/test';
+import type { DemoMeta } from '../../src/demos/meta-types';
 import { demoFolderNames } from '../../build/demo-folders';
 
 const DEMO_NAMES = demoFolderNames();
@@ -77,5 +78,8 @@ for (const name of DEMO_NAMES) {
     expect(loaded.foreign).toEqual([]);
     expect(loaded.js + loaded.css).toBeLessThanOrEqual(BUDGET.demoPage);
     expect(loaded.css).toBeLessThanOrEqual(BUDGET.css);
+    // An SVG demo (meta draws: 'svg') has no use for three.js: it loads only the 3D demos' chunks.
+    const { meta } = (await import(`../../src/demos/${name}/meta.ts`)) as { meta: DemoMeta };
+    expect(loaded.threeJs, `three.js loaded by ${name}`).toBe(meta.draws === 'webgl');
   });
 }

@@ -24,7 +24,7 @@ import {
   Vector3,
 } from 'three';
 import { Quaternion, Vec3, degToRad, type Vec3Like } from '../../math';
-import { placeCamera, setQuaternion } from '../../scene/stage';
+import { createStage, placeCamera, setQuaternion } from '../../scene/stage';
 import { button, checkbox, jumpButtons, presetSelect, slider, formatNumber, viewFromSlider } from '../../scene/controls';
 import { lineReadout, quaternionReadout } from '../../scene/readouts';
 import { createAircraft, createArrow, createLabel, createLights } from '../../scene/model';
@@ -62,6 +62,7 @@ const REDUCED_STEP_MS = 500;
 const HOLD_AT_360_MS = 1500;
 
 export const { mount } = defineDemo({
+  createStage,
   meta, state: doubleCoverState,
   layout: { viewCaptions: ['Model, belt and fixed plate'], classes: ['demo-double-cover'] },
   build(ctx) {

@@ -37,7 +37,7 @@ import { button, formatNumber, select, slider, type Slider } from '../../scene/c
 import { AXIS_COLORS, createAircraft, createAxes, createLabel, createLights } from '../../scene/model';
 import { numbersDisclosure, quaternionReadout, readout, vectorReadout } from '../../scene/readouts';
 import { attachTrackball, screenBasis } from '../../scene/trackball';
-import { disposeObject, placeCamera, setQuaternion } from '../../scene/stage';
+import { createStage, disposeObject, placeCamera, setQuaternion } from '../../scene/stage';
 import { defineDemo } from '../contract';
 import { meta } from './meta';
 import './style.css';
@@ -118,6 +118,7 @@ function buildRings(seq: IntrinsicEulerSequence): Ring[] {
 }
 
 export const { mount } = defineDemo({
+  createStage,
   meta, state: gimbalLockState,
   layout: { viewCaptions: ['Euler angles (gimbal)', 'Quaternion (drag me)'], classes: ['demo-gimbal', 'demo--wide'] },
   build(ctx) {

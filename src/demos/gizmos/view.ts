@@ -14,7 +14,7 @@ import { GridHelper, Vector3, type Sprite } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { Quaternion, Vec3, degToRad, type EulerSequence } from '../../math';
-import { placeCamera, setQuaternion } from '../../scene/stage';
+import { createStage, placeCamera, setQuaternion } from '../../scene/stage';
 import { button, checkbox, formatNumber, select } from '../../scene/controls';
 import { formatNumber as printNumber } from '../../notation/print';
 import { lineReadout, numbersDisclosure, quaternionReadout, readout, vectorReadout } from '../../scene/readouts';
@@ -49,6 +49,7 @@ const GIZMO_SIZE = 1.1;
 const SNAP = { rotateDeg: 15, translate: 0.25, scale: 0.25 } as const;
 
 export const { mount } = defineDemo({
+  createStage,
   meta, state: gizmosState,
   layout: { viewCaptions: ['3D editor view'], classes: ['demo-gizmos'] },
   build(ctx) {

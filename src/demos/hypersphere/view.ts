@@ -16,7 +16,7 @@ import { METHOD_COLOR } from '../../ui/palette';
 import { CatmullRomCurve3, Line, LineBasicMaterial, LineDashedMaterial, BufferGeometry, Mesh, MeshBasicMaterial, MeshStandardMaterial, SphereGeometry, TubeGeometry, Vector3, type Object3D } from 'three';
 import { Quaternion, Vec3, degToRad, type Vec3Like } from '../../math';
 import { formatQuaternion, formatNumber as printNumber } from '../../notation/print';
-import { placeCamera, setQuaternion, disposeObject } from '../../scene/stage';
+import { createStage, placeCamera, setQuaternion, disposeObject } from '../../scene/stage';
 import { button, jumpButtons, parameterSlider, presetSelect, select, slider, viewFromSlider } from '../../scene/controls';
 import { sweepTimeline, type SweepOptions } from '../../scene/timeline';
 import { lineReadout } from '../../scene/readouts';
@@ -59,6 +59,7 @@ const num = (v: number, digits: number): string => printNumber(v, { digits });
 const q4 = (q: Quaternion): string => formatQuaternion(q, { digits: 4 });
 
 export const { mount } = defineDemo({
+  createStage,
   meta,
   state: hypersphereState,
   layout: { viewCaptions: ['S³ projected from −1', 'The same rotation'], classes: ['demo--wide', 'demo-hypersphere'] },

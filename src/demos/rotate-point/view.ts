@@ -25,7 +25,7 @@ import {
 import { button, checkbox, formatNumber, select, slider, type Slider } from '../../scene/controls';
 import { createAxes, createLabel, createLights, createVectorArrow } from '../../scene/model';
 import { lineReadout, quaternionReadout } from '../../scene/readouts';
-import { placeCamera } from '../../scene/stage';
+import { createStage, placeCamera } from '../../scene/stage';
 import { defineDemo } from '../contract';
 import { meta } from './meta';
 
@@ -89,6 +89,7 @@ function vecText(v: Vec3Like, digits = 2): string {
 }
 
 export const { mount } = defineDemo({
+  createStage,
   meta, state: rotatePointState,
   build(ctx) {
     let state: RotatePointState = ctx.state;

@@ -30,7 +30,7 @@ import {
   Vector3,
 } from 'three';
 import { Quaternion, degToRad, radToDeg, type EulerSequence } from '../../math';
-import { placeCamera, setQuaternion, type StageView } from '../../scene/stage';
+import { createStage, placeCamera, setQuaternion, type StageView } from '../../scene/stage';
 import { button, checkbox, formatNumber, parameterSlider, select, slider, type Slider } from '../../scene/controls';
 import { lineReadout, numbersDisclosure, quaternionReadout } from '../../scene/readouts';
 import { createAircraft, createLabel, createLights } from '../../scene/model';
@@ -97,6 +97,7 @@ interface MethodView {
 const COMPARED: Readonly<Record<Method, Method>> = { lerp: 'slerp', nlerp: 'slerp', slerp: 'nlerp' };
 
 export const { mount } = defineDemo({
+  createStage,
   meta, state: slerpNlerpState,
   layout: { viewCaptions: METHODS.map((m) => METHOD_LABELS[m]), classes: ['demo-slerp'] },
   build(ctx) {

@@ -76,3 +76,26 @@ describe('defineDemo', () => {
     expect(log).toHaveLength(4);
   });
 });
+
+describe('defineDemo and the 3D stage', () => {
+  const state = { defaults: () => ({}), parse: () => ({ state: {}, problems: [] }) };
+
+  test('ctx.createStage calls the createStage the demo handed over, on the layout\'s figure', async () => {
+    const figures: HTMLElement[] = [];
+    const createStage = ((figure: HTMLElement) => (figures.push(figure), { dispose: () => log.push('stage disposed') })) as never;
+    const demo = defineDemo({ meta, state, createStage, build: (ctx) => void ctx.createStage({ label: 'x' }) });
+    const host = document.body.appendChild(document.createElement('div'));
+    const handle = await demo.mount(host, { embedded: false, state: {} });
+    expect(figures).toEqual([host.querySelector('.demo-figure')]);
+    handle.dispose();
+    expect(log).toEqual(['stage disposed']);
+  });
+
+  test('a demo that asks for a stage without handing over createStage gets a message that says what to add', async () => {
+    const demo = defineDemo({ meta, state, build: (ctx) => void ctx.createStage({ label: 'x' }) });
+    const host = document.body.appendChild(document.createElement('div'));
+    await expect(async () => demo.mount(host, { embedded: false, state: {} })).rejects.toThrow(
+      'Demo "fixture": ctx.createStage needs defineDemo({ createStage }), imported from scene/stage.',
+    );
+  });
+});
