@@ -1,13 +1,16 @@
 // A strict static file server, as real static hosts behave (nginx, GitHub Pages, python -m http.server):
 // a path that names no file is a 404, never index.html. `vite preview` answers index.html for any
 // missing path, which once hid a service worker that precached files the build had not written.
+// Text files (scripts, styles, HTML, SVG, XML) go out gzipped to a browser that accepts it, as GitHub
+// Pages, Netlify and a stock nginx with gzip on send them: what a student downloads is the gzip size.
 //
 // Library:  import { startStaticServer } from './scripts/static-server.mjs'
 // Command:  node scripts/static-server.mjs --dir dist --port 4317 [--host 127.0.0.1] [--prefix /course/rotations/]
-import { createReadStream, statSync } from 'node:fs';
+import { createReadStream, readFileSync, statSync } from 'node:fs';
 import { createServer } from 'node:http';
 import { extname, join, resolve, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { gzipSync } from 'node:zlib';
 
 /** Content types by extension; anything else is served as bytes. */
 export const CONTENT_TYPES = {
@@ -28,6 +31,31 @@ export const CONTENT_TYPES = {
   '.ttf': 'font/ttf',
   '.zip': 'application/zip',
 };
+
+/** The types sent gzipped (fonts and images are compressed already). */
+export const COMPRESSIBLE = new Set(['.html', '.js', '.mjs', '.css', '.json', '.webmanifest', '.xml', '.xsd', '.txt', '.svg']);
+
+/** True when the request's Accept-Encoding allows gzip (and does not refuse it with q=0). */
+export function acceptsGzip(header) {
+  return String(header ?? '')
+    .split(',')
+    .some((part) => {
+      const [coding, ...params] = part.trim().toLowerCase().split(';');
+      const q = params.map((p) => p.trim()).find((p) => p.startsWith('q='));
+      return (coding === 'gzip' || coding === '*') && (!q || Number(q.slice(2)) > 0);
+    });
+}
+
+/** Gzipped bodies by path, kept while the file's size and mtime stay the same (a rebuild changes them). */
+const gzipped = new Map();
+function gzippedFile(file, stat) {
+  const key = `${stat.size}:${stat.mtimeMs}`;
+  const cached = gzipped.get(file);
+  if (cached?.key === key) return cached.body;
+  const body = gzipSync(readFileSync(file));
+  gzipped.set(file, { key, body });
+  return body;
+}
 
 function fileAt(path) {
   try {
@@ -83,12 +111,23 @@ export function startStaticServer({ dir, port = 0, host = '127.0.0.1', prefix = 
       res.writeHead(404, { 'content-type': 'text/plain; charset=utf-8' }).end('Not found\n');
       return;
     }
-    res.writeHead(200, {
-      'content-type': CONTENT_TYPES[extname(file).toLowerCase()] ?? 'application/octet-stream',
-      'content-length': statSync(file).size,
+    const stat = statSync(file);
+    const type = extname(file).toLowerCase();
+    const headers = {
+      'content-type': CONTENT_TYPES[type] ?? 'application/octet-stream',
       // Like most static hosts: the browser revalidates, so a new build is picked up at once.
       'cache-control': 'no-cache',
-    });
+    };
+    if (COMPRESSIBLE.has(type)) {
+      headers.vary = 'accept-encoding';
+      if (acceptsGzip(req.headers['accept-encoding'])) {
+        const body = gzippedFile(file, stat);
+        res.writeHead(200, { ...headers, 'content-encoding': 'gzip', 'content-length': body.length });
+        res.end(req.method === 'HEAD' ? undefined : body);
+        return;
+      }
+    }
+    res.writeHead(200, { ...headers, 'content-length': stat.size });
     if (req.method === 'HEAD') res.end();
     else createReadStream(file).pipe(res);
   });
@@ -124,5 +163,5 @@ if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.ur
     host: argument(args, 'host', '127.0.0.1'),
     prefix: argument(args, 'prefix', '/'),
   });
-  console.log(`[static-server] serving ${dir} at ${url} (404 for missing files, no fallback)`);
+  console.log(`[static-server] serving ${dir} at ${url} (404 for missing files, no fallback; text gzipped)`);
 }
