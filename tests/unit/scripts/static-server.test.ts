@@ -52,7 +52,8 @@ describe('static-server', () => {
   });
 
   test('without gzip in Accept-Encoding (or with q=0) the file goes out as it is', async () => {
-    for (const headers of [{}, { 'accept-encoding': 'br' }, { 'accept-encoding': 'gzip;q=0, br' }]) {
+    const cases: Record<string, string>[] = [{}, { 'accept-encoding': 'br' }, { 'accept-encoding': 'gzip;q=0, br' }];
+    for (const headers of cases) {
       const res = await get('app.js', headers);
       expect(res.headers['content-encoding'], JSON.stringify(headers)).toBeUndefined();
       expect(res.body.toString()).toBe(SCRIPT);
