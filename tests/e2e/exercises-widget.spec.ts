@@ -54,6 +54,26 @@ test('identity-other: the sandwich typed as the product restates the question (n
   await expect(status(page)).toHaveText(/^Correct\. Every part is right\./);
 });
 
+test('left-90: Check pressed at once after typing and held past the preview delay still checks (the preview does not push the button away)', async ({ page }) => {
+  await open(page, 'left-90');
+  // The page's timers run on a paused clock, so the press comes before the preview's 250 ms delay
+  // has run out however slow the machine is.
+  await page.clock.install();
+  await page.clock.pauseAt(Date.now() + 1000);
+  await page.getByRole('textbox', { name: /^Answer/ }).fill('cos(45°) + sin(45°) j');
+  // Press Check before the preview (with its 12 rem 3D view) has appeared, hold it past the delay,
+  // release where the button was: as a quick student's mouse does.
+  const box = (await page.getByRole('button', { name: 'Check' }).boundingBox())!;
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.clock.runFor(600);
+  await expect(page.locator('.exercise-preview'), 'no preview while Check is held').toHaveText('');
+  await page.mouse.up();
+  await page.clock.runFor(100);
+  await expect(status(page)).toHaveText(/^Correct\./);
+  await expect(page.locator('.exercise-preview')).toContainText('x = 0, y = 0.707107, z = 0, w = 0.707107');
+});
+
 test('left-90: cos(45°) + sin(45°) j is right, and the preview shows it as a labelled quaternion and in 3D', async ({ page }) => {
   await open(page, 'left-90');
   await page.getByRole('textbox', { name: /^Answer/ }).fill('cos(45°) + sin(45°) j');

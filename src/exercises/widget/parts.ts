@@ -41,6 +41,12 @@ export interface PartEnv {
   readonly allow3d: boolean;
   /** Help texts already shown in this widget, with the id of their element: repeated help is shown once. */
   readonly helpShown?: Map<string, string>;
+  /**
+   * True while the Check button is pressed: a preview that appeared then (and with it a 3D view) would
+   * move the button away from the pointer between press and release, and the click would be lost.
+   * The preview waits; `check()` shows it anyway.
+   */
+  readonly previewsHeld?: () => boolean;
 }
 
 const PREVIEW_DELAY_MS = 250;
@@ -254,8 +260,12 @@ function textPart(part: AnswerPart, count: number, env: PartEnv): PartUI {
     showRotation(model.rotation ?? null);
   };
 
-  const update = () => {
+  const update = (now = false) => {
     timer = undefined;
+    if (!now && env.previewsHeld?.()) {
+      timer = setTimeout(() => update(), PREVIEW_DELAY_MS);
+      return;
+    }
     if (input.value === shown) return;
     shown = input.value;
     render(previewModel(part, input.value, env.params));
@@ -264,7 +274,7 @@ function textPart(part: AnswerPart, count: number, env: PartEnv): PartUI {
   input.addEventListener('input', () => {
     input.removeAttribute('aria-invalid');
     if (timer) clearTimeout(timer);
-    timer = setTimeout(update, PREVIEW_DELAY_MS);
+    timer = setTimeout(() => update(), PREVIEW_DELAY_MS);
   });
   input.addEventListener('keydown', (event) => {
     if (event.key === 'Enter' && (!multiline || event.ctrlKey || event.metaKey)) {
@@ -284,7 +294,7 @@ function textPart(part: AnswerPart, count: number, env: PartEnv): PartUI {
     },
     flush() {
       if (timer) clearTimeout(timer);
-      update();
+      update(true);
     },
     dispose() {
       disposed = true;

@@ -55,6 +55,7 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
   const uid = `ex${++widgetCount}-${exercise.id}`;
   let katexPromise: Promise<typeof import('katex')['default']> | undefined;
   let viewsPromise: Promise<typeof import('./rotation-view')> | undefined;
+  let checkPressed = false;
   const env: PartEnv = {
     uid,
     params: variant.params,
@@ -63,6 +64,7 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
     views: () => (viewsPromise ??= import('./rotation-view')),
     allow3d: options.allow3d !== false,
     helpShown: new Map(),
+    previewsHeld: () => checkPressed,
   };
 
   const headingTag = options.embedded ? 'h2' : 'h1';
@@ -298,6 +300,23 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
     }
     showProgress(progress);
   }
+
+  // While Check is pressed, the previews wait (PartEnv.previewsHeld): one that appeared between press
+  // and release, often with a 12 rem 3D view, pushed the button away from the pointer and the click was
+  // lost, with no verdict. A student who types and clicks within the preview's 250 ms delay hit it, and
+  // so did the e2e tests under load. Released just after the click is dispatched.
+  checkButton.addEventListener('pointerdown', () => {
+    checkPressed = true;
+    const release = (): void => {
+      window.removeEventListener('pointerup', release, true);
+      window.removeEventListener('pointercancel', release, true);
+      setTimeout(() => {
+        checkPressed = false;
+      }, 0);
+    };
+    window.addEventListener('pointerup', release, true);
+    window.addEventListener('pointercancel', release, true);
+  });
 
   form.addEventListener('submit', (event) => {
     event.preventDefault();

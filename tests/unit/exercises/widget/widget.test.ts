@@ -103,6 +103,35 @@ describe('exercise widget', () => {
     expect(preview.querySelector('mark')!.textContent).toBe('(');
   });
 
+  test('while Check is pressed the preview waits (it would push the button from under the pointer); the click shows it with the verdict', async () => {
+    mount();
+    type(fieldByName(/^Answer$/), '(1 + j)/sqrt(2)');
+    const preview = host.querySelector('.exercise-preview')!;
+    const check = button('Check');
+    check.dispatchEvent(new PointerEvent('pointerdown', { bubbles: true }));
+    await new Promise((r) => setTimeout(r, 320)); // past the preview's delay, the button still pressed
+    expect(preview.textContent, 'no preview between press and release').toBe('');
+    window.dispatchEvent(new PointerEvent('pointerup', { bubbles: true }));
+    check.click();
+    expect(preview.textContent, 'Check shows the preview it grades').toContain('x = 0, y = 0.707107, z = 0, w = 0.707107');
+    expect(statusText()).toMatch(/^Correct\./);
+    // Released: later typing gets its preview after the delay again.
+    await new Promise((r) => setTimeout(r, 0));
+    type(fieldByName(/^Answer$/), '(1 + j');
+    await new Promise((r) => setTimeout(r, 320));
+    expect(preview.getAttribute('data-state')).toBe('error');
+  });
+
+  test('a press on Check released elsewhere (no click) lets the held preview appear', async () => {
+    mount();
+    type(fieldByName(/^Answer$/), '(1 + j)/sqrt(2)');
+    button('Check').dispatchEvent(new PointerEvent('pointerdown', { bubbles: true }));
+    window.dispatchEvent(new PointerEvent('pointercancel', { bubbles: true }));
+    await new Promise((r) => setTimeout(r, 600));
+    expect(host.querySelector('.exercise-preview')!.textContent).toContain('x = 0, y = 0.707107');
+    expect(statusText(), 'nothing was graded').toBe('');
+  });
+
   test('hints are revealed one at a time', () => {
     mount();
     const hint = button(/^Show a hint/);
