@@ -42,9 +42,9 @@ export interface PartEnv {
   /** Help texts already shown in this widget, with the id of their element: repeated help is shown once. */
   readonly helpShown?: Map<string, string>;
   /**
-   * True while the Check button is pressed: a preview that appeared then (and with it a 3D view) would
-   * move the button away from the pointer between press and release, and the click would be lost.
-   * The preview waits; `check()` shows it anyway.
+   * True while a button under the fields (Check, a hint) is pressed: a preview that appeared then (and
+   * with it a 3D view) would move the button away from the pointer between press and release, and the
+   * click would be lost. The preview waits; `check()` shows it anyway.
    */
   readonly previewsHeld?: () => boolean;
 }

@@ -55,7 +55,7 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
   const uid = `ex${++widgetCount}-${exercise.id}`;
   let katexPromise: Promise<typeof import('katex')['default']> | undefined;
   let viewsPromise: Promise<typeof import('./rotation-view')> | undefined;
-  let checkPressed = false;
+  let buttonPressed = false;
   const env: PartEnv = {
     uid,
     params: variant.params,
@@ -64,7 +64,7 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
     views: () => (viewsPromise ??= import('./rotation-view')),
     allow3d: options.allow3d !== false,
     helpShown: new Map(),
-    previewsHeld: () => checkPressed,
+    previewsHeld: () => buttonPressed,
   };
 
   const headingTag = options.embedded ? 'h2' : 'h1';
@@ -90,11 +90,12 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
   const checkButton = h('button', { type: 'submit', class: 'exercise-button exercise-check' }, 'Check');
   const hintButton = h('button', { type: 'button', class: 'exercise-button exercise-button--secondary' });
   const solutionButton = h('button', { type: 'button', class: 'exercise-button exercise-button--secondary', hidden: true }, 'Show the worked solution');
+  const actions = h('div', { class: 'exercise-actions' }, checkButton, variant.hintsHtml.length ? hintButton : null, solutionButton);
   const form = h(
     'form',
     { class: 'exercise-form', novalidate: true, 'aria-labelledby': `${uid}-title` },
     ...parts.map((p) => p.element),
-    h('div', { class: 'exercise-actions' }, checkButton, variant.hintsHtml.length ? hintButton : null, solutionButton),
+    actions,
   );
   const status = h('div', { class: 'exercise-status', role: 'status', 'aria-live': 'polite', 'data-state': 'idle' });
   const hints = h('ol', { class: 'exercise-hints', 'aria-label': 'Hints' });
@@ -301,17 +302,18 @@ export function mountExerciseWidget(host: HTMLElement, exercise: Exercise, optio
     showProgress(progress);
   }
 
-  // While Check is pressed, the previews wait (PartEnv.previewsHeld): one that appeared between press
-  // and release, often with a 12 rem 3D view, pushed the button away from the pointer and the click was
-  // lost, with no verdict. A student who types and clicks within the preview's 250 ms delay hit it, and
-  // so did the e2e tests under load. Released just after the click is dispatched.
-  checkButton.addEventListener('pointerdown', () => {
-    checkPressed = true;
+  // While a button under the fields (Check, a hint, the solution) is pressed, the previews wait
+  // (PartEnv.previewsHeld): one that appeared between press and release, often with a 12 rem 3D view,
+  // pushed the button away from the pointer and the click was lost, with no verdict. A student who
+  // types and clicks within the preview's 250 ms delay hit it, and so did the e2e tests under load.
+  // Released just after the click is dispatched.
+  actions.addEventListener('pointerdown', () => {
+    buttonPressed = true;
     const release = (): void => {
       window.removeEventListener('pointerup', release, true);
       window.removeEventListener('pointercancel', release, true);
       setTimeout(() => {
-        checkPressed = false;
+        buttonPressed = false;
       }, 0);
     };
     window.addEventListener('pointerup', release, true);

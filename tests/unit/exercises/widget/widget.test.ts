@@ -122,6 +122,20 @@ describe('exercise widget', () => {
     expect(preview.getAttribute('data-state')).toBe('error');
   });
 
+  test('a press on the hint button holds the preview too; the hint then shows and the preview follows', async () => {
+    mount();
+    type(fieldByName(/^Answer$/), '(1 + j)/sqrt(2)');
+    const hint = button(/^Show a hint/);
+    hint.dispatchEvent(new PointerEvent('pointerdown', { bubbles: true }));
+    await new Promise((r) => setTimeout(r, 320));
+    expect(host.querySelector('.exercise-preview')!.textContent).toBe('');
+    window.dispatchEvent(new PointerEvent('pointerup', { bubbles: true }));
+    hint.click();
+    expect(host.querySelectorAll('.exercise-hint')).toHaveLength(1);
+    await new Promise((r) => setTimeout(r, 320));
+    expect(host.querySelector('.exercise-preview')!.textContent).toContain('x = 0, y = 0.707107');
+  });
+
   test('a press on Check released elsewhere (no click) lets the held preview appear', async () => {
     mount();
     type(fieldByName(/^Answer$/), '(1 + j)/sqrt(2)');
