@@ -4,12 +4,12 @@
  */
 import { gzipSync } from 'node:zlib';
 import type { Page } from '@playwright/test';
-import type { DemoMeta } from '../../src/demos/meta-types';
 import { demoFolderNames } from '../../build/demo-folders';
 
 const DEMO_NAMES = demoFolderNames();
 import { test, expect, openRoute } from './fixtures';
 import { SERVICE_WORKERS } from './site-url';
+import { demoMetaOf } from './site-routes';
 
 const KB = 1024;
 const BUDGET = { textSlideJs: 80 * KB, demoPage: 250 * KB, css: 40 * KB };
@@ -79,7 +79,6 @@ for (const name of DEMO_NAMES) {
     expect(loaded.js + loaded.css).toBeLessThanOrEqual(BUDGET.demoPage);
     expect(loaded.css).toBeLessThanOrEqual(BUDGET.css);
     // An SVG demo (meta draws: 'svg') has no use for three.js: it loads only the 3D demos' chunks.
-    const { meta } = (await import(`../../src/demos/${name}/meta.ts`)) as { meta: DemoMeta };
-    expect(loaded.threeJs, `three.js loaded by ${name}`).toBe(meta.draws === 'webgl');
+    expect(loaded.threeJs, `three.js loaded by ${name}`).toBe((await demoMetaOf(name)).draws === 'webgl');
   });
 }

@@ -2,6 +2,7 @@
 import { readdirSync } from 'node:fs';
 import { basename, dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import type { DemoMeta } from '../../src/demos/meta-types';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '../..');
 
@@ -19,4 +20,9 @@ export function exerciseIds(): string[] {
     .filter((f) => f.endsWith('.md') && basename(f) !== 'README.md')
     .map((f) => basename(f, '.md'))
     .sort();
+}
+
+/** A demo's metadata, from its src/demos/<name>/meta.ts (the demo's own file, not a copy). */
+export async function demoMetaOf(name: string): Promise<DemoMeta> {
+  return ((await import(`../../src/demos/${name}/meta.ts`)) as { meta: DemoMeta }).meta;
 }

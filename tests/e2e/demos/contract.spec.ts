@@ -8,9 +8,9 @@
  */
 import type { Locator, Page } from '@playwright/test';
 import { demoFolderNames, slidesWithDemo } from '../../../build/demo-folders';
-import type { DemoMeta } from '../../../src/demos/meta-types';
 import { test, expect, openRoute, goToRoute } from '../fixtures';
 import { demoNumbers, demoStats, pictureSettled, pixelStats } from '../demo-pixels';
+import { demoMetaOf } from '../site-routes';
 
 /** Holds the demo's code back until `release()`, so its placeholder can be measured. */
 async function holdDemoChunk(page: Page, name: string): Promise<() => void> {
@@ -106,8 +106,7 @@ async function everyControlFromTheKeyboard(page: Page, root: Locator): Promise<v
 
 /** The first documented deep-link key of a demo, from its meta.ts. */
 async function firstKey(name: string): Promise<string> {
-  const { meta } = (await import(`../../../src/demos/${name}/meta.ts`)) as { meta: DemoMeta };
-  const keys = meta.keys.map((k) => k.key);
+  const keys = (await demoMetaOf(name)).keys.map((k) => k.key);
   expect(keys.length, `${name} documents its deep-link keys`).toBeGreaterThan(0);
   return keys[0]!;
 }

@@ -1,5 +1,5 @@
 // @vitest-environment happy-dom
-import { afterEach, beforeEach, describe, expect, test } from 'vitest';
+import { afterEach, beforeEach, describe, expect, test, vi } from 'vitest';
 import { ProgressStore } from '../../../../src/exercises/progress';
 import { CONVENTION_TEXT, mountExerciseWidget, pickVariant, type WidgetHandle } from '../../../../src/exercises/widget/widget';
 import { LEFT_90, TWO_PARTS } from './fixture';
@@ -16,6 +16,7 @@ beforeEach(() => {
   storage = new FakeStorage();
 });
 afterEach(() => {
+  vi.useRealTimers();
   widget?.dispose();
   widget = undefined;
   host.remove();
@@ -103,45 +104,48 @@ describe('exercise widget', () => {
     expect(preview.querySelector('mark')!.textContent).toBe('(');
   });
 
-  test('while Check is pressed the preview waits (it would push the button from under the pointer); the click shows it with the verdict', async () => {
+  test('while Check is pressed the preview waits (it would push the button from under the pointer); the click shows it with the verdict', () => {
+    vi.useFakeTimers();
     mount();
     type(fieldByName(/^Answer$/), '(1 + j)/sqrt(2)');
     const preview = host.querySelector('.exercise-preview')!;
     const check = button('Check');
     check.dispatchEvent(new PointerEvent('pointerdown', { bubbles: true }));
-    await new Promise((r) => setTimeout(r, 320)); // past the preview's delay, the button still pressed
+    vi.advanceTimersByTime(320); // past the preview's delay, the button still pressed
     expect(preview.textContent, 'no preview between press and release').toBe('');
     window.dispatchEvent(new PointerEvent('pointerup', { bubbles: true }));
     check.click();
     expect(preview.textContent, 'Check shows the preview it grades').toContain('x = 0, y = 0.707107, z = 0, w = 0.707107');
     expect(statusText()).toMatch(/^Correct\./);
     // Released: later typing gets its preview after the delay again.
-    await new Promise((r) => setTimeout(r, 0));
+    vi.advanceTimersByTime(0);
     type(fieldByName(/^Answer$/), '(1 + j');
-    await new Promise((r) => setTimeout(r, 320));
+    vi.advanceTimersByTime(320);
     expect(preview.getAttribute('data-state')).toBe('error');
   });
 
-  test('a press on the hint button holds the preview too; the hint then shows and the preview follows', async () => {
+  test('a press on the hint button holds the preview too; the hint then shows and the preview follows', () => {
+    vi.useFakeTimers();
     mount();
     type(fieldByName(/^Answer$/), '(1 + j)/sqrt(2)');
     const hint = button(/^Show a hint/);
     hint.dispatchEvent(new PointerEvent('pointerdown', { bubbles: true }));
-    await new Promise((r) => setTimeout(r, 320));
+    vi.advanceTimersByTime(320);
     expect(host.querySelector('.exercise-preview')!.textContent).toBe('');
     window.dispatchEvent(new PointerEvent('pointerup', { bubbles: true }));
     hint.click();
     expect(host.querySelectorAll('.exercise-hint')).toHaveLength(1);
-    await new Promise((r) => setTimeout(r, 320));
+    vi.advanceTimersByTime(320);
     expect(host.querySelector('.exercise-preview')!.textContent).toContain('x = 0, y = 0.707107');
   });
 
-  test('a press on Check released elsewhere (no click) lets the held preview appear', async () => {
+  test('a press on Check released elsewhere (no click) lets the held preview appear', () => {
+    vi.useFakeTimers();
     mount();
     type(fieldByName(/^Answer$/), '(1 + j)/sqrt(2)');
     button('Check').dispatchEvent(new PointerEvent('pointerdown', { bubbles: true }));
     window.dispatchEvent(new PointerEvent('pointercancel', { bubbles: true }));
-    await new Promise((r) => setTimeout(r, 600));
+    vi.advanceTimersByTime(600);
     expect(host.querySelector('.exercise-preview')!.textContent).toContain('x = 0, y = 0.707107');
     expect(statusText(), 'nothing was graded').toBe('');
   });
