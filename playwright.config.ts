@@ -1,10 +1,10 @@
 import { defineConfig } from '@playwright/test';
 // @ts-expect-error plain ES module without types, shared with scripts/ensure-browser.mjs
-import { findChromium, E2E_CHROMIUM_ARGS } from './scripts/browser.mjs';
+import { findTestBrowser, E2E_CHROMIUM_ARGS } from './scripts/browser.mjs';
 
 import { BASE_URL, DEFAULT_VIEWPORT, E2E_PORT as PORT, SERVICE_WORKERS } from './tests/e2e/site-url';
 
-const browser = findChromium() as { path: string } | undefined;
+const browser = findTestBrowser() as { path: string } | undefined;
 // E2E_DIST lets several working copies of the build be tested side by side (default: dist/).
 const DIST = process.env.E2E_DIST ?? 'dist';
 

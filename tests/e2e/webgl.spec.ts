@@ -16,7 +16,7 @@ import { demoFolderNames } from '../../build/demo-folders';
 
 const DEMO_NAMES = demoFolderNames();
 // @ts-expect-error plain ES module without types, shared with playwright.config.ts
-import { findChromium, E2E_CHROMIUM_ARGS } from '../../scripts/browser.mjs';
+import { findTestBrowser, E2E_CHROMIUM_ARGS } from '../../scripts/browser.mjs';
 
 const SLIDES_DIR = join(dirname(fileURLToPath(import.meta.url)), '../../src/lecture/slides');
 const SLIDES = readdirSync(SLIDES_DIR)
@@ -139,7 +139,7 @@ for (const name of DEMO_NAMES.filter((n) => n !== 'complex-plane' && n !== 'rota
 test.describe('with WebGL disabled (a separate browser started with --disable-webgl --disable-3d-apis)', () => {
   async function withoutWebGL(baseURL: string, run: (page: Page, problems: string[]) => Promise<void>): Promise<void> {
     const browser = await chromium.launch({
-      executablePath: (findChromium() as { path: string } | undefined)?.path,
+      executablePath: (findTestBrowser() as { path: string } | undefined)?.path,
       args: [...E2E_CHROMIUM_ARGS, '--disable-webgl', '--disable-3d-apis'],
     });
     try {
