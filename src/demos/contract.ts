@@ -10,6 +10,7 @@
  *   run (last registered first), the stages free their GPU resources, the layout leaves the page.
  */
 import { h } from '../ui/dom';
+import { nextTask } from '../ui/next-task';
 import { createLayout, type DemoLayout } from '../scene/layout';
 // Only the types: a 3D demo hands its definition createStage itself (DemoDefinition.createStage), so an
 // SVG demo's chunk does not import the stage and three.js with it.
@@ -79,7 +80,7 @@ export function problemsNote(problems: readonly string[]): string {
 
 /** Defines a demo: `export const { meta, mount } = defineDemo({ meta, state, build })`. */
 export function defineDemo<S>(definition: DemoDefinition<S>): DemoModule {
-  const mount: MountDemo = (host, options) => {
+  const mountNow: MountDemo = (host, options) => {
     const parsed = definition.state.parse(options.state);
     const spec = typeof definition.layout === 'function' ? definition.layout(parsed.state, options.embedded) : (definition.layout ?? {});
     const wrapper = spec.wrapper ? h('div', { class: spec.wrapper }) : null;
@@ -142,5 +143,15 @@ export function defineDemo<S>(definition: DemoDefinition<S>): DemoModule {
     };
     return handle;
   };
+  // A 3D demo opens its WebGL context and renderer in one task and builds its scene in the next, so
+  // that neither is one long task (see prepareStage in scene/stage.ts).
+  const prepare = definition.createStage?.prepare;
+  const mount: MountDemo = prepare
+    ? async (host, options) => {
+        prepare();
+        await nextTask();
+        return mountNow(host, options);
+      }
+    : mountNow;
   return { meta: definition.meta, mount };
 }

@@ -3,17 +3,13 @@
  * what downloads three.js, so nothing imports a demo's view directly.
  */
 import { warmUpGpu } from '../scene/gpu-warmup';
+import { nextTask } from '../ui/next-task';
 import { demoMeta, type DemoName } from './names';
 import type { MountDemo } from './types';
 
 type DemoModule = { mount: MountDemo };
 
 const viewModules = import.meta.glob<DemoModule>('./*/view.ts');
-
-/** Resolves in a new task of the event loop (a microtask would run in the current one). */
-function nextTask(): Promise<void> {
-  return new Promise((resolve) => setTimeout(resolve, 0));
-}
 
 /**
  * Loads a demo's module (downloading three.js the first time) and returns its `mount`. While the code

@@ -43,18 +43,36 @@ export const MAX_PIXEL_RATIO = 2;
 export const SHADER_SLICE_MS = 25;
 /** how often the compile fence is asked, */
 export const SHADER_POLL_MS = 10;
-/** and the longest the picture waits for the fence. */
+/** how long the picture lets each new program link after the fence (see `waitForShaders`), */
+export const SHADER_LINK_MS = 30;
+/** and the longest the picture waits in all. */
 export const SHADER_WAIT_MS = 1000;
 
-/** Calls `done` once the GPU has run every command issued so far (a fence), or after SHADER_WAIT_MS; never blocks. */
-function waitForFence(gl: WebGL2RenderingContext, done: () => void): void {
+/**
+ * Calls `done` once the GPU has run every command issued so far (a fence) and then `programs` ×
+ * SHADER_LINK_MS more, or after SHADER_WAIT_MS in all, or at once when the context is lost; never blocks.
+ *
+ * Why the extra wait: the fence covers the compile commands but not the link, which ANGLE finishes on
+ * its own threads. Without KHR_parallel_shader_compile nothing says when a link is done without
+ * blocking, and the first program taken up then waits for all of them on the main thread. Measured in
+ * headless Chromium with SwiftShader at 1350×940, three loads each of slerp-nlerp, gizmos,
+ * double-cover and hypersphere (4–8 programs): with the fence alone, the longest `getUniforms`
+ * blocked 56–619 ms in 11 of 12 loads; with 30 ms per program after it, under 14 ms in 11 of 12 (one
+ * 63 ms); 45 ms per program did no better. The picture comes hardly later: the main thread would
+ * have spent most of that time waiting.
+ */
+export function waitForShaders(gl: WebGL2RenderingContext, programs: number, done: () => void): void {
   const fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
   gl.flush();
   const started = performance.now();
+  let signalledAt = fence ? 0 : started;
   const poll = (): void => {
-    const signalled = !fence || gl.isContextLost() || gl.getSyncParameter(fence, gl.SYNC_STATUS) === gl.SIGNALED;
-    if (!signalled && performance.now() - started < SHADER_WAIT_MS) return void setTimeout(poll, SHADER_POLL_MS);
-    if (fence && !gl.isContextLost()) gl.deleteSync(fence);
+    const now = performance.now();
+    const lost = gl.isContextLost();
+    if (!signalledAt && (lost || gl.getSyncParameter(fence!, gl.SYNC_STATUS) === gl.SIGNALED)) signalledAt = now;
+    const linked = signalledAt > 0 && now - signalledAt >= programs * SHADER_LINK_MS;
+    if (!lost && !linked && now - started < SHADER_WAIT_MS) return void setTimeout(poll, SHADER_POLL_MS);
+    if (fence && !lost) gl.deleteSync(fence);
     done();
   };
   setTimeout(poll, SHADER_POLL_MS);
@@ -174,6 +192,63 @@ export const NO_WEBGL_MESSAGE =
 /** The words shown while the context is lost. */
 export const CONTEXT_LOST_MESSAGE = 'The 3D view was interrupted (the graphics context was lost). It comes back by itself when the browser restores it.';
 
+/** A WebGL 2 context and its renderer, on their canvas. */
+interface OpenedRenderer {
+  readonly canvas: HTMLCanvasElement;
+  readonly gl: WebGL2RenderingContext;
+  readonly renderer: WebGLRenderer;
+}
+
+/**
+ * Opens a WebGL 2 context on `canvas` and a renderer on it, or null where WebGL 2 is missing. The
+ * context is got here, so a browser without WebGL gives null instead of three.js logging an error and
+ * throwing (three.js 0.187 needs WebGL 2).
+ */
+function openRenderer(canvas: HTMLCanvasElement): OpenedRenderer | null {
+  let gl: WebGL2RenderingContext | null = null;
+  try {
+    gl = canvas.getContext('webgl2', { antialias: true, alpha: false, powerPreference: 'default' });
+  } catch {
+    gl = null;
+  }
+  if (!gl) return null;
+  try {
+    const renderer = new WebGLRenderer({ canvas, context: gl, antialias: true });
+    renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO));
+    renderer.setScissorTest(true);
+    renderer.autoClear = true;
+    demoStats().liveContexts++;
+    return { canvas, gl, renderer };
+  } catch {
+    return null;
+  }
+}
+
+/** The renderer prepareStage made, until a stage takes it. */
+let spare: OpenedRenderer | null = null;
+
+function takeSpare(): OpenedRenderer | null {
+  const taken = spare;
+  spare = null;
+  if (taken && taken.gl.isContextLost()) {
+    demoStats().liveContexts--;
+    return null;
+  }
+  return taken;
+}
+
+/**
+ * Opens the next stage's WebGL context and renderer now, in a task of its own, so that building the
+ * demo (the next task) does not also pay for them: 43–89 ms of a 91–166 ms mount task in headless
+ * Chromium with SwiftShader, measured on slerp-nlerp, gizmos and hypersphere. The next `createStage`
+ * takes it; at most one is held (a second call keeps the first), and it counts as a live context.
+ */
+export function prepareStage(): void {
+  if (spare && !spare.gl.isContextLost()) return;
+  if (spare) takeSpare();
+  spare = typeof document === 'undefined' ? null : openRenderer(document.createElement('canvas'));
+}
+
 /**
  * Creates a stage inside `root` (the demo's figure element). Never throws when WebGL is missing:
  * `available` is false and the figure says so in words.
@@ -192,7 +267,7 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
 
   root.classList.add('demo-stage');
   const status = h('p', { class: 'demo-stage-status', role: 'status', hidden: true });
-  const canvas = h('canvas', { class: 'demo-canvas', role: 'img', 'aria-label': options.label });
+  let canvas = h('canvas', { class: 'demo-canvas', role: 'img', 'aria-label': options.label });
   root.prepend(canvas);
   root.append(status);
 
@@ -205,27 +280,16 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
   const sizeScratch = new Vector2();
   const reduceQuery = typeof matchMedia === 'function' ? matchMedia('(prefers-reduced-motion: reduce)') : null;
 
-  // Get the context ourselves, so a browser without WebGL gives null here instead of three.js logging
-  // an error and throwing. three.js 0.187 needs WebGL 2.
-  let renderer: WebGLRenderer | null = null;
-  let gl: WebGL2RenderingContext | null = null;
-  try {
-    gl = canvas.getContext('webgl2', { antialias: true, alpha: false, powerPreference: 'default' });
-  } catch {
-    gl = null;
+  const opened = takeSpare() ?? openRenderer(canvas);
+  const renderer: WebGLRenderer | null = opened?.renderer ?? null;
+  const gl: WebGL2RenderingContext | null = opened?.gl ?? null;
+  if (opened && opened.canvas !== canvas) {
+    // The spare's canvas takes the place and the name of the one made here.
+    for (const name of ['class', 'role', 'aria-label']) opened.canvas.setAttribute(name, canvas.getAttribute(name)!);
+    canvas.replaceWith(opened.canvas);
+    canvas = opened.canvas;
   }
-  if (gl) {
-    try {
-      renderer = new WebGLRenderer({ canvas, context: gl, antialias: true });
-      renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO));
-      renderer.setScissorTest(true);
-      renderer.autoClear = true;
-      stats.liveContexts++;
-      stats.created++;
-    } catch {
-      renderer = null;
-    }
-  }
+  if (opened) stats.created++;
   if (!renderer) {
     canvas.remove();
     showStatus(NO_WEBGL_MESSAGE);
@@ -326,13 +390,11 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
 
   // The first picture is prepared in short tasks instead of one long one. The first frame sizes the
   // drawing buffer and hands every shader of the scenes to the GPU process, which compiles and links
-  // them on its own thread. The picture then waits, off the main thread, until a fence placed after
-  // those commands signals (polled every SHADER_POLL_MS, at most SHADER_WAIT_MS), and each next frame
-  // takes up as many programs as fit in SHADER_SLICE_MS before the first draw. Drawing at once made
-  // the first render wait for the whole compile inside one task: 250–800 ms with SwiftShader. The
-  // fence covers the GPU commands, not always the link: in some loads (slerp-nlerp, most materials)
-  // one slice still waited ~550 ms for a program; without KHR_parallel_shader_compile nothing reports
-  // that without blocking. Where the browser reports shader completion itself (KHR_parallel_shader_compile, on most GPUs),
+  // them on its own threads. The picture then waits, off the main thread, for a fence placed after
+  // those commands and a time for the links to finish (waitForShaders), and each next frame takes up
+  // as many programs as fit in SHADER_SLICE_MS before the first draw. Drawing at once made the first
+  // render wait for the whole compile inside one task: 250–800 ms with SwiftShader. Where the browser
+  // reports shader completion itself (KHR_parallel_shader_compile, on most GPUs),
   // three.js's compileAsync does the waiting.
   let pendingPrograms: { getUniforms(): unknown }[] | null = null;
   let waitingForShaders = false;
@@ -352,7 +414,7 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
         requestRender();
       };
       if (parallel) void Promise.all(compiled).then(done, done);
-      else waitForFence(gl, done);
+      else waitForShaders(gl, pendingPrograms.length, done);
       return false;
     }
     const start = performance.now();
@@ -450,6 +512,10 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
   };
   return stage;
 }
+
+// The contract reaches prepareStage through the createStage a 3D demo hands it (it imports only the
+// stage's types, so that an SVG demo's chunk does not load three.js).
+createStage.prepare = prepareStage;
 
 /** How many textures of the views' scenes are on the GPU now. */
 function uploadedTextures(renderer: WebGLRenderer, views: readonly StageView[]): number {

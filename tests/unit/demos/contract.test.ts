@@ -91,6 +91,23 @@ describe('defineDemo and the 3D stage', () => {
     expect(log).toEqual(['stage disposed']);
   });
 
+  test('a createStage with prepare opens the context in one task and builds the demo in the next', async () => {
+    const createStage = Object.assign((() => (log.push('stage created'), { dispose: () => {} })) as never, {
+      prepare: () => log.push('prepared'),
+    });
+    const demo = defineDemo({ meta, state, createStage, build: (ctx) => (log.push('build'), void ctx.createStage({ label: 'x' })) });
+    const host = document.body.appendChild(document.createElement('div'));
+    let taskRan = false;
+    setTimeout(() => (taskRan = true), 0); // queued before the mount's own task
+    const mounting = demo.mount(host, { embedded: false, state: {} });
+    expect(log).toEqual(['prepared']);
+    expect(host.children).toHaveLength(0); // nothing built in this task
+    const handle = await mounting;
+    expect(taskRan).toBe(true);
+    expect(log).toEqual(['prepared', 'build', 'stage created']);
+    handle.dispose();
+  });
+
   test('a demo that asks for a stage without handing over createStage gets a message that says what to add', async () => {
     const demo = defineDemo({ meta, state, build: (ctx) => void ctx.createStage({ label: 'x' }) });
     const host = document.body.appendChild(document.createElement('div'));

@@ -1,7 +1,17 @@
 // @vitest-environment happy-dom
 import { afterEach, beforeEach, describe, expect, test, vi } from 'vitest';
 import { BoxGeometry, CanvasTexture, Group, Mesh, MeshStandardMaterial } from 'three';
-import { createStage, demoStats, disposeObject, NO_WEBGL_MESSAGE } from '../../../src/scene/stage';
+import {
+  createStage,
+  demoStats,
+  disposeObject,
+  NO_WEBGL_MESSAGE,
+  prepareStage,
+  SHADER_LINK_MS,
+  SHADER_POLL_MS,
+  SHADER_WAIT_MS,
+  waitForShaders,
+} from '../../../src/scene/stage';
 
 describe('createStage without WebGL (happy-dom has none)', () => {
   let frames: FrameRequestCallback[];
@@ -28,6 +38,17 @@ describe('createStage without WebGL (happy-dom has none)', () => {
     expect(figure.dataset.context).toBe('none');
     stage.dispose();
     expect(figure.querySelector('[role="status"]')).toBeNull();
+  });
+
+  test('prepareStage without WebGL holds nothing: the stage after it still says WebGL is missing', () => {
+    const live = demoStats().liveContexts;
+    prepareStage();
+    expect(demoStats().liveContexts).toBe(live);
+    const figure = document.createElement('div');
+    const stage = createStage(figure, { label: 'x' });
+    expect(stage.available).toBe(false);
+    expect(figure.querySelector('[role="status"]')?.textContent).toBe(NO_WEBGL_MESSAGE);
+    stage.dispose();
   });
 
   test('requestRender coalesces many calls into one animation frame', () => {
@@ -154,5 +175,66 @@ describe('disposeObject', () => {
     texture.addEventListener('dispose', () => disposed.push('texture'));
     disposeObject(group);
     expect(disposed.sort()).toEqual(['geometry', 'material', 'texture']);
+  });
+});
+
+describe('waitForShaders (no KHR_parallel_shader_compile: the links are not reported)', () => {
+  /** A WebGL 2 stand-in whose fence signals when `signal()` is called. */
+  function fakeGl() {
+    let signalled = false;
+    let lost = false;
+    const calls: string[] = [];
+    const gl = {
+      SYNC_GPU_COMMANDS_COMPLETE: 0x9117,
+      SYNC_STATUS: 0x9114,
+      SIGNALED: 0x9119,
+      UNSIGNALED: 0x9118,
+      fenceSync: () => (calls.push('fenceSync'), { fence: true }),
+      flush: () => void calls.push('flush'),
+      getSyncParameter: () => (signalled ? 0x9119 : 0x9118),
+      deleteSync: () => void calls.push('deleteSync'),
+      isContextLost: () => lost,
+    };
+    return { gl: gl as unknown as WebGL2RenderingContext, calls, signal: () => (signalled = true), lose: () => (lost = true) };
+  }
+  beforeEach(() => void vi.useFakeTimers());
+  afterEach(() => void vi.useRealTimers());
+
+  test('waits for the fence, then SHADER_LINK_MS per program, then calls done once and frees the fence', () => {
+    const { gl, calls, signal } = fakeGl();
+    const done = vi.fn();
+    waitForShaders(gl, 4, done);
+    expect(calls).toEqual(['fenceSync', 'flush']);
+    vi.advanceTimersByTime(200);
+    expect(done).not.toHaveBeenCalled(); // the fence has not signalled
+    signal();
+    vi.advanceTimersByTime(SHADER_POLL_MS);
+    vi.advanceTimersByTime(4 * SHADER_LINK_MS - SHADER_POLL_MS);
+    expect(done).not.toHaveBeenCalled(); // the links' time is not over yet
+    vi.advanceTimersByTime(2 * SHADER_POLL_MS);
+    expect(done).toHaveBeenCalledTimes(1);
+    expect(calls).toEqual(['fenceSync', 'flush', 'deleteSync']);
+    vi.advanceTimersByTime(SHADER_WAIT_MS);
+    expect(done).toHaveBeenCalledTimes(1);
+  });
+
+  test('never waits longer than SHADER_WAIT_MS in all, even if the fence never signals', () => {
+    const { gl } = fakeGl();
+    const done = vi.fn();
+    waitForShaders(gl, 50, done);
+    vi.advanceTimersByTime(SHADER_WAIT_MS - SHADER_POLL_MS);
+    expect(done).not.toHaveBeenCalled();
+    vi.advanceTimersByTime(2 * SHADER_POLL_MS);
+    expect(done).toHaveBeenCalledTimes(1);
+  });
+
+  test('a lost context ends the wait at the next poll, without touching the fence', () => {
+    const { gl, calls, lose } = fakeGl();
+    const done = vi.fn();
+    waitForShaders(gl, 6, done);
+    lose();
+    vi.advanceTimersByTime(SHADER_POLL_MS);
+    expect(done).toHaveBeenCalledTimes(1);
+    expect(calls).not.toContain('deleteSync');
   });
 });
