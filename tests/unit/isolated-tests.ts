@@ -9,6 +9,7 @@ export const ISOLATED_TESTS = [
   'tests/unit/demos/playground/view.test.ts',
   'tests/unit/scene/gpu-warmup.test.ts',
   'tests/unit/scene/stage.test.ts',
+  'tests/unit/ui/next-task.test.ts',
 ];
 
 /** What makes a test file need its own module graph. */

@@ -5,6 +5,13 @@ import '../matchers';
 import { real, RUNS, unitQuat, vec } from './arbitraries';
 
 const opts = { numRuns: RUNS };
+/**
+ * What double rounding leaves of MᵀM − I for a matrix built from a unit quaternion or by Gram–Schmidt:
+ * each entry of M carries about 2 ulp, and an entry of MᵀM sums three products, so a few ulp of 1.
+ * Measured over 300 000 cases: toMatrix3 up to 6 ε, orthonormalize up to 4 ε. The bound was 1e-15
+ * (4.5 ε), which failed once in 2446 cases (q = −0.7999 j + 0.6001 k: 5 ε).
+ */
+const ROUNDING = 8 * Number.EPSILON;
 const mat = fc.array(real(-3, 3), { minLength: 9, maxLength: 9 }).map((a) => Mat3.fromArray(a));
 
 describe('Mat3 (slides 62, 66)', () => {
@@ -45,7 +52,7 @@ describe('Mat3 (slides 62, 66)', () => {
     fc.assert(fc.property(unitQuat, (q) => {
       const m = q.toMatrix3();
       expect(m.isRotation()).toBe(true);
-      expect(m.transpose().mul(m).equals(Mat3.identity(), 1e-15)).toBe(true);
+      expect(m.transpose().mul(m).equals(Mat3.identity(), ROUNDING)).toBe(true);
       expect(m.transpose().equals(q.conjugate().toMatrix3(), 1e-15)).toBe(true);
     }), opts);
   });
@@ -56,7 +63,7 @@ describe('Mat3 (slides 62, 66)', () => {
       const a = m.toArray().map((v, n) => v + noise[n]);
       const drifted = Mat3.fromArray(a);
       const r = drifted.orthonormalize();
-      expect(r.orthonormalityError()).toBeLessThanOrEqual(1e-15);
+      expect(r.orthonormalityError()).toBeLessThanOrEqual(ROUNDING);
       expect(r.determinant()).toBeCloseTo(1, 14);
       expect(r.axisX()).toEqualVec3(drifted.axisX().normalize(), 1e-15);
       expect(Quaternion.fromMatrix3(r)).toEqualRotation(q, 1e-2);
