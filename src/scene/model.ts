@@ -8,6 +8,7 @@ import type { LabelInfo } from './labels';
 import {
   AmbientLight,
   BoxGeometry,
+  type BufferGeometry,
   CanvasTexture,
   ConeGeometry,
   CylinderGeometry,
@@ -21,6 +22,7 @@ import {
   SRGBColorSpace,
   type Object3D,
 } from 'three';
+import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js';
 import { Quaternion, Vec3, type Vec3Like } from '../math';
 
 /** Axis colours (X red, Y green, Z blue, the convention of three.js helpers and most editors), as in the page's --x/--y/--z. */
@@ -45,16 +47,14 @@ export function createAircraft(): Group {
   const noseCone = new Mesh(new ConeGeometry(0.16, 0.45, 20), nose);
   noseCone.rotation.x = Math.PI / 2;
   noseCone.position.z = 1.02;
-  const wings = new Mesh(new BoxGeometry(2.0, 0.05, 0.42), wing);
-  wings.position.set(0, -0.02, 0.1);
-  const tailPlane = new Mesh(new BoxGeometry(0.8, 0.04, 0.22), wing);
-  tailPlane.position.set(0, 0, -0.68);
+  // Wings and tail plane: one mesh (one draw call) of the same material.
+  const wings = new Mesh(mergeInto([new BoxGeometry(2.0, 0.05, 0.42).translate(0, -0.02, 0.1), new BoxGeometry(0.8, 0.04, 0.22).translate(0, 0, -0.68)]), wing);
   const tailFin = new Mesh(new BoxGeometry(0.05, 0.42, 0.28), fin);
   tailFin.position.set(0, 0.25, -0.66);
   const cockpit = new Mesh(new SphereGeometry(0.12, 16, 12), canopy);
   cockpit.scale.set(1, 0.8, 1.8);
   cockpit.position.set(0, 0.12, 0.45);
-  plane.add(fuselage, noseCone, wings, tailPlane, tailFin, cockpit);
+  plane.add(fuselage, noseCone, wings, tailFin, cockpit);
   return plane;
 }
 
@@ -126,17 +126,37 @@ export function createVectorArrow(color: number, radius = 0.022): { group: Group
   };
 }
 
-/** An arrow from the origin along +Y of `length`, in `color` (rotate or place the returned group). */
+/**
+ * An arrow from the origin along +Y of `length`, in `color` (rotate or place the returned group).
+ * Shaft and head are one geometry, so one draw call: the playground alone draws six of these per
+ * frame, and each mesh costs three.js its own program set-up and uniform uploads.
+ */
 export function createArrow(length: number, color: number, radius = 0.025): Group {
+  return arrowOn(arrowGeometry(length, radius), color);
+}
+
+/** An arrow mesh on `geometry` (from arrowGeometry), in a group to rotate or place. */
+function arrowOn(geometry: BufferGeometry, color: number): Group {
   const group = new Group();
-  const material = new MeshStandardMaterial({ color, roughness: 0.5 });
-  const headLength = Math.min(0.25, length * 0.3);
-  const shaft = new Mesh(new CylinderGeometry(radius, radius, length - headLength, 10), material);
-  shaft.position.y = (length - headLength) / 2;
-  const head = new Mesh(new ConeGeometry(radius * 3, headLength, 14), material);
-  head.position.y = length - headLength / 2;
-  group.add(shaft, head);
+  group.add(new Mesh(geometry, new MeshStandardMaterial({ color, roughness: 0.5 })));
   return group;
+}
+
+/** The geometry of createArrow: shaft and head merged, along +Y from the origin. */
+function arrowGeometry(length: number, radius: number): BufferGeometry {
+  const headLength = Math.min(0.25, length * 0.3);
+  const shaft = new CylinderGeometry(radius, radius, length - headLength, 10).translate(0, (length - headLength) / 2, 0);
+  const head = new ConeGeometry(radius * 3, headLength, 14).translate(0, length - headLength / 2, 0);
+  return mergeInto([shaft, head]);
+}
+
+/** One geometry of `parts` (indexed three.js primitives, already placed), which are freed. */
+function mergeInto(parts: BufferGeometry[]): BufferGeometry {
+  const merged = mergeGeometries(parts);
+  for (const part of parts) part.dispose();
+  // Only if the parts' attributes differ: every caller passes primitives with position, normal and uv.
+  if (!merged) throw new Error('model.ts: scene parts with different attributes cannot be merged');
+  return merged;
 }
 
 const CSS_COLORS = { x: AXIS_COLOR.x.css, y: AXIS_COLOR.y.css, z: AXIS_COLOR.z.css } as const;
@@ -148,10 +168,12 @@ const CSS_COLORS = { x: AXIS_COLOR.x.css, y: AXIS_COLOR.y.css, z: AXIS_COLOR.z.c
 export function createAxes(length = 1.6, options: { letters?: boolean; prefix?: string } = {}): Group {
   const axes = new Group();
   axes.name = 'axes';
-  const x = createArrow(length, AXIS_COLORS.x);
+  // The three arrows share one geometry (disposing it again is harmless: three.js frees it once).
+  const geometry = arrowGeometry(length, 0.025);
+  const x = arrowOn(geometry, AXIS_COLORS.x);
   x.rotation.z = -Math.PI / 2; // +Y arrow laid along +X (drawing only)
-  const y = createArrow(length, AXIS_COLORS.y);
-  const z = createArrow(length, AXIS_COLORS.z);
+  const y = arrowOn(geometry, AXIS_COLORS.y);
+  const z = arrowOn(geometry, AXIS_COLORS.z);
   z.rotation.x = Math.PI / 2;
   axes.add(x, y, z);
   if (options.letters !== false) {
