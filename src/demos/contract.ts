@@ -143,12 +143,12 @@ export function defineDemo<S>(definition: DemoDefinition<S>): DemoModule {
     };
     return handle;
   };
-  // A 3D demo opens its WebGL context and renderer in one task and builds its scene in the next, so
-  // that neither is one long task (see prepareStage in scene/stage.ts).
+  // A 3D demo opens its WebGL context in one task, its renderer in the next and builds its scene in a
+  // third, so that none of them is one long task (see prepareStage in scene/stage.ts).
   const prepare = definition.createStage?.prepare;
   const mount: MountDemo = prepare
     ? async (host, options) => {
-        prepare();
+        await prepare();
         await nextTask();
         return mountNow(host, options);
       }

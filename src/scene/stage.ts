@@ -34,13 +34,14 @@ import {
 } from 'three';
 import type { QuaternionLike } from '../math';
 import { h } from '../ui/dom';
+import { nextTask } from '../ui/next-task';
 import './demo.css';
 
 /** Highest device pixel ratio the stage renders at: sharper costs fill rate for little gain. */
 export const MAX_PIXEL_RATIO = 2;
 
-/** Before the first picture (see `shadersReady` in createStage): the main-thread time one frame spends taking up compiled shaders, */
-export const SHADER_SLICE_MS = 25;
+/** Before the first picture (see `shadersReady` in createStage): the main-thread time one frame spends handing shaders over or taking up compiled ones (12 ms stays under the 50 ms long-task line at Lighthouse's 4× slower phone CPU), */
+export const SHADER_SLICE_MS = 12;
 /** how often the compile fence is asked, */
 export const SHADER_POLL_MS = 10;
 /** how long the picture lets each new program link after the fence (see `waitForShaders`), */
@@ -76,6 +77,19 @@ export function waitForShaders(gl: WebGL2RenderingContext, programs: number, don
     done();
   };
   setTimeout(poll, SHADER_POLL_MS);
+}
+
+/**
+ * Takes items off the front of `queue` and runs them until it is empty or `budgetMs` has passed (at
+ * least one item, so a slow one still moves on); true once the queue is empty.
+ */
+export function runSlice<T>(queue: T[], run: (item: T) => void, budgetMs = SHADER_SLICE_MS, now: () => number = () => performance.now()): boolean {
+  const start = now();
+  do {
+    if (queue.length === 0) break;
+    run(queue.shift()!);
+  } while (now() - start < budgetMs);
+  return queue.length === 0;
 }
 
 /** Counters for tests and the site benchmark, on `window.__demoStats`. */
@@ -200,21 +214,26 @@ interface OpenedRenderer {
 }
 
 /**
- * Opens a WebGL 2 context on `canvas` and a renderer on it, or null where WebGL 2 is missing. The
- * context is got here, so a browser without WebGL gives null instead of three.js logging an error and
- * throwing (three.js 0.187 needs WebGL 2).
+ * A WebGL 2 context on `canvas`, or null where WebGL 2 is missing. The context is got here, so a
+ * browser without WebGL gives null instead of three.js logging an error and throwing (three.js 0.187
+ * needs WebGL 2).
  */
-function openRenderer(canvas: HTMLCanvasElement): OpenedRenderer | null {
-  let gl: WebGL2RenderingContext | null = null;
+function openContext(canvas: HTMLCanvasElement): WebGL2RenderingContext | null {
   try {
-    gl = canvas.getContext('webgl2', { antialias: true, alpha: false, powerPreference: 'default' });
+    return canvas.getContext('webgl2', { antialias: true, alpha: false, powerPreference: 'default' });
   } catch {
-    gl = null;
+    return null;
   }
-  if (!gl) return null;
+}
+
+/**
+ * A renderer on the context `gl` of `canvas`, or null if three.js cannot set up on it. The drawing
+ * buffer keeps the canvas's default size until the first frame sizes it (`resize` in createStage):
+ * sizing it here too would allocate it twice.
+ */
+function rendererOn(canvas: HTMLCanvasElement, gl: WebGL2RenderingContext): OpenedRenderer | null {
   try {
     const renderer = new WebGLRenderer({ canvas, context: gl, antialias: true });
-    renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO));
     renderer.setScissorTest(true);
     renderer.autoClear = true;
     demoStats().liveContexts++;
@@ -222,6 +241,12 @@ function openRenderer(canvas: HTMLCanvasElement): OpenedRenderer | null {
   } catch {
     return null;
   }
+}
+
+/** openContext then rendererOn, in one task (for a stage made without prepareStage). */
+function openRenderer(canvas: HTMLCanvasElement): OpenedRenderer | null {
+  const gl = openContext(canvas);
+  return gl ? rendererOn(canvas, gl) : null;
 }
 
 /** The renderer prepareStage made, until a stage takes it. */
@@ -237,16 +262,31 @@ function takeSpare(): OpenedRenderer | null {
   return taken;
 }
 
+/** The preparation under way, so that a second call waits for it instead of opening another context. */
+let preparing: Promise<void> | null = null;
+
 /**
- * Opens the next stage's WebGL context and renderer now, in a task of its own, so that building the
- * demo (the next task) does not also pay for them: 43–89 ms of a 91–166 ms mount task in headless
- * Chromium with SwiftShader, measured on slerp-nlerp, gizmos and hypersphere. The next `createStage`
- * takes it; at most one is held (a second call keeps the first), and it counts as a live context.
+ * Opens the next stage's WebGL context now, and its renderer in the next task, so that building the
+ * demo (after the returned promise) pays for neither. Measured in headless Chromium with SwiftShader
+ * at a phone's size on gizmos: the context took about 30 ms and three.js's renderer 17 ms of what
+ * was one 54–72 ms task (and before that, of the mount task). The next `createStage` takes it; at
+ * most one is held (a second call keeps the first), and it counts as a live context.
  */
-export function prepareStage(): void {
-  if (spare && !spare.gl.isContextLost()) return;
+export function prepareStage(): Promise<void> {
+  if (spare && !spare.gl.isContextLost()) return Promise.resolve();
   if (spare) takeSpare();
-  spare = typeof document === 'undefined' ? null : openRenderer(document.createElement('canvas'));
+  if (typeof document === 'undefined') return Promise.resolve();
+  preparing ??= (async () => {
+    const canvas = document.createElement('canvas');
+    const gl = openContext(canvas);
+    if (gl) {
+      await nextTask();
+      spare = rendererOn(canvas, gl);
+    }
+  })().finally(() => {
+    preparing = null;
+  });
+  return preparing;
 }
 
 /**
@@ -309,6 +349,7 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
     listen(canvas, 'webglcontextrestored', () => {
       contextLost = false;
       pendingPrograms = null; // the restored context has no programs: prepare them in slices again
+      compileQueue = programsBefore = null;
       waitingForShaders = false;
       showStatus(null);
       root.dataset.context = 'ok';
@@ -327,9 +368,9 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
     if (width === 0 || height === 0) return;
     const ratio = Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO);
     const size = renderer.getSize(sizeScratch);
-    if (size.x === width && size.y === height && renderer.getPixelRatio() === ratio) return; // setSize would clear the buffer
-    renderer.setPixelRatio(ratio);
-    renderer.setSize(width, height, false);
+    if (size.x === width && size.y === height && renderer.getPixelRatio() === ratio) return; // resizing clears the buffer
+    // Size and ratio in one call: setPixelRatio then setSize would allocate the drawing buffer twice.
+    renderer.setDrawingBufferSize(width, height, ratio);
   }
 
   function draw(now: number): void {
@@ -388,38 +429,51 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
     root.dataset.textures = String(memory.textures);
   }
 
-  // The first picture is prepared in short tasks instead of one long one. The first frame sizes the
-  // drawing buffer and hands every shader of the scenes to the GPU process, which compiles and links
-  // them on its own threads. The picture then waits, off the main thread, for a fence placed after
-  // those commands and a time for the links to finish (waitForShaders), and each next frame takes up
-  // as many programs as fit in SHADER_SLICE_MS before the first draw. Drawing at once made the first
-  // render wait for the whole compile inside one task: 250–800 ms with SwiftShader. Where the browser
-  // reports shader completion itself (KHR_parallel_shader_compile, on most GPUs),
+  // The first picture is prepared in short tasks instead of one long one. The first frames size the
+  // drawing buffer and hand the scenes' shaders to the GPU process, a few top-level objects a frame
+  // (as many as fit in SHADER_SLICE_MS: three.js builds each new program's source on the main
+  // thread, 38 ms for gizmos' eight at a phone's size in one task), and the GPU process compiles and
+  // links them on its own threads. The picture then waits, off the main thread, for a fence placed
+  // after those commands and a time for the links to finish (waitForShaders), and each next frame
+  // takes up as many programs as fit in SHADER_SLICE_MS before the first draw. Drawing at once made
+  // the first render wait for the whole compile inside one task: 250–800 ms with SwiftShader. Where
+  // the browser reports shader completion itself (KHR_parallel_shader_compile, on most GPUs),
   // three.js's compileAsync does the waiting.
   let pendingPrograms: { getUniforms(): unknown }[] | null = null;
   let waitingForShaders = false;
+  let compileQueue: { object: Object3D; view: StageView }[] | null = null;
+  let programsBefore: Set<unknown> | null = null;
   function shadersReady(): boolean {
     if (!renderer || !gl) return true;
     if (waitingForShaders) return false;
     if (!pendingPrograms) {
       resize();
-      const known = new Set(renderer.info.programs ?? []);
-      const parallel = renderer.extensions.has('KHR_parallel_shader_compile');
-      const compiled = views.map((view) => (parallel ? renderer!.compileAsync(view.scene, view.camera) : renderer!.compile(view.scene, view.camera)));
-      pendingPrograms = (renderer.info.programs ?? []).filter((program) => !known.has(program));
-      if (pendingPrograms.length === 0) return true;
-      waitingForShaders = true;
       const done = (): void => {
         waitingForShaders = false;
         requestRender();
       };
-      if (parallel) void Promise.all(compiled).then(done, done);
-      else waitForShaders(gl, pendingPrograms.length, done);
+      if (renderer.extensions.has('KHR_parallel_shader_compile')) {
+        const known = new Set(renderer.info.programs ?? []);
+        const compiled = views.map((view) => renderer.compileAsync(view.scene, view.camera));
+        pendingPrograms = (renderer.info.programs ?? []).filter((program) => !known.has(program));
+        if (pendingPrograms.length === 0) return true;
+        waitingForShaders = true;
+        void Promise.all(compiled).then(done, done);
+        return false;
+      }
+      programsBefore ??= new Set(renderer.info.programs ?? []);
+      compileQueue ??= views.flatMap((view) => view.scene.children.map((object) => ({ object, view })));
+      // The view's scene as the target: each object is compiled with that scene's lights.
+      if (!runSlice(compileQueue, ({ object, view }) => renderer.compile(object, view.camera, view.scene))) return false; // more in the next frame
+      const known = programsBefore;
+      pendingPrograms = (renderer.info.programs ?? []).filter((program) => !known.has(program));
+      compileQueue = programsBefore = null;
+      if (pendingPrograms.length === 0) return true;
+      waitingForShaders = true;
+      waitForShaders(gl, pendingPrograms.length, done);
       return false;
     }
-    const start = performance.now();
-    while (pendingPrograms.length > 0 && performance.now() - start < SHADER_SLICE_MS) pendingPrograms.shift()!.getUniforms();
-    return pendingPrograms.length === 0;
+    return runSlice(pendingPrograms, (program) => program.getUniforms());
   }
 
   function requestRender(): void {
@@ -440,7 +494,8 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
     });
     root.dataset.reducedMotion = String(reduceQuery.matches);
   }
-  resize();
+  // No resize() here: reading the root's size would lay the page out in the middle of the demo's
+  // build (24 ms on gizmos at a phone's size); the first frame sizes the drawing buffer.
 
   const stage: Stage = {
     root,

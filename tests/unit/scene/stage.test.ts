@@ -7,6 +7,7 @@ import {
   disposeObject,
   NO_WEBGL_MESSAGE,
   prepareStage,
+  runSlice,
   SHADER_LINK_MS,
   SHADER_POLL_MS,
   SHADER_WAIT_MS,
@@ -49,6 +50,27 @@ describe('createStage without WebGL (happy-dom has none)', () => {
     expect(stage.available).toBe(false);
     expect(figure.querySelector('[role="status"]')?.textContent).toBe(NO_WEBGL_MESSAGE);
     stage.dispose();
+  });
+
+  test('prepareStage opens the context at once and sets up the renderer in the next task; a second call meanwhile opens nothing more', async () => {
+    // A stand-in context that records what three.js asks of it (three.js cannot set up on it, so no
+    // renderer is kept: the point here is when it is asked).
+    const asked: string[] = [];
+    const fakeGl = new Proxy({}, { get: (_target, key) => (asked.push(String(key)), () => null) });
+    const getContext = vi.spyOn(HTMLCanvasElement.prototype, 'getContext').mockReturnValue(fakeGl as unknown as RenderingContext);
+    const live = demoStats().liveContexts;
+    const first = prepareStage();
+    expect(getContext).toHaveBeenCalledTimes(1);
+    expect(getContext.mock.calls[0]![0]).toBe('webgl2');
+    expect(asked).toEqual([]); // the renderer waits for the next task
+    const second = prepareStage();
+    expect(second).toBe(first);
+    expect(getContext).toHaveBeenCalledTimes(1);
+    await Promise.resolve();
+    expect(asked).toEqual([]); // not a microtask later either
+    await first;
+    expect(asked.length).toBeGreaterThan(0); // three.js's WebGLRenderer was set up on the context
+    expect(demoStats().liveContexts).toBe(live); // it failed on the stand-in, so nothing is held
   });
 
   test('requestRender coalesces many calls into one animation frame', () => {
@@ -236,5 +258,38 @@ describe('waitForShaders (no KHR_parallel_shader_compile: the links are not repo
     vi.advanceTimersByTime(SHADER_POLL_MS);
     expect(done).toHaveBeenCalledTimes(1);
     expect(calls).not.toContain('deleteSync');
+  });
+});
+
+describe('runSlice (the work of the first picture in short tasks)', () => {
+  test('runs items in order until the budget is spent, at least one per call, and says when the queue is empty', () => {
+    let clock = 0;
+    const now = (): number => clock;
+    const queue = [5, 5, 5, 5, 30, 1];
+    const ran: number[] = [];
+    const run = (cost: number): void => {
+      ran.push(cost);
+      clock += cost;
+    };
+    expect(runSlice(queue, run, 12, now)).toBe(false);
+    expect(ran).toEqual([5, 5, 5]); // 15 ms ≥ 12: stop
+    expect(runSlice(queue, run, 12, now)).toBe(false);
+    expect(ran).toEqual([5, 5, 5, 5, 30]); // 5, then 35 ≥ 12
+    expect(runSlice(queue, run, 12, now)).toBe(true);
+    expect(ran).toEqual([5, 5, 5, 5, 30, 1]);
+  });
+
+  test('one item longer than the budget still runs, alone', () => {
+    let clock = 0;
+    const queue = ['slow', 'next'];
+    const ran: string[] = [];
+    expect(runSlice(queue, (item) => (ran.push(item), (clock += 50)), 12, () => clock)).toBe(false);
+    expect(ran).toEqual(['slow']);
+  });
+
+  test('an empty queue is done and runs nothing', () => {
+    const run = vi.fn();
+    expect(runSlice([], run, 12, () => 0)).toBe(true);
+    expect(run).not.toHaveBeenCalled();
   });
 });
