@@ -348,8 +348,11 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
     });
     listen(canvas, 'webglcontextrestored', () => {
       contextLost = false;
-      pendingPrograms = null; // the restored context has no programs: prepare them in slices again
-      compileQueue = programsBefore = null;
+      // The restored context has no programs: prepare them in slices again.
+      firstPicture = 'preparing';
+      pendingPrograms = [];
+      programsBefore = null;
+      compiled = new WeakSet();
       waitingForShaders = false;
       showStatus(null);
       root.dataset.context = 'ok';
@@ -361,21 +364,23 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
     root.dataset.context = 'none';
   }
 
-  function resize(): void {
-    if (!renderer) return;
+  /** Sizes the drawing buffer to the root; true if it changed. */
+  function resize(): boolean {
+    if (!renderer) return false;
     const width = root.clientWidth;
     const height = root.clientHeight;
-    if (width === 0 || height === 0) return;
+    if (width === 0 || height === 0) return false;
     const ratio = Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO);
     const size = renderer.getSize(sizeScratch);
-    if (size.x === width && size.y === height && renderer.getPixelRatio() === ratio) return; // resizing clears the buffer
+    if (size.x === width && size.y === height && renderer.getPixelRatio() === ratio) return false; // resizing clears the buffer
     // Size and ratio in one call: setPixelRatio then setSize would allocate the drawing buffer twice.
     renderer.setDrawingBufferSize(width, height, ratio);
+    return true;
   }
 
   function draw(now: number): void {
     if (disposed) return;
-    if (renderer && !contextLost && pendingPrograms?.length !== 0 && !shadersReady()) {
+    if (renderer && !contextLost && firstPicture === 'preparing' && !shadersReady()) {
       // While the fence is pending, its callback asks for the next frame (a render asked for meanwhile waits for it).
       frameRequest = waitingForShaders ? 0 : requestAnimationFrame(draw);
       return;
@@ -430,7 +435,7 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
   }
 
   // The first picture is prepared in short tasks instead of one long one. The first frames size the
-  // drawing buffer and hand the scenes' shaders to the GPU process, a few top-level objects a frame
+  // drawing buffer and hand the scenes' shaders to the GPU process, a few objects a frame
   // (as many as fit in SHADER_SLICE_MS: three.js builds each new program's source on the main
   // thread, 38 ms for gizmos' eight at a phone's size in one task), and the GPU process compiles and
   // links them on its own threads. The picture then waits, off the main thread, for a fence placed
@@ -439,41 +444,65 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
   // the first render wait for the whole compile inside one task: 250–800 ms with SwiftShader. Where
   // the browser reports shader completion itself (KHR_parallel_shader_compile, on most GPUs),
   // three.js's compileAsync does the waiting.
-  let pendingPrograms: { getUniforms(): unknown }[] | null = null;
+  // `firstPicture` is done once every drawn object (each one with a material) of the views has been
+  // compiled and taken up, one object at a time (one object can need several programs: a group would
+  // be compiled whole; gimbal-lock's rings and aircraft took 138 ms in one frame). Objects are looked
+  // for again each frame, so one added while the picture is prepared is prepared too.
+  let firstPicture: 'preparing' | 'done' = 'preparing';
   let waitingForShaders = false;
-  let compileQueue: { object: Object3D; view: StageView }[] | null = null;
+  let pendingPrograms: { getUniforms(): unknown }[] = [];
   let programsBefore: Set<unknown> | null = null;
+  let compiled = new WeakSet<Object3D>();
+  let resizeFrames = 0;
   function shadersReady(): boolean {
     if (!renderer || !gl) return true;
     if (waitingForShaders) return false;
-    if (!pendingPrograms) {
-      resize();
-      const done = (): void => {
-        waitingForShaders = false;
-        requestRender();
-      };
-      if (renderer.extensions.has('KHR_parallel_shader_compile')) {
-        const known = new Set(renderer.info.programs ?? []);
-        const compiled = views.map((view) => renderer.compileAsync(view.scene, view.camera));
-        pendingPrograms = (renderer.info.programs ?? []).filter((program) => !known.has(program));
-        if (pendingPrograms.length === 0) return true;
-        waitingForShaders = true;
-        void Promise.all(compiled).then(done, done);
-        return false;
-      }
-      programsBefore ??= new Set(renderer.info.programs ?? []);
-      compileQueue ??= views.flatMap((view) => view.scene.children.map((object) => ({ object, view })));
-      // The view's scene as the target: each object is compiled with that scene's lights.
-      if (!runSlice(compileQueue, ({ object, view }) => renderer.compile(object, view.camera, view.scene))) return false; // more in the next frame
-      const known = programsBefore;
-      pendingPrograms = (renderer.info.programs ?? []).filter((program) => !known.has(program));
-      compileQueue = programsBefore = null;
-      if (pendingPrograms.length === 0) return true;
+    // A new drawing buffer (and the layout read for its size) is a frame's work of its own, twice at
+    // most: a figure whose size keeps changing must not hold the picture back.
+    if (resize() && resizeFrames++ < 2) return false;
+    const done = (): void => {
+      waitingForShaders = false;
+      requestRender();
+    };
+    if (renderer.extensions.has('KHR_parallel_shader_compile')) {
+      const known = new Set(renderer.info.programs ?? []);
+      const compiledAsync = views.map((view) => renderer.compileAsync(view.scene, view.camera));
+      firstPicture = 'done';
+      if (!(renderer.info.programs ?? []).some((program) => !known.has(program))) return true;
       waitingForShaders = true;
-      waitForShaders(gl, pendingPrograms.length, done);
+      void Promise.all(compiledAsync).then(done, done);
       return false;
     }
-    return runSlice(pendingPrograms, (program) => program.getUniforms());
+    // Programs compiled and waited for are taken up first, in slices.
+    if (!runSlice(pendingPrograms, (program) => program.getUniforms())) return false;
+    const queue: { object: Object3D; view: StageView }[] = [];
+    for (const view of views) {
+      view.scene.traverse((object) => {
+        if ((object as Partial<Mesh>).material && !compiled.has(object)) queue.push({ object, view });
+      });
+    }
+    if (queue.length === 0 && !programsBefore) {
+      firstPicture = 'done';
+      return true;
+    }
+    programsBefore ??= new Set(renderer.info.programs ?? []);
+    // The view's scene as the target: each object is compiled with that scene's lights.
+    const all = runSlice(queue, ({ object, view }) => {
+      compiled.add(object);
+      renderer.compile(object, view.camera, view.scene);
+      // Its texture (a label's letters) goes up now too, rather than all of them in the first render.
+      const map = ((object as Partial<Mesh>).material as { map?: Texture | null } | undefined)?.map;
+      if (map) renderer.initTexture(map);
+    });
+    if (!all) return false; // more in the next frame
+    const known = programsBefore;
+    programsBefore = null;
+    pendingPrograms = (renderer.info.programs ?? []).filter((program) => !known.has(program));
+    if (pendingPrograms.length > 0) {
+      waitingForShaders = true;
+      waitForShaders(gl, pendingPrograms.length, done);
+    }
+    return false; // the next frame takes the programs up and looks for objects added meanwhile
   }
 
   function requestRender(): void {
