@@ -5,7 +5,7 @@
 import { DEMO_TITLES, isDemoName } from './names';
 import { loadDemo } from './registry';
 import { h } from '../ui/dom';
-import { afterNextPaint } from '../ui/next-task';
+import { afterFirstPaint } from '../ui/next-task';
 import type { MountView } from '../ui/view';
 
 /** Shows one demo alone. A new query re-mounts the demo with the new state. */
@@ -22,10 +22,10 @@ export const mountView: MountView = async (host, route, app) => {
   let handle: { dispose(): void } | null = null;
   let disposed = false;
   try {
-    // The page's title paints before the demo's code (three.js, 150 KB gzipped) is asked for, so the
-    // first paint does not wait behind that download on a slow network (Lighthouse's mobile preset
-    // counts requests that start before the first paint towards it). It costs one frame.
-    await afterNextPaint();
+    // The page's title is on the screen before the demo's code (three.js, 145 KB gzipped) is asked
+    // for, so the first paint does not share a slow network with that download (Lighthouse's mobile
+    // preset counts requests that start before the first paint towards it). It costs a frame or two.
+    await afterFirstPaint();
     const mount = await loadDemo(name);
     if (!disposed) handle = await mount(stage, { embedded: false, state: route.query });
   } catch (error) {

@@ -27,3 +27,34 @@ export function afterNextPaint(): Promise<void> {
     if (typeof requestAnimationFrame === 'function') requestAnimationFrame(() => setTimeout(finish, 0));
   });
 }
+
+/** How long `afterFirstPaint` waits at most for the browser to report the first contentful paint. */
+export const FIRST_PAINT_WAIT_MS = 500;
+
+/**
+ * Resolves once the browser has reported the page's first contentful paint (at once if it already
+ * has, as after a navigation inside the site), or after the next frame where it reports no paint
+ * timing, or after FIRST_PAINT_WAIT_MS at most (a background tab paints nothing). Unlike
+ * `afterNextPaint`, this waits until the paint is on the screen, not only until its frame has begun:
+ * with a software GPU that comes tens of milliseconds later.
+ */
+export function afterFirstPaint(): Promise<void> {
+  const reported = typeof PerformanceObserver === 'function' && (PerformanceObserver.supportedEntryTypes ?? []).includes('paint');
+  if (!reported) return afterNextPaint();
+  if (performance.getEntriesByName('first-contentful-paint').length > 0) return Promise.resolve();
+  return new Promise((resolve) => {
+    let settled = false;
+    const finish = (): void => {
+      if (settled) return;
+      settled = true;
+      clearTimeout(timer);
+      observer.disconnect();
+      resolve();
+    };
+    const observer = new PerformanceObserver((list) => {
+      if (list.getEntriesByName('first-contentful-paint').length > 0) finish();
+    });
+    const timer = setTimeout(finish, FIRST_PAINT_WAIT_MS);
+    observer.observe({ type: 'paint', buffered: true });
+  });
+}

@@ -1,6 +1,6 @@
-/** The two ways the site yields to the browser: a new task, and a task after the next painted frame. */
+/** The ways the site yields to the browser: a new task, a task after the next frame, and after the first paint is on the screen. */
 import { afterEach, beforeEach, describe, expect, test, vi } from 'vitest';
-import { afterNextPaint, nextTask, PAINT_WAIT_MS } from '../../../src/ui/next-task';
+import { afterFirstPaint, afterNextPaint, FIRST_PAINT_WAIT_MS, nextTask, PAINT_WAIT_MS } from '../../../src/ui/next-task';
 
 describe('nextTask', () => {
   test('resolves after the tasks already queued, not in the current one', async () => {
@@ -46,5 +46,86 @@ describe('afterNextPaint', () => {
     frames.shift()?.(0); // a late frame changes nothing
     await vi.advanceTimersByTimeAsync(0);
     expect(resolved).toBe(true);
+  });
+});
+
+describe('afterFirstPaint', () => {
+  // A stand-in for the browser's paint timing: the observer's callback and the entries reported so far.
+  let report: ((names: string[]) => void) | null;
+  let reported: string[];
+  let disconnected: boolean;
+  let frames: FrameRequestCallback[];
+  class FakeObserver {
+    static supportedEntryTypes = ['paint', 'longtask'];
+    constructor(private readonly callback: (list: { getEntriesByName(name: string): unknown[] }) => void) {}
+    observe(options: { type: string; buffered?: boolean }): void {
+      expect(options).toEqual({ type: 'paint', buffered: true });
+      report = (names) => this.callback({ getEntriesByName: (name) => names.filter((n) => n === name) });
+    }
+    disconnect(): void {
+      disconnected = true;
+    }
+  }
+  beforeEach(() => {
+    vi.useFakeTimers();
+    report = null;
+    reported = [];
+    disconnected = false;
+    frames = [];
+    vi.stubGlobal('PerformanceObserver', FakeObserver);
+    vi.spyOn(performance, 'getEntriesByName').mockImplementation(((name: string) => reported.filter((n) => n === name)) as never);
+    vi.stubGlobal('requestAnimationFrame', (cb: FrameRequestCallback) => frames.push(cb));
+  });
+  afterEach(() => {
+    vi.useRealTimers();
+    vi.unstubAllGlobals();
+    vi.restoreAllMocks();
+  });
+
+  test('resolves at once when the first contentful paint was already reported (a navigation inside the site)', async () => {
+    reported = ['first-paint', 'first-contentful-paint'];
+    let resolved = false;
+    void afterFirstPaint().then(() => (resolved = true));
+    await Promise.resolve();
+    expect(resolved).toBe(true);
+    expect(report).toBeNull(); // nothing observed
+  });
+
+  test('otherwise waits for the first contentful paint (not the first paint alone), then stops observing', async () => {
+    let resolved = false;
+    void afterFirstPaint().then(() => (resolved = true));
+    await vi.advanceTimersByTimeAsync(FIRST_PAINT_WAIT_MS / 2);
+    expect(resolved).toBe(false);
+    report!(['first-paint']);
+    await Promise.resolve();
+    expect(resolved).toBe(false);
+    report!(['first-contentful-paint']);
+    await Promise.resolve();
+    expect(resolved).toBe(true);
+    expect(disconnected).toBe(true);
+  });
+
+  test('goes on after FIRST_PAINT_WAIT_MS when no paint is reported (a background tab)', async () => {
+    let resolved = false;
+    void afterFirstPaint().then(() => (resolved = true));
+    await vi.advanceTimersByTimeAsync(FIRST_PAINT_WAIT_MS - 1);
+    expect(resolved).toBe(false);
+    await vi.advanceTimersByTimeAsync(1);
+    expect(resolved).toBe(true);
+    expect(disconnected).toBe(true);
+  });
+
+  test('a browser without paint timing waits for the next frame instead', async () => {
+    FakeObserver.supportedEntryTypes = ['longtask'];
+    try {
+      let resolved = false;
+      void afterFirstPaint().then(() => (resolved = true));
+      expect(frames).toHaveLength(1);
+      frames.shift()!(0);
+      await vi.advanceTimersByTimeAsync(0);
+      expect(resolved).toBe(true);
+    } finally {
+      FakeObserver.supportedEntryTypes = ['paint', 'longtask'];
+    }
   });
 });
