@@ -64,9 +64,7 @@ export function createAircraft(): Group {
  */
 export function createLabel(text: string, color: string, size = 0.32): Sprite {
   const canvas = document.createElement('canvas');
-  // A canvas in main memory (willReadFrequently): the letter is drawn once and uploaded once, and a
-  // GPU-backed canvas cost 10–15 ms to set up per label in Chromium with SwiftShader.
-  const ctx = canvas.getContext('2d', { willReadFrequently: true });
+  const ctx = canvas.getContext('2d');
   const font = 'bold 88px system-ui, sans-serif';
   let width = 128;
   let textWidth = 88 * 0.6 * text.length;
