@@ -445,9 +445,9 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
   // the browser reports shader completion itself (KHR_parallel_shader_compile, on most GPUs),
   // three.js's compileAsync does the waiting.
   // `firstPicture` is done once every drawn object (each one with a material) of the views has been
-  // compiled and taken up, one object at a time (one object can need several programs: a group would
-  // be compiled whole; gimbal-lock's rings and aircraft took 138 ms in one frame). Objects are looked
-  // for again each frame, so one added while the picture is prepared is prepared too.
+  // compiled and taken up, one object at a time (a top-level group, such as the aircraft, would be
+  // compiled whole: all its programs in one task). Objects are looked for again each frame, so one
+  // added while the picture is prepared is prepared too.
   let firstPicture: 'preparing' | 'done' = 'preparing';
   let waitingForShaders = false;
   let pendingPrograms: { getUniforms(): unknown }[] = [];
