@@ -15,16 +15,29 @@ export const PAINT_WAIT_MS = 100;
  * or after PAINT_WAIT_MS when no frame comes, as in a background tab.
  */
 export function afterNextPaint(): Promise<void> {
+  return untilOrTimeout(PAINT_WAIT_MS, (finish) => {
+    if (typeof requestAnimationFrame === 'function') requestAnimationFrame(() => setTimeout(finish, 0));
+  });
+}
+
+/**
+ * Resolves when `start`'s `finish` is first called, or after `timeoutMs`, whichever comes first; the
+ * clean-up `start` returns runs then (later calls of `finish` do nothing).
+ */
+function untilOrTimeout(timeoutMs: number, start: (finish: () => void) => (() => void) | void): Promise<void> {
   return new Promise((resolve) => {
     let settled = false;
+    let cleanUp: (() => void) | void;
     const finish = (): void => {
       if (settled) return;
       settled = true;
       clearTimeout(timer);
+      cleanUp?.();
       resolve();
     };
-    const timer = setTimeout(finish, PAINT_WAIT_MS);
-    if (typeof requestAnimationFrame === 'function') requestAnimationFrame(() => setTimeout(finish, 0));
+    const timer = setTimeout(finish, timeoutMs);
+    cleanUp = start(finish);
+    if (settled) cleanUp?.(); // finished inside start, before its clean-up was known
   });
 }
 
@@ -42,19 +55,11 @@ export function afterFirstPaint(): Promise<void> {
   const reported = typeof PerformanceObserver === 'function' && (PerformanceObserver.supportedEntryTypes ?? []).includes('paint');
   if (!reported) return afterNextPaint();
   if (performance.getEntriesByName('first-contentful-paint').length > 0) return Promise.resolve();
-  return new Promise((resolve) => {
-    let settled = false;
-    const finish = (): void => {
-      if (settled) return;
-      settled = true;
-      clearTimeout(timer);
-      observer.disconnect();
-      resolve();
-    };
+  return untilOrTimeout(FIRST_PAINT_WAIT_MS, (finish) => {
     const observer = new PerformanceObserver((list) => {
       if (list.getEntriesByName('first-contentful-paint').length > 0) finish();
     });
-    const timer = setTimeout(finish, FIRST_PAINT_WAIT_MS);
     observer.observe({ type: 'paint', buffered: true });
+    return () => observer.disconnect();
   });
 }
