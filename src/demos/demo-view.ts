@@ -2,7 +2,7 @@
  * The `#/demo/<name>` page: the demo alone, full size, with its state from the route's query
  * (e.g. `#/demo/gimbal-lock?seq=ZXZ&b=0`; the keys each demo reads are in src/demos/README.md).
  */
-import { DEMO_TITLES, isDemoName } from './names';
+import { DEMO_TITLES, demoMeta, isDemoName } from './names';
 import { loadDemo } from './registry';
 import { h } from '../ui/dom';
 import { afterFirstPaint } from '../ui/next-task';
@@ -16,7 +16,9 @@ export const mountView: MountView = async (host, route, app) => {
   }
   const name = route.name;
   app.setTitle(DEMO_TITLES[name]);
-  const stage = h('div', { class: 'demo-page-stage' });
+  // Until the demo's code has come (seconds on a slow phone network), the page says what it will show.
+  const loading = h('div', { class: 'demo-page-loading', role: 'status' }, h('p', {}, 'Loading the demo…'), h('p', {}, demoMeta(name).description));
+  const stage = h('div', { class: 'demo-page-stage' }, loading);
   const page = h('article', { class: 'demo-page' }, h('h1', {}, DEMO_TITLES[name]), stage);
   host.replaceChildren(page);
   let handle: { dispose(): void } | null = null;
@@ -28,6 +30,8 @@ export const mountView: MountView = async (host, route, app) => {
     await afterFirstPaint();
     const mount = await loadDemo(name);
     if (!disposed) handle = await mount(stage, { embedded: false, state: route.query });
+    // In the task that built the demo, so that no frame shows both.
+    loading.remove();
   } catch (error) {
     stage.replaceChildren(h('p', { role: 'alert' }, 'This demo could not be loaded. Reload the page to try again.'));
     console.warn('demo failed to load', error);

@@ -76,7 +76,7 @@ test('every demo page passes the audit in both themes', async ({ page }) => {
     else await goToRoute(page, `#/demo/${name}`);
     await expect(page.getByRole('heading', { level: 1 }).first()).toBeVisible();
     // The demo has mounted: its controls and readouts are in the page.
-    await expect(page.locator('.demo-page-stage > *').first()).toBeVisible();
+    await expect(page.locator('.demo-page-stage [data-demo]').first()).toBeVisible();
     await auditBothThemes(page, `#/demo/${name}`, undefined, i === 0 ? undefined : 'main');
   }
 });

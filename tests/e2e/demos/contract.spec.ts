@@ -176,3 +176,26 @@ for (const name of demoFolderNames()) {
     expect(overflow, 'the page scrolls sideways by').toBeLessThanOrEqual(0);
   });
 }
+
+test('a demo page says what the demo shows while its code loads, and only the demo remains once it is built', async ({ page }) => {
+  // Hold the demo's own chunk back, as a slow phone network would.
+  let release: () => void = () => {};
+  const held = new Promise<void>((resolve) => (release = resolve));
+  await page.route(/\/assets\/gimbal-lock-[^/]*\.js$/, async (route) => {
+    await held;
+    await route.continue();
+  });
+  // Not openRoute: the shell marks the page busy until the view has mounted, which here waits for the chunk.
+  await page.goto('./#/demo/gimbal-lock');
+  const loading = page.locator('.demo-page-loading');
+  await expect(loading).toBeVisible();
+  await expect(loading).toHaveAttribute('role', 'status');
+  await expect(loading).toContainText('Loading the demo…');
+  await expect(loading).toContainText((await demoMetaOf('gimbal-lock')).description);
+  await expect(page.locator('.demo-page-stage [data-demo]')).toHaveCount(0);
+  release();
+  await expect(page.locator('.demo-page-stage [data-demo="gimbal-lock"]')).toBeVisible();
+  await expect(loading).toHaveCount(0);
+  await expect(page.locator('.demo-page-stage > *')).toHaveCount(1);
+  await expect(page.locator('main#main[data-route]:not([aria-busy])')).toHaveCount(1);
+});
