@@ -5,7 +5,7 @@
 import { DEMO_TITLES, demoMeta, isDemoName } from './names';
 import { loadDemo } from './registry';
 import { h } from '../ui/dom';
-import { afterFirstPaint } from '../ui/next-task';
+import { afterPainted } from '../ui/next-task';
 import type { MountView } from '../ui/view';
 
 /** Shows one demo alone. A new query re-mounts the demo with the new state. */
@@ -17,17 +17,19 @@ export const mountView: MountView = async (host, route, app) => {
   const name = route.name;
   app.setTitle(DEMO_TITLES[name]);
   // Until the demo's code has come (seconds on a slow phone network), the page says what it will show.
-  const loading = h('div', { class: 'demo-page-loading', role: 'status' }, h('p', {}, 'Loading the demo…'), h('p', {}, demoMeta(name).description));
+  const description = h('p', { elementtiming: 'demo-loading' }, demoMeta(name).description);
+  const loading = h('div', { class: 'demo-page-loading', role: 'status' }, h('p', {}, 'Loading the demo…'), description);
   const stage = h('div', { class: 'demo-page-stage' }, loading);
   const page = h('article', { class: 'demo-page' }, h('h1', {}, DEMO_TITLES[name]), stage);
   host.replaceChildren(page);
   let handle: { dispose(): void } | null = null;
   let disposed = false;
   try {
-    // The page's title is on the screen before the demo's code (three.js, 145 KB gzipped) is asked
-    // for, so the first paint does not share a slow network with that download (Lighthouse's mobile
-    // preset counts requests that start before the first paint towards it). It costs a frame or two.
-    await afterFirstPaint();
+    // The page's title and this text are on the screen before the demo's code (three.js, 145 KB
+    // gzipped) is asked for, so their paint does not share a slow network with that download
+    // (Lighthouse's mobile preset counts requests that start before a paint towards it). It costs a
+    // frame or two.
+    await afterPainted(description);
     const mount = await loadDemo(name);
     if (!disposed) handle = await mount(stage, { embedded: false, state: route.query });
     // In the task that built the demo, so that no frame shows both.

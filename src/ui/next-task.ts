@@ -41,25 +41,51 @@ function untilOrTimeout(timeoutMs: number, start: (finish: () => void) => (() =>
   });
 }
 
-/** How long `afterFirstPaint` waits at most for the browser to report the first contentful paint. */
-export const FIRST_PAINT_WAIT_MS = 500;
+/**
+ * How long `afterFirstPaint` and `afterPainted` wait at most for the browser to report a paint (a
+ * page that is not hidden paints; with SwiftShader the first paint reached the screen 1.2 s after
+ * the navigation in a headless phone-sized run, so 500 ms was too short).
+ */
+export const FIRST_PAINT_WAIT_MS = 3000;
+
+/** True in a background tab, which paints nothing: waiting for a paint there would only wait for the timeout. */
+const hidden = (): boolean => typeof document !== 'undefined' && document.visibilityState === 'hidden';
 
 /**
  * Resolves once the browser has reported the page's first contentful paint (at once if it already
  * has, as after a navigation inside the site), or after the next frame where it reports no paint
- * timing, or after FIRST_PAINT_WAIT_MS at most (a background tab paints nothing). Unlike
+ * timing, or after FIRST_PAINT_WAIT_MS at most, or at once in a background tab (which paints nothing). Unlike
  * `afterNextPaint`, this waits until the paint is on the screen, not only until its frame has begun:
  * with a software GPU that comes tens of milliseconds later.
  */
 export function afterFirstPaint(): Promise<void> {
   const reported = typeof PerformanceObserver === 'function' && (PerformanceObserver.supportedEntryTypes ?? []).includes('paint');
   if (!reported) return afterNextPaint();
-  if (performance.getEntriesByName('first-contentful-paint').length > 0) return Promise.resolve();
+  if (hidden() || performance.getEntriesByName('first-contentful-paint').length > 0) return Promise.resolve();
   return untilOrTimeout(FIRST_PAINT_WAIT_MS, (finish) => {
     const observer = new PerformanceObserver((list) => {
       if (list.getEntriesByName('first-contentful-paint').length > 0) finish();
     });
     observer.observe({ type: 'paint', buffered: true });
+    return () => observer.disconnect();
+  });
+}
+
+/**
+ * Resolves once `element`, which carries an `elementtiming` attribute, is on the screen, as the
+ * browser's Element Timing reports it; where that is not reported, once the first contentful paint
+ * is (`afterFirstPaint`); after FIRST_PAINT_WAIT_MS at most, at once in a background tab. For content added after the page's
+ * first paint, whose own paint is the one that matters.
+ */
+export function afterPainted(element: Element): Promise<void> {
+  const reported = typeof PerformanceObserver === 'function' && (PerformanceObserver.supportedEntryTypes ?? []).includes('element');
+  if (!reported) return afterFirstPaint();
+  if (hidden()) return Promise.resolve();
+  return untilOrTimeout(FIRST_PAINT_WAIT_MS, (finish) => {
+    const observer = new PerformanceObserver((list) => {
+      if (list.getEntries().some((entry) => (entry as PerformanceEntry & { element?: Element | null }).element === element)) finish();
+    });
+    observer.observe({ type: 'element', buffered: true });
     return () => observer.disconnect();
   });
 }

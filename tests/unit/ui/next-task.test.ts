@@ -1,6 +1,6 @@
 /** The ways the site yields to the browser: a new task, a task after the next frame, and after the first paint is on the screen. */
 import { afterEach, beforeEach, describe, expect, test, vi } from 'vitest';
-import { afterFirstPaint, afterNextPaint, FIRST_PAINT_WAIT_MS, nextTask, PAINT_WAIT_MS } from '../../../src/ui/next-task';
+import { afterFirstPaint, afterNextPaint, afterPainted, FIRST_PAINT_WAIT_MS, nextTask, PAINT_WAIT_MS } from '../../../src/ui/next-task';
 
 describe('nextTask', () => {
   test('resolves after the tasks already queued, not in the current one', async () => {
@@ -105,7 +105,7 @@ describe('afterFirstPaint', () => {
     expect(disconnected).toBe(true);
   });
 
-  test('goes on after FIRST_PAINT_WAIT_MS when no paint is reported (a background tab)', async () => {
+  test('goes on after FIRST_PAINT_WAIT_MS when no paint is ever reported', async () => {
     let resolved = false;
     void afterFirstPaint().then(() => (resolved = true));
     await vi.advanceTimersByTimeAsync(FIRST_PAINT_WAIT_MS - 1);
@@ -127,5 +127,62 @@ describe('afterFirstPaint', () => {
     } finally {
       FakeObserver.supportedEntryTypes = ['paint', 'longtask'];
     }
+  });
+});
+
+describe('afterPainted (Element Timing)', () => {
+  let report: ((entries: { element: unknown }[]) => void) | null;
+  let disconnected: boolean;
+  class FakeObserver {
+    static supportedEntryTypes = ['paint', 'element'];
+    constructor(private readonly callback: (list: { getEntries(): unknown[] }) => void) {}
+    observe(options: { type: string; buffered?: boolean }): void {
+      expect(options).toEqual({ type: 'element', buffered: true });
+      report = (entries) => this.callback({ getEntries: () => entries });
+    }
+    disconnect(): void {
+      disconnected = true;
+    }
+  }
+  beforeEach(() => {
+    vi.useFakeTimers();
+    report = null;
+    disconnected = false;
+    vi.stubGlobal('PerformanceObserver', FakeObserver);
+  });
+  afterEach(() => {
+    vi.useRealTimers();
+    vi.unstubAllGlobals();
+  });
+
+  test('resolves when this element is reported painted, not another one, then stops observing', async () => {
+    const mine = { id: 'mine' } as unknown as Element;
+    let resolved = false;
+    void afterPainted(mine).then(() => (resolved = true));
+    report!([{ element: { id: 'other' } }]);
+    await vi.advanceTimersByTimeAsync(10);
+    expect(resolved).toBe(false);
+    report!([{ element: mine }]);
+    await Promise.resolve();
+    expect(resolved).toBe(true);
+    expect(disconnected).toBe(true);
+  });
+
+  test('goes on after FIRST_PAINT_WAIT_MS when the paint is never reported', async () => {
+    let resolved = false;
+    void afterPainted({} as Element).then(() => (resolved = true));
+    await vi.advanceTimersByTimeAsync(FIRST_PAINT_WAIT_MS - 1);
+    expect(resolved).toBe(false);
+    await vi.advanceTimersByTimeAsync(1);
+    expect(resolved).toBe(true);
+  });
+
+  test('in a background tab it does not wait at all', async () => {
+    vi.stubGlobal('document', { visibilityState: 'hidden' });
+    let resolved = false;
+    void afterPainted({} as Element).then(() => (resolved = true));
+    await Promise.resolve();
+    expect(resolved).toBe(true);
+    expect(report).toBeNull();
   });
 });
