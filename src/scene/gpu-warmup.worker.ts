@@ -1,12 +1,12 @@
 /**
  * The GPU warm-up worker (see gpu-warmup.ts): makes one WebGL 2 context on a 1×1 offscreen canvas
- * with the stage's attributes and asks it one question, which waits until the browser has connected
+ * and asks it one question, which waits until the browser has connected
  * this page to the GPU process. Then it reports and the page ends it (the context goes with it).
  */
 const canvas = new OffscreenCanvas(1, 1);
 let ok = false;
 try {
-  const gl = canvas.getContext('webgl2', { antialias: true, alpha: false, powerPreference: 'default' });
+  const gl = canvas.getContext('webgl2');
   // A round trip to the GPU process: it returns once the connection and the context stand.
   ok = gl !== null && gl.getParameter(gl.MAX_TEXTURE_SIZE) > 0;
 } catch {

@@ -40,6 +40,20 @@ import './demo.css';
 /** Highest device pixel ratio the stage renders at: sharper costs fill rate for little gain. */
 export const MAX_PIXEL_RATIO = 2;
 
+/**
+ * From this device pixel ratio up, the drawing buffer has no multisampling: each edge step is at
+ * most 1/1.5 of a CSS pixel there, which a phone's screen shows little of, while a multisampled
+ * buffer costs in every allocation and every frame. Measured in headless Chromium with SwiftShader on
+ * an idle page: allocating the buffer of a phone's figure (661×924 device pixels) blocked the main
+ * thread 29–49 ms multisampled against 4–12 ms without (1200×900: 83–112 against 26–40 ms).
+ */
+export const NO_MSAA_FROM_PIXEL_RATIO = 1.5;
+
+/** Whether a stage on a screen of this device pixel ratio asks for a multisampled drawing buffer. */
+export function wantsAntialias(devicePixelRatio: number): boolean {
+  return !(devicePixelRatio >= NO_MSAA_FROM_PIXEL_RATIO);
+}
+
 /** Before the first picture (see `shadersReady` in createStage): the main-thread time one frame spends handing shaders over or taking up compiled ones (12 ms stays under the 50 ms long-task line at Lighthouse's 4× slower phone CPU), */
 export const SHADER_SLICE_MS = 12;
 /** how often the compile fence is asked, */
@@ -220,7 +234,8 @@ interface OpenedRenderer {
  */
 function openContext(canvas: HTMLCanvasElement): WebGL2RenderingContext | null {
   try {
-    return canvas.getContext('webgl2', { antialias: true, alpha: false, powerPreference: 'default' });
+    const antialias = wantsAntialias(typeof window === 'undefined' ? 1 : window.devicePixelRatio || 1);
+    return canvas.getContext('webgl2', { antialias, alpha: false, powerPreference: 'default' });
   } catch {
     return null;
   }
@@ -233,9 +248,16 @@ function openContext(canvas: HTMLCanvasElement): WebGL2RenderingContext | null {
  */
 function rendererOn(canvas: HTMLCanvasElement, gl: WebGL2RenderingContext): OpenedRenderer | null {
   try {
-    const renderer = new WebGLRenderer({ canvas, context: gl, antialias: true });
+    // Multisampling is the context's attribute (openContext); three.js reads its own option only for an
+    // output buffer of another type than bytes, which the stage does not use.
+    const renderer = new WebGLRenderer({ canvas, context: gl });
     renderer.setScissorTest(true);
     renderer.autoClear = true;
+    // Asked here, in the renderer's own task, and remembered by three.js: the first getExtension call
+    // for each waits for the GPU process, 30–330 ms a load when it came in the first picture's frames
+    // (the first picture's check, the first texture upload), behind other GPU work.
+    renderer.extensions.has('KHR_parallel_shader_compile');
+    renderer.extensions.has('EXT_texture_filter_anisotropic');
     demoStats().liveContexts++;
     return { canvas, gl, renderer };
   } catch {
@@ -353,6 +375,8 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
       pendingPrograms = [];
       programsBefore = null;
       compiled = new WeakSet();
+      uploaded = new WeakSet();
+      gpuCaughtUp = false;
       waitingForShaders = false;
       showStatus(null);
       root.dataset.context = 'ok';
@@ -435,7 +459,7 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
   }
 
   // The first picture is prepared in short tasks instead of one long one. The first frames size the
-  // drawing buffer and hand the scenes' shaders to the GPU process, a few objects a frame
+  // drawing buffer, upload the textures, and hand the scenes' shaders to the GPU process, a few objects a frame
   // (as many as fit in SHADER_SLICE_MS: three.js builds each new program's source on the main
   // thread, 38 ms for gizmos' eight at a phone's size in one task), and the GPU process compiles and
   // links them on its own threads. The picture then waits, off the main thread, for a fence placed
@@ -453,17 +477,33 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
   let pendingPrograms: { getUniforms(): unknown }[] = [];
   let programsBefore: Set<unknown> | null = null;
   let compiled = new WeakSet<Object3D>();
+  let uploaded = new WeakSet<Texture>();
   let resizeFrames = 0;
+  let gpuCaughtUp = false;
   function shadersReady(): boolean {
     if (!renderer || !gl) return true;
     if (waitingForShaders) return false;
-    // A new drawing buffer (and the layout read for its size) is a frame's work of its own, twice at
-    // most: a figure whose size keeps changing must not hold the picture back.
-    if (resize() && resizeFrames++ < 2) return false;
     const done = (): void => {
       waitingForShaders = false;
+      gpuCaughtUp = true;
       requestRender();
     };
+    // A new drawing buffer (and the layout read for its size) is a frame's work of its own, twice at
+    // most: a figure whose size keeps changing must not hold the picture back. It comes first, in the
+    // first frame after the build, before that frame's paint gives the GPU process the new page to
+    // raster: allocating the buffer waits on the main thread for whatever the GPU process is doing.
+    if (resize() && resizeFrames++ < 2) {
+      gpuCaughtUp = false;
+      return false;
+    }
+    // A texture upload waits the same way for the commands before it (the buffer's allocation, the
+    // last upload): so it starts once a fence says the GPU process has caught up, a wait that blocks
+    // nothing.
+    if (!gpuCaughtUp) {
+      waitingForShaders = true;
+      waitForShaders(gl, 0, done);
+      return false;
+    }
     if (renderer.extensions.has('KHR_parallel_shader_compile')) {
       const known = new Set(renderer.info.programs ?? []);
       const compiledAsync = views.map((view) => renderer.compileAsync(view.scene, view.camera));
@@ -476,10 +516,26 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
     // Programs compiled and waited for are taken up first, in slices.
     if (!runSlice(pendingPrograms, (program) => program.getUniforms())) return false;
     const queue: { object: Object3D; view: StageView }[] = [];
+    const textures: Texture[] = [];
     for (const view of views) {
       view.scene.traverse((object) => {
-        if ((object as Partial<Mesh>).material && !compiled.has(object)) queue.push({ object, view });
+        if (!(object as Partial<Mesh>).material || compiled.has(object)) return;
+        queue.push({ object, view });
+        const map = ((object as Partial<Mesh>).material as { map?: Texture | null }).map;
+        if (map && !uploaded.has(map)) textures.push(map);
       });
+    }
+    // Textures (a label's letters) go up before any shader is handed over: uploading a canvas waits
+    // for the GPU process to finish the commands before it, so behind a compile it blocked the main
+    // thread for the compile's length (initTexture 40–110 ms a load with SwiftShader at a phone's
+    // size, against under 2 ms each on an idle GPU process).
+    if (textures.length > 0) {
+      runSlice(textures, (map) => {
+        uploaded.add(map);
+        renderer.initTexture(map);
+      });
+      gpuCaughtUp = false;
+      return false;
     }
     if (queue.length === 0 && !programsBefore) {
       firstPicture = 'done';
@@ -490,9 +546,6 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
     const all = runSlice(queue, ({ object, view }) => {
       compiled.add(object);
       renderer.compile(object, view.camera, view.scene);
-      // Its texture (a label's letters) goes up now too, rather than all of them in the first render.
-      const map = ((object as Partial<Mesh>).material as { map?: Texture | null } | undefined)?.map;
-      if (map) renderer.initTexture(map);
     });
     if (!all) return false; // more in the next frame
     const known = programsBefore;

@@ -164,10 +164,23 @@ for (const name of demoFolderNames()) {
   test(`demo ${name} on a 375 px phone: the placeholder holds its height, the controls sit below the picture, nothing overflows`, async ({ page }) => {
     await page.setViewportSize({ width: 375, height: 740 });
     await embeddedWithPlaceholder(page, name);
+    // Layout shifts while the demo's page opens (its loading text, then the demo, its picture, and
+    // the parts laid out only near the screen): a student's eyes lose their place when text jumps.
+    await page.evaluate(() => {
+      const shifts: { value: number; sources: string[] }[] = [];
+      (window as unknown as { __shifts: typeof shifts }).__shifts = shifts;
+      new PerformanceObserver((list) => {
+        for (const entry of list.getEntries() as unknown as { value: number; hadRecentInput: boolean; sources: { node: Node | null }[] }[]) {
+          if (!entry.hadRecentInput) shifts.push({ value: entry.value, sources: entry.sources.map((s) => (s.node instanceof Element ? s.node.className : String(s.node?.nodeName))) });
+        }
+      }).observe({ type: 'layout-shift' });
+    });
     await goToRoute(page, `#/demo/${name}`);
     const root = page.locator('main section.demo');
     await expect(root).toBeVisible();
     await pictureSettled(root);
+    const shifts = await page.evaluate(() => (window as unknown as { __shifts: { value: number; sources: string[] }[] }).__shifts);
+    expect.soft(shifts.reduce((sum, s) => sum + s.value, 0), `layout shift while the page opened: ${JSON.stringify(shifts)}`).toBeLessThan(0.01);
     const figure = (await root.locator('.demo-figure').boundingBox())!;
     const panel = (await root.locator('.demo-panel').boundingBox())!;
     expect.soft(panel.y, 'the controls start below the picture').toBeGreaterThanOrEqual(figure.y + figure.height - 1);
@@ -198,4 +211,26 @@ test('a demo page says what the demo shows while its code loads, and only the de
   await expect(loading).toHaveCount(0);
   await expect(page.locator('.demo-page-stage > *')).toHaveCount(1);
   await expect(page.locator('main#main[data-route]:not([aria-busy])')).toHaveCount(1);
+  // At one device pixel per CSS pixel the stage keeps multisampling (see the high-density test below).
+  const antialias = await page.locator('.demo-page-stage canvas.demo-canvas').evaluate((canvas: HTMLCanvasElement) => canvas.getContext('webgl2')!.getContextAttributes()!.antialias);
+  expect(antialias, 'multisampled at device pixel ratio 1').toBe(true);
+});
+
+test.describe('on a high-density screen (device pixel ratio 2)', () => {
+  test.use({ deviceScaleFactor: 2 });
+  test('the 3D view draws at the screen\'s pixels without multisampling, and a student sees the picture', async ({ page }) => {
+    await openRoute(page, '#/demo/gizmos');
+    const root = page.locator('main section.demo');
+    await pictureSettled(root);
+    const buffer = await root.locator('canvas.demo-canvas').evaluate((canvas: HTMLCanvasElement) => {
+      // getContext returns the stage's own context: a canvas has one.
+      const gl = canvas.getContext('webgl2')!;
+      return { antialias: gl.getContextAttributes()!.antialias, width: gl.drawingBufferWidth, cssWidth: canvas.clientWidth };
+    });
+    expect(buffer.antialias, 'multisampled').toBe(false);
+    expect(buffer.width, 'drawing buffer width in device pixels').toBe(Math.floor(buffer.cssWidth * 2));
+    const stats = await pixelStats(page, root.locator('.demo-figure'));
+    expect(stats.distinct, 'colours in the picture').toBeGreaterThan(20);
+    expect(stats.black, 'share of black pixels').toBeLessThan(0.05);
+  });
 });

@@ -12,6 +12,8 @@ import {
   SHADER_POLL_MS,
   SHADER_WAIT_MS,
   waitForShaders,
+  wantsAntialias,
+  NO_MSAA_FROM_PIXEL_RATIO,
 } from '../../../src/scene/stage';
 
 describe('createStage without WebGL (happy-dom has none)', () => {
@@ -291,5 +293,20 @@ describe('runSlice (the work of the first picture in short tasks)', () => {
     const run = vi.fn();
     expect(runSlice([], run, 12, () => 0)).toBe(true);
     expect(run).not.toHaveBeenCalled();
+  });
+});
+
+describe('wantsAntialias (multisampling only where a screen shows the steps)', () => {
+  test('multisampled below 1.5 device pixels per CSS pixel, not from there up', () => {
+    expect(NO_MSAA_FROM_PIXEL_RATIO).toBe(1.5);
+    expect(wantsAntialias(1)).toBe(true);
+    expect(wantsAntialias(1.25)).toBe(true);
+    expect(wantsAntialias(1.49)).toBe(true);
+    expect(wantsAntialias(1.5)).toBe(false);
+    expect(wantsAntialias(1.75)).toBe(false);
+    expect(wantsAntialias(3)).toBe(false);
+  });
+  test('a ratio the browser does not report (NaN) keeps multisampling', () => {
+    expect(wantsAntialias(Number.NaN)).toBe(true);
   });
 });
