@@ -38,6 +38,7 @@ import { createPlaygroundView, type PlaygroundView } from './view3d';
 import { createGuide } from './guide';
 import './style.css';
 import { defineDemo } from '../contract';
+import { createStage } from '../../scene/stage';
 import { meta } from './meta';
 
 let nextId = 0;
@@ -68,6 +69,7 @@ const PRESETS: readonly { label: string; q: () => Quaternion; title: string }[] 
 /** The playground: every representation of one rotation, editable. */
 export const { mount } = defineDemo({
   meta, state: playgroundState,
+  createStage,
   layout: (_state, embedded) => ({ wrapper: `playground ${embedded ? 'playground--embedded' : ''}` }),
   build(ctx) {
     let state: PlaygroundState = ctx.state;
@@ -83,7 +85,7 @@ export const { mount } = defineDemo({
         'The faint arrows are the fixed world axes. Right-handed, +Y up; the nose points along the local −Z, the right wing along +X.',
     );
     let view: PlaygroundView | null = null;
-    view = createPlaygroundView(layout.figure, layout.views[0]!, (delta) => {
+    view = createPlaygroundView((options) => ctx.createStage(options), layout.views[0]!, (delta) => {
       setRotation(delta.mul(state.q).normalize(), null, 'Turned by dragging the model.', { dragging: true });
     });
 

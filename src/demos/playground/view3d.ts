@@ -8,7 +8,7 @@ import { Group, type Material, type Mesh } from 'three';
 import type { Quaternion } from '../../math';
 import { createAircraft, createAxes, createLights } from '../../scene/model';
 import { attachTrackball, screenBasis } from '../../scene/trackball';
-import { createStage, placeCamera, setQuaternion, type Stage } from '../../scene/stage';
+import { placeCamera, setQuaternion, type Stage, type StageOptions } from '../../scene/stage';
 
 const CAMERA: [number, number, number] = [3.4, 2.5, 4.6];
 
@@ -21,11 +21,12 @@ export interface PlaygroundView {
 }
 
 /**
- * Creates the view in `figure` (the layout's figure) drawing into `viewElement`; `onRotate` receives
- * the trackball's world-space delta quaternions.
+ * Creates the view drawing into `viewElement` on a stage from `createStage` (the demo context's, which
+ * draws into the layout's figure and takes the WebGL context prepared while the code loaded);
+ * `onRotate` receives the trackball's world-space delta quaternions.
  */
-export function createPlaygroundView(figure: HTMLElement, viewElement: HTMLElement, onRotate: (delta: Quaternion) => void): PlaygroundView {
-  const stage = createStage(figure, { label: 'The aircraft in the current rotation, with its local X (red), Y (green) and Z (blue) axes' });
+export function createPlaygroundView(createStage: (options: StageOptions) => Stage, viewElement: HTMLElement, onRotate: (delta: Quaternion) => void): PlaygroundView {
+  const stage = createStage({ label: 'The aircraft in the current rotation, with its local X (red), Y (green) and Z (blue) axes' });
   const view = stage.addView(viewElement, { fitRadius: 2.1 });
   placeCamera(view.camera, CAMERA);
 
@@ -60,7 +61,7 @@ export function createPlaygroundView(figure: HTMLElement, viewElement: HTMLEleme
     stage,
     show(q) {
       setQuaternion(model, q);
-      figure.dataset.modelQuaternion = [model.quaternion.x, model.quaternion.y, model.quaternion.z, model.quaternion.w].map((v) => v.toFixed(6)).join(',');
+      stage.root.dataset.modelQuaternion = [model.quaternion.x, model.quaternion.y, model.quaternion.z, model.quaternion.w].map((v) => v.toFixed(6)).join(',');
       stage.requestRender();
     },
     dispose() {
