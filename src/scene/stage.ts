@@ -496,14 +496,6 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
       gpuCaughtUp = false;
       return false;
     }
-    // A texture upload waits the same way for the commands before it (the buffer's allocation, the
-    // last upload): so it starts once a fence says the GPU process has caught up, a wait that blocks
-    // nothing.
-    if (!gpuCaughtUp) {
-      waitingForShaders = true;
-      waitForShaders(gl, 0, done);
-      return false;
-    }
     if (renderer.extensions.has('KHR_parallel_shader_compile')) {
       const known = new Set(renderer.info.programs ?? []);
       const compiledAsync = views.map((view) => renderer.compileAsync(view.scene, view.camera));
@@ -525,11 +517,19 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
         if (map && !uploaded.has(map)) textures.push(map);
       });
     }
-    // Textures (a label's letters) go up before any shader is handed over: uploading a canvas waits
-    // for the GPU process to finish the commands before it, so behind a compile it blocked the main
-    // thread for the compile's length (initTexture 40–110 ms a load with SwiftShader at a phone's
-    // size, against under 2 ms each on an idle GPU process).
+    // Textures (a label's letters) go up before any shader is handed over: uploading a canvas waits on
+    // the main thread for the GPU process to finish the commands before it, so behind a compile it
+    // blocked for the compile's length (initTexture 30–340 ms a load with SwiftShader at a phone's
+    // size, against 4–14 ms for all of them now). For the same reason each slice of uploads starts
+    // once a fence says the GPU process has caught up (after the buffer's allocation, the last
+    // slice): a wait that blocks nothing. Handing shaders over does not wait, so the compile's
+    // frames need no fence.
     if (textures.length > 0) {
+      if (!gpuCaughtUp) {
+        waitingForShaders = true;
+        waitForShaders(gl, 0, done);
+        return false;
+      }
       runSlice(textures, (map) => {
         uploaded.add(map);
         renderer.initTexture(map);
