@@ -5,10 +5,11 @@ import { mount } from '../../../../src/demos/playground/view';
 
 // The page wiring without a browser (no WebGL here: the stage shows its message, the fields still work).
 
-function setup(state: Record<string, string>, embedded = false) {
+async function setup(state: Record<string, string>, embedded = false) {
   const host = document.createElement('div');
   document.body.append(host);
-  const handle = mount(host, { embedded, state }) as { dispose(): void };
+  // A 3D demo's mount waits for its stage's context to be prepared (none here) and for the next task.
+  const handle = await mount(host, { embedded, state });
   const boxes = (id: string) => [...host.querySelectorAll<HTMLInputElement>(`fieldset[data-field="${id}"] input`)];
   const values = (id: string) => boxes(id).map((i) => i.value);
   const type = (id: string, index: number, text: string) => {
@@ -20,8 +21,8 @@ function setup(state: Record<string, string>, embedded = false) {
 }
 
 describe('playground page wiring', () => {
-  test('a valid edit in one field updates all the others', () => {
-    const p = setup({ q: '0,0,0,1' });
+  test('a valid edit in one field updates all the others', async () => {
+    const p = await setup({ q: '0,0,0,1' });
     expect(p.values('rpy')).toEqual(['0', '0', '0']);
     p.type('rpy', 0, '90');
     expect(p.values('components')).toEqual(['0', '0.7071', '0', '0.7071']);
@@ -32,8 +33,8 @@ describe('playground page wiring', () => {
     expect(p.host.children).toHaveLength(0);
   });
 
-  test('an invalid edit is marked and described in its field only', () => {
-    const p = setup({ q: '0,0.70710678,0,0.70710678' });
+  test('an invalid edit is marked and described in its field only', async () => {
+    const p = await setup({ q: '0,0.70710678,0,0.70710678' });
     const before = p.values('matrix');
     p.type('axisAngle', 3, '9O');
     const box = p.boxes('axisAngle')[3]!;
@@ -44,8 +45,8 @@ describe('playground page wiring', () => {
     p.handle.dispose();
   });
 
-  test('untouched boxes keep their full precision, not the rounded text they show', () => {
-    const p = setup({ q: '0.1,0.2,0.3,0.9' });
+  test('untouched boxes keep their full precision, not the rounded text they show', async () => {
+    const p = await setup({ q: '0.1,0.2,0.3,0.9' });
     const exact = Quaternion.fromArray([0.1, 0.2, 0.3, 0.9]).normalize().toMatrix3().toRows().flat();
     // Type the first entry to 12 decimals. Had the other eight been read from their 4-decimal text,
     // the matrix would be off by ~1e-4 and the field would say "Nearly a rotation"; with their exact
@@ -60,9 +61,9 @@ describe('playground page wiring', () => {
     p.handle.dispose();
   });
 
-  test('embedded in a slide: engines folded away, the address left alone', () => {
+  test('embedded in a slide: engines folded away, the address left alone', async () => {
     const before = location.href;
-    const p = setup({ q: '0,1,0,0' }, true);
+    const p = await setup({ q: '0,1,0,0' }, true);
     expect(p.host.querySelector('details.pg-engines')).not.toBeNull();
     p.type('rpy', 0, '45');
     expect(location.href).toBe(before);
@@ -77,7 +78,7 @@ describe('dragging the model', () => {
     vi.stubGlobal('requestAnimationFrame', (cb: FrameRequestCallback) => frames.push(cb));
     vi.stubGlobal('cancelAnimationFrame', () => {});
     try {
-      const p = setup({ q: '0,0,0,1' });
+      const p = await setup({ q: '0,0,0,1' });
       const runFrames = () => { for (const f of frames.splice(0)) f(16); };
       runFrames();
       const view = p.host.querySelector<HTMLElement>('[data-drag="trackball"]')!;
