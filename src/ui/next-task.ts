@@ -62,13 +62,7 @@ export function afterFirstPaint(): Promise<void> {
   const reported = typeof PerformanceObserver === 'function' && (PerformanceObserver.supportedEntryTypes ?? []).includes('paint');
   if (!reported) return afterNextPaint();
   if (hidden() || performance.getEntriesByName('first-contentful-paint').length > 0) return Promise.resolve();
-  return untilOrTimeout(FIRST_PAINT_WAIT_MS, (finish) => {
-    const observer = new PerformanceObserver((list) => {
-      if (list.getEntriesByName('first-contentful-paint').length > 0) finish();
-    });
-    observer.observe({ type: 'paint', buffered: true });
-    return () => observer.disconnect();
-  });
+  return untilObserved('paint', (entry) => entry.name === 'first-contentful-paint');
 }
 
 /**
@@ -81,11 +75,16 @@ export function afterPainted(element: Element): Promise<void> {
   const reported = typeof PerformanceObserver === 'function' && (PerformanceObserver.supportedEntryTypes ?? []).includes('element');
   if (!reported) return afterFirstPaint();
   if (hidden()) return Promise.resolve();
+  return untilObserved('element', (entry) => (entry as PerformanceEntry & { element?: Element | null }).element === element);
+}
+
+/** Resolves once the browser reports an entry of `type` that `matches` (earlier ones included), or after FIRST_PAINT_WAIT_MS. */
+function untilObserved(type: string, matches: (entry: PerformanceEntry) => boolean): Promise<void> {
   return untilOrTimeout(FIRST_PAINT_WAIT_MS, (finish) => {
     const observer = new PerformanceObserver((list) => {
-      if (list.getEntries().some((entry) => (entry as PerformanceEntry & { element?: Element | null }).element === element)) finish();
+      if (list.getEntries().some(matches)) finish();
     });
-    observer.observe({ type: 'element', buffered: true });
+    observer.observe({ type, buffered: true });
     return () => observer.disconnect();
   });
 }

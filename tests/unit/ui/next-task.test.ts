@@ -57,10 +57,11 @@ describe('afterFirstPaint', () => {
   let frames: FrameRequestCallback[];
   class FakeObserver {
     static supportedEntryTypes = ['paint', 'longtask'];
-    constructor(private readonly callback: (list: { getEntriesByName(name: string): unknown[] }) => void) {}
+    constructor(private readonly callback: (list: { getEntries(): { name: string }[]; getEntriesByName(name: string): { name: string }[] }) => void) {}
     observe(options: { type: string; buffered?: boolean }): void {
       expect(options).toEqual({ type: 'paint', buffered: true });
-      report = (names) => this.callback({ getEntriesByName: (name) => names.filter((n) => n === name) });
+      // A PerformanceObserverEntryList of paint entries (the browser's has both methods).
+      report = (names) => this.callback({ getEntries: () => names.map((name) => ({ name })), getEntriesByName: (name) => names.filter((n) => n === name).map((n) => ({ name: n })) });
     }
     disconnect(): void {
       disconnected = true;
