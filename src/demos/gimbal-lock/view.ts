@@ -40,6 +40,7 @@ import { attachTrackball, screenBasis } from '../../scene/trackball';
 import { createStage, disposeObject, placeCamera, setQuaternion } from '../../scene/stage';
 import { defineDemo } from '../contract';
 import { meta } from './meta';
+import { advanceSwing, SWING_START } from './swing';
 import './style.css';
 
 const RING_RADII = [2.1, 1.78, 1.46] as const;
@@ -52,9 +53,6 @@ const SLIDER_NAMES = ['a', 'b', 'c'] as const;
 const RING_NAMES = ['outer', 'middle', 'inner'] as const;
 /** "Show a and c at the lock" swings a, then c, by this much and back. */
 const SWING_DEG = 45;
-/** Each of the four moves (a out, a back, c out, c back) takes this long; reduced motion holds each pose instead. */
-const SWING_MS = 900;
-const REDUCED_HOLD_MS = 700;
 
 function axisColor(letter: Letter): number {
   return AXIS_COLORS[letter.toLowerCase() as 'x' | 'y' | 'z'];
@@ -270,7 +268,7 @@ export const { mount } = defineDemo({
         const sign = axes[0].dot(axes[2]) >= 0 ? 1 : -1;
         const qa = stateQuaternion({ seq: state.seq, anglesDeg: [base[0] + SWING_DEG, b, base[2]] });
         const qc = stateQuaternion({ seq: state.seq, anglesDeg: [base[0], b, base[2] + sign * SWING_DEG] });
-        swing = { base, sign, elapsed: 0, qa, qc, phase: 0 };
+        swing = { base, sign, qa, qc, ...SWING_START };
         swingA.element.querySelector('.demo-readout-title')!.textContent = `a ${formatNumber(base[0] + SWING_DEG, 0)}°`;
         swingC.element.querySelector('.demo-readout-title')!.textContent = `c ${formatNumber(base[2] + sign * SWING_DEG, 0)}°`;
         swingA.element.hidden = true;
@@ -280,14 +278,10 @@ export const { mount } = defineDemo({
       },
       step(dt, reduced) {
         if (!swing) return false;
-        swing.elapsed += dt;
+        const { elapsed, phase, out } = advanceSwing(swing, dt, reduced);
+        swing.elapsed = elapsed;
         const { base, sign } = swing;
-        const length = reduced ? REDUCED_HOLD_MS : SWING_MS;
-        const phase = Math.min(4, Math.floor(swing.elapsed / length));
-        const u = reduced ? 1 : Math.min(1, (swing.elapsed - phase * length) / length);
-        const eased = u < 0.5 ? 2 * u * u : 1 - (2 - 2 * u) ** 2 / 2;
         // Phases: 0 a out, 1 a back, 2 c out, 3 c back; reduced motion shows each pose at once and holds it.
-        const out = phase === 0 || phase === 2 ? eased : phase === 1 || phase === 3 ? 1 - eased : 0;
         const angles: [number, number, number] = [
           base[0] + (phase < 2 ? out * SWING_DEG : 0),
           base[1],

@@ -153,20 +153,28 @@ test('with reduced motion, "Show a and c at the lock" holds each pose instead of
   await page.emulateMedia({ reducedMotion: 'reduce' });
   const root = await openDemo(page, 'gimbal-lock', 'alone', '?seq=XYZ&a=20&b=90&c=15');
   const slider = (name: string) => root.getByRole('slider', { name: new RegExp(`^${name}:`) });
-  const seen = { a: new Set<string>(), c: new Set<string>() };
+  // Every frame's values, read in the page (a poll from the test would miss a pose on a busy machine).
+  const sliders = [await slider('a').elementHandle(), await slider('c').elementHandle()] as const;
+  await page.evaluate(([a, c]) => {
+    const seen = { a: [] as string[], c: [] as string[], stop: false };
+    (window as unknown as { __swingSeen: typeof seen }).__swingSeen = seen;
+    requestAnimationFrame(function record() {
+      seen.a.push((a as HTMLInputElement).value);
+      seen.c.push((c as HTMLInputElement).value);
+      if (!seen.stop) requestAnimationFrame(record);
+    });
+  }, sliders);
   await root.getByRole('button', { name: 'Show a and c at the lock' }).click();
-  const verdict = root.locator('.demo-swing-verdict');
-  await expect
-    .poll(async () => {
-      seen.a.add(await slider('a').inputValue());
-      seen.c.add(await slider('c').inputValue());
-      return verdict.innerText();
-    }, { timeout: 15_000, intervals: [100] })
-    .toMatch(/^The same orientation/);
-  // Only the poses, no values in between.
-  expect([...seen.a].every((v) => v === '20' || v === '65'), `a took ${[...seen.a]}`).toBe(true);
-  expect([...seen.c].every((v) => v === '15' || v === '60'), `c took ${[...seen.c]}`).toBe(true);
-  expect(seen.a.has('65') && seen.c.has('60')).toBe(true);
+  await expect(root.locator('.demo-swing-verdict')).toHaveText(/^The same orientation/, { timeout: 15_000 });
+  const seen = await page.evaluate(() => {
+    const s = (window as unknown as { __swingSeen: { a: string[]; c: string[]; stop: boolean } }).__swingSeen;
+    s.stop = true;
+    return { a: [...new Set(s.a)], c: [...new Set(s.c)] };
+  });
+  // Only the poses, no values in between, and both poses shown.
+  expect(seen.a.every((v) => v === '20' || v === '65'), `a took ${seen.a}`).toBe(true);
+  expect(seen.c.every((v) => v === '15' || v === '60'), `c took ${seen.c}`).toBe(true);
+  expect(seen.a.includes('65') && seen.c.includes('60'), `a took ${seen.a}, c took ${seen.c}`).toBe(true);
   await page.emulateMedia({ reducedMotion: null });
 });
 test('embedded demos mount when scrolled near and the page never holds more than a few contexts', async ({ page }) => {
