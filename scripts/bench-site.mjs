@@ -17,6 +17,7 @@ import { fileURLToPath } from 'node:url';
 import { chromium } from '@playwright/test';
 import { findChromium, CHROMIUM_ARGS } from './browser.mjs';
 import { formatLighthouse, lighthouseRoutes } from './lighthouse-routes.mjs';
+import { cpuLoopMs, describeMachineSpeed, readCpuTimes } from './machine-speed.mjs';
 
 const PORT = Number(process.env.BENCH_PORT ?? 4399);
 const BASE = `http://127.0.0.1:${PORT}/`;
@@ -91,6 +92,8 @@ async function waitForServer() {
 }
 
 async function main() {
+  // The numbers below scale with how fast the machine is right now: say so next to them.
+  const machineBefore = { loopMsBefore: cpuLoopMs(), before: readCpuTimes() };
   // The strict static server the e2e tests use (a missing file is a 404, as on a real host; `vite
   // preview` answers index.html for it, and Lighthouse then marked robots.txt invalid: SEO 91 vs 100).
   const staticServer = fileURLToPath(new URL('./static-server.mjs', import.meta.url));
@@ -184,13 +187,14 @@ async function main() {
         console.log(formatLighthouse(report.lighthouseNoWebgl));
       }
     }
+    report.machine = describeMachineSpeed({ ...machineBefore, loopMsAfter: cpuLoopMs(), after: readCpuTimes() });
+    console.log(`\n${report.machine}`);
     if (process.env.BENCH_JSON) writeFileSync(process.env.BENCH_JSON, JSON.stringify(report, null, 2));
   } finally {
     server.kill();
   }
 }
 
-/** The demo names, read from their one list (plain Node cannot import the TypeScript module). */
 /** The demo names: the folders of src/demos that hold a meta.ts (plain Node cannot import the TypeScript module). */
 function demoNames() {
   const demosDir = new URL('../src/demos/', import.meta.url);

@@ -92,11 +92,22 @@ export const CHROMIUM_ARGS = [
 ];
 
 /**
- * The end-to-end tests' flags: CHROMIUM_ARGS, and the page's text and boxes rasterized by Skia on the
- * CPU instead of through SwiftShader's GL (WebGL still draws through SwiftShader). Measured on the
- * demo contract and accessibility specs: the GPU process's CPU time fell from 103 s to 73 s and the
- * specs' wall time from 2 min 21 s to 2 min 03 s, on 2 cores; in the headless shell, the same specs
- * took 81 s with the flag and 109 s without. Benchmarks keep CHROMIUM_ARGS, the browser a student
- * with a software GPU would have.
+ * The end-to-end tests' flags: CHROMIUM_ARGS, with the page rasterized and composited by Skia on the
+ * CPU instead of through SwiftShader's GL (WebGL still draws through SwiftShader; its frames are read
+ * back for the compositor). Measured on 2 cores:
+ * - `--disable-gpu-rasterization`, on the demo contract and accessibility specs: the GPU process's CPU
+ *   time fell from 103 s to 73 s and the specs' wall time from 2 min 21 s to 2 min 03 s; in the
+ *   headless shell, 81 s with the flag and 109 s without.
+ * - `--disable-gpu-compositing` as well, on the whole suite (198 tests), alternating two runs each:
+ *   the GPU process's CPU time fell from 169–173 s to 89–100 s, all processes' from 384–391 s to
+ *   297–331 s, and the wall time from 3 min 45 s–3 min 50 s to 3 min 12 s–3 min 30 s.
+ * Benchmarks and Lighthouse keep CHROMIUM_ARGS, the browser a student with a software GPU would have,
+ * and one e2e test (webgl.spec.ts) checks the site in that browser too.
  */
-export const E2E_CHROMIUM_ARGS = [...CHROMIUM_ARGS, '--disable-gpu-rasterization'];
+export const E2E_CHROMIUM_ARGS = [...CHROMIUM_ARGS, '--disable-gpu-rasterization', '--disable-gpu-compositing'];
+
+/**
+ * What Chromium logs in the page under E2E_CHROMIUM_ARGS when it reads a WebGL frame back for the
+ * software compositor (Chromium's doing, not the site's, which never reads pixels).
+ */
+export const SOFTWARE_COMPOSITOR_MESSAGE = /GL Driver Message \(OpenGL, Performance, .*\): GPU stall due to ReadPixels/;

@@ -10,6 +10,8 @@
  */
 import { test as base, expect, type Page } from '@playwright/test';
 import { BASE_URL, DEFAULT_VIEWPORT, SERVICE_WORKERS, SERVICE_WORKER_BLOCKED } from './site-url';
+// @ts-expect-error plain ES module without types, shared with playwright.config.ts
+import { SOFTWARE_COMPOSITOR_MESSAGE } from '../../scripts/browser.mjs';
 
 export interface ConsoleWatch {
   /** Messages collected so far (type: text). */
@@ -22,8 +24,9 @@ export const test = base.extend<{ consoleWatch: ConsoleWatch }>({
   consoleWatch: [
     async ({ page }, use, testInfo) => {
       const messages: string[] = [];
-      // Playwright's own note when it blocks the service worker (not the site's).
-      const allowed: RegExp[] = [SERVICE_WORKER_BLOCKED];
+      // Playwright's own note when it blocks the service worker, and Chromium's when its software
+      // compositor (a test flag, see scripts/browser.mjs) reads a WebGL frame back: neither is the site's.
+      const allowed: RegExp[] = [SERVICE_WORKER_BLOCKED, SOFTWARE_COMPOSITOR_MESSAGE as RegExp];
       const onConsole = (msg: import('@playwright/test').ConsoleMessage): void => {
         const type = msg.type();
         if (type === 'error' || type === 'warning') messages.push(`${type}: ${msg.text()} (${msg.location().url})`);

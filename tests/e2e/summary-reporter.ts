@@ -1,5 +1,7 @@
 import type { FullConfig, FullResult, Reporter, TestCase, TestResult } from '@playwright/test/reporter';
 import { basename } from 'node:path';
+// @ts-expect-error plain ES module without types, shared with the benchmarks
+import { cpuLoopMs, describeMachineSpeed, readCpuTimes } from '../../scripts/machine-speed.mjs';
 
 interface Timing {
   file: string;
@@ -7,8 +9,12 @@ interface Timing {
   ms: number;
 }
 
+type CpuTimes = { total: number; steal: number } | undefined;
+
 /**
- * Prints the suite's wall time and then one plain closing line, `e2e: N passed, N failed, N skipped`,
+ * Prints the suite's wall time, how fast the machine was (a reference loop before and after, and the
+ * host's share of CPU time: the same suite takes 2.5 times as long on a slow phase of a shared
+ * machine), and then one plain closing line, `e2e: N passed, N failed, N skipped`,
  * that any CI can read. With `E2E_TIMINGS=1` it also prints where the time went: each spec file's
  * summed test time and the slowest tests (to find what to speed up).
  */
@@ -18,9 +24,13 @@ export default class SummaryReporter implements Reporter {
   private skipped = 0;
   private workers = 0;
   private readonly timings: Timing[] = [];
+  private loopMsBefore = 0;
+  private cpuBefore: CpuTimes;
 
   onBegin(config: FullConfig): void {
     this.workers = config.workers;
+    this.loopMsBefore = cpuLoopMs() as number;
+    this.cpuBefore = readCpuTimes() as CpuTimes;
   }
 
   onTestEnd(test: TestCase, result: TestResult): void {
@@ -35,6 +45,8 @@ export default class SummaryReporter implements Reporter {
   onEnd(result: FullResult): void {
     if (process.env.E2E_TIMINGS) console.log(timingTable(this.timings));
     console.log(`\ne2e wall time: ${formatDuration(result.duration)} on ${this.workers} worker${this.workers === 1 ? '' : 's'}`);
+    const after = readCpuTimes() as CpuTimes;
+    console.log(describeMachineSpeed({ loopMsBefore: this.loopMsBefore, loopMsAfter: cpuLoopMs(), before: this.cpuBefore, after }));
     console.log(`e2e: ${this.passed} passed, ${this.failed} failed, ${this.skipped} skipped`);
   }
 

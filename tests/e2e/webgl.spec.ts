@@ -12,11 +12,11 @@ import { test, expect, openRoute } from './fixtures';
 import { SERVICE_WORKER_BLOCKED } from './site-url';
 import { demoStats, pixelStats, waitForVisibleDemos } from './demo-pixels';
 import { discoverExercises } from '../../build/exercises/discover';
-import { demoFolderNames } from '../../build/demo-folders';
+import { demoFolderNames, slidesWithDemo } from '../../build/demo-folders';
 
 const DEMO_NAMES = demoFolderNames();
 // @ts-expect-error plain ES module without types, shared with playwright.config.ts
-import { findTestBrowser, E2E_CHROMIUM_ARGS } from '../../scripts/browser.mjs';
+import { findTestBrowser, CHROMIUM_ARGS, E2E_CHROMIUM_ARGS } from '../../scripts/browser.mjs';
 
 const SLIDES_DIR = join(dirname(fileURLToPath(import.meta.url)), '../../src/lecture/slides');
 const SLIDES = readdirSync(SLIDES_DIR)
@@ -136,25 +136,50 @@ for (const name of DEMO_NAMES.filter((n) => n !== 'complex-plane' && n !== 'rota
   });
 }
 
-test.describe('with WebGL disabled (a separate browser started with --disable-webgl --disable-3d-apis)', () => {
-  async function withoutWebGL(baseURL: string, run: (page: Page, problems: string[]) => Promise<void>): Promise<void> {
-    const browser = await chromium.launch({
-      executablePath: (findTestBrowser() as { path: string } | undefined)?.path,
-      args: [...E2E_CHROMIUM_ARGS, '--disable-webgl', '--disable-3d-apis'],
+/**
+ * Runs `run` on a page of a browser of its own, started with `args`. `problems` collects page errors
+ * and console errors and warnings (all but Playwright's note that it blocked the service worker).
+ */
+async function inBrowserWith(args: readonly string[], baseURL: string, run: (page: Page, problems: string[]) => Promise<void>): Promise<void> {
+  const browser = await chromium.launch({ executablePath: (findTestBrowser() as { path: string } | undefined)?.path, args: [...args] });
+  try {
+    const page = await browser.newPage({ baseURL, serviceWorkers: 'block' });
+    const problems: string[] = [];
+    page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+    page.on('console', (m) => {
+      if ((m.type() === 'error' || m.type() === 'warning') && !SERVICE_WORKER_BLOCKED.test(m.text())) problems.push(`console ${m.type()}: ${m.text()}`);
     });
-    try {
-      const page = await browser.newPage({ baseURL });
-      const problems: string[] = [];
-      page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
-      page.on('console', (m) => {
-        if ((m.type() === 'error' || m.type() === 'warning') && !SERVICE_WORKER_BLOCKED.test(m.text())) problems.push(`console ${m.type()}: ${m.text()}`);
-      });
-      await run(page, problems);
-      await page.close();
-    } finally {
-      await browser.close();
-    }
+    await run(page, problems);
+    await page.close();
+  } finally {
+    await browser.close();
   }
+}
+
+// The other tests composite the page on the CPU (E2E_CHROMIUM_ARGS, for speed), so Chromium reads each
+// WebGL frame back and says so in the console. A student's browser composites through the GPU.
+test('with GPU compositing, as in a student’s browser: a demo page and a slide with demos draw, and nothing is logged', async ({ baseURL }) => {
+  await inBrowserWith(CHROMIUM_ARGS as string[], baseURL!, async (page, problems) => {
+    await openRoute(page, '#/demo/gimbal-lock');
+    const figure = page.locator('.demo-figure');
+    await expect(figure).toHaveAttribute('data-frames', /^[1-9]/);
+    const stats = await pixelStats(page, figure.locator('canvas'));
+    expect(stats.distinct, 'colours in the picture').toBeGreaterThan(100);
+    expect(stats.black, 'share of black (an undrawn canvas)').toBeLessThan(0.05);
+    const slide = slidesWithDemo('slerp-nlerp')[0]!;
+    await page.evaluate((hash) => (location.hash = hash), `#/slide/${slide}`);
+    const embedded = page.locator('rotation-demo[name="slerp-nlerp"]').first();
+    await embedded.scrollIntoViewIfNeeded();
+    await expect(embedded.locator('.demo-figure')).toHaveAttribute('data-frames', /^[1-9]/);
+    const onSlide = await pixelStats(page, embedded.locator('.demo-figure canvas').first());
+    expect(onSlide.distinct, `slide ${slide}: colours in the picture`).toBeGreaterThan(20);
+    expect(problems).toEqual([]);
+  });
+});
+
+test.describe('with WebGL disabled (a separate browser started with --disable-webgl --disable-3d-apis)', () => {
+  const withoutWebGL = (baseURL: string, run: (page: Page, problems: string[]) => Promise<void>): Promise<void> =>
+    inBrowserWith([...E2E_CHROMIUM_ARGS, '--disable-webgl', '--disable-3d-apis'], baseURL, run);
 
   // complex-plane draws SVG: it must simply work without WebGL. Every other demo must say so in words.
   test('every demo page without WebGL: the 3D demos say so, the page and its controls work, nothing throws', async ({ baseURL }) => {
