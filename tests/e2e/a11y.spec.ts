@@ -4,7 +4,7 @@
  *
  * Each page is opened once and audited in both themes (the theme changes colours only, through the
  * prefers-color-scheme media query, so switching it on the open page is the same as opening it dark,
- * and the dark pass needs only the contrast rule). Long walks are split so both workers share them.
+ * and the second theme's pass needs only the colour rules). Long walks are split so both workers share them.
  */
 import type { Page } from '@playwright/test';
 import { readSlideIndex } from '../../build/lecture-plugin';
@@ -17,18 +17,22 @@ import { axeViolations, type AxeScope } from './axe';
 const DEMO_NAMES = demoFolderNames();
 
 const SLIDES = readSlideIndex();
-const THEMES = ['light', 'dark'] as const;
 
 async function audit(page: Page, label: string, scope: AxeScope): Promise<void> {
   expect(await axeViolations(page, label, scope), `axe violations on ${label}`).toEqual([]);
 }
 
+/** The rules whose outcome depends on the colours, the only thing a theme changes. */
+const COLOUR_RULES = ['color-contrast', 'link-in-text-block'];
+
 /**
- * Audits the open page in the light theme, then the dark one (`darkRules`: only these rules there), and
- * goes back to light. `include` limits both passes to a part of the page: in a walk, the site's header
- * and navigation (the same on every page) are audited on the walk's first page only.
+ * Audits the open page in both themes: every rule in the theme the page is in, then the colour rules
+ * (or, with `everyRuleInBoth`, every rule) in the other theme, where the page stays. A walk so switches
+ * theme once per page instead of twice, and each page still gets every rule in one theme and the
+ * colours in both. `include` limits the audit to a part of the page: in a walk, the site's header and
+ * navigation (the same on every page) are audited on the walk's first page only.
  */
-async function auditBothThemes(page: Page, label: string, darkRules?: string[], include?: string): Promise<void> {
+async function auditBothThemes(page: Page, label: string, options: { include?: string; everyRuleInBoth?: boolean } = {}): Promise<void> {
   // Buttons ease their background into a new theme (up to a second on a busy machine); the audit is
   // of the colours the student ends up seeing, so the transitions are switched off for it.
   await page.evaluate(() => {
@@ -38,14 +42,14 @@ async function auditBothThemes(page: Page, label: string, darkRules?: string[], 
     style.textContent = '*, *::before, *::after { transition: none !important; }';
     document.head.append(style);
   });
-  for (const colorScheme of THEMES) {
-    await page.emulateMedia({ colorScheme });
-    await page.waitForFunction(() =>
-      document.getAnimations().every((a) => !(a instanceof CSSTransition) || a.playState !== 'running'),
-    );
-    await audit(page, `${label} (${colorScheme})`, { rules: colorScheme === 'dark' ? darkRules : undefined, include });
-  }
-  await page.emulateMedia({ colorScheme: 'light' });
+  const dark = await page.evaluate(() => matchMedia('(prefers-color-scheme: dark)').matches);
+  const [first, second] = dark ? (['dark', 'light'] as const) : (['light', 'dark'] as const);
+  await audit(page, `${label} (${first})`, { include: options.include });
+  await page.emulateMedia({ colorScheme: second });
+  await page.waitForFunction(() =>
+    document.getAnimations().every((a) => !(a instanceof CSSTransition) || a.playState !== 'running'),
+  );
+  await audit(page, `${label} (${second})`, { rules: options.everyRuleInBoth ? undefined : COLOUR_RULES, include: options.include });
 }
 
 /** Splits `xs` into `n` runs of nearly equal length (long walks run side by side on the workers). */
@@ -54,7 +58,6 @@ function chunks<T>(xs: readonly T[], n: number): T[][] {
   return Array.from({ length: n }, (_, i) => xs.slice(i * size, (i + 1) * size)).filter((c) => c.length > 0);
 }
 
-// The dark pass re-checks contrast (the only thing a theme changes); the light pass checks everything.
 for (const part of chunks(SLIDES, 2)) {
   test(`slides ${part[0]!.n}–${part.at(-1)!.n} pass the audit in both themes`, async ({ page }) => {
     test.setTimeout(40_000 + part.length * 8_000);
@@ -64,7 +67,7 @@ for (const part of chunks(SLIDES, 2)) {
       if (i > 0) await page.keyboard.press('ArrowRight');
       await expect(page).toHaveURL(new RegExp(`#/slide/${slide.n}$`));
       await expect(page.getByRole('heading', { level: 1 }).first()).toHaveText(slide.title);
-      await auditBothThemes(page, `#/slide/${slide.n}`, ['color-contrast'], i === 0 ? undefined : 'main');
+      await auditBothThemes(page, `#/slide/${slide.n}`, { include: i === 0 ? undefined : 'main' });
     }
   });
 }
@@ -77,7 +80,7 @@ test('every demo page passes the audit in both themes', async ({ page }) => {
     await expect(page.getByRole('heading', { level: 1 }).first()).toBeVisible();
     // The demo has mounted: its controls and readouts are in the page.
     await expect(page.locator('.demo-page-stage [data-demo]').first()).toBeVisible();
-    await auditBothThemes(page, `#/demo/${name}`, undefined, i === 0 ? undefined : 'main');
+    await auditBothThemes(page, `#/demo/${name}`, { include: i === 0 ? undefined : 'main', everyRuleInBoth: true });
   }
 });
 
@@ -89,7 +92,7 @@ for (const [k, part] of chunks(['#/exercises', ...EXERCISE_HREFS], 3).entries())
       if (i === 0) await openRoute(page, href);
       else await goToRoute(page, href);
       if (href !== '#/exercises') await expect(page.getByRole('button', { name: 'Check' }).first()).toBeVisible();
-      await auditBothThemes(page, href, ['color-contrast'], i === 0 ? undefined : 'main');
+      await auditBothThemes(page, href, { include: i === 0 ? undefined : 'main' });
     }
   });
 }
@@ -103,5 +106,5 @@ test('the exercise list links every exercise', async ({ page }) => {
 test('the not-found page passes the audit in both themes', async ({ page }) => {
   await openRoute(page, '#/nowhere');
   await expect(page.locator('.not-found')).toBeVisible();
-  await auditBothThemes(page, '#/nowhere');
+  await auditBothThemes(page, '#/nowhere', { everyRuleInBoth: true });
 });

@@ -20,7 +20,10 @@ test.describe('gimbal-lock', () => {
       await expect(b).toHaveValue('90');
       await expect(status(root)).toHaveText(/^Gimbal lock/);
       await expect(root.locator('.demo-badge')).toBeVisible();
-      for (let i = 0; i < 45; i++) await page.keyboard.press('ArrowLeft');
+      // Page Down is a tenth of the range (18°): 90 → 54, then 9 steps of 1°.
+      for (let i = 0; i < 2; i++) await page.keyboard.press('PageDown');
+      await expect(b).toHaveValue('54');
+      for (let i = 0; i < 9; i++) await page.keyboard.press('ArrowLeft');
       await expect(b).toHaveValue('45');
       await expect(status(root)).not.toHaveText(/^Gimbal lock/);
       await expect(status(root)).toHaveText(/^No gimbal lock/);

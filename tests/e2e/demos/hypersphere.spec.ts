@@ -78,7 +78,11 @@ test.describe('hypersphere', () => {
     // The axis: the readout of q changes component.
     await root.getByRole('button', { name: 'Go to α = 0°' }).press('Enter');
     await angle.focus();
-    for (let i = 0; i < 90; i++) await page.keyboard.press('ArrowRight');
+    // Page Up is a tenth of the range (72°), then 18 steps of 1° make 90°.
+    await page.keyboard.press('PageUp');
+    await expect(angle).toHaveValue('72');
+    for (let i = 0; i < 18; i++) await page.keyboard.press('ArrowRight');
+    await expect(angle).toHaveValue('90');
     await expect(root.locator('.hypersphere-q')).toContainText('0.7071 j + 0.7071');
     const axis = root.getByLabel('Axis â');
     await axis.focus();
@@ -94,7 +98,11 @@ test.describe('hypersphere', () => {
     await expect(gap).toContainText('meet here');
     await page.keyboard.press('End');
     await expect(gap).toContainText('meet here');
-    for (let i = 0; i < 50; i++) await page.keyboard.press('ArrowLeft');
+    // Five tenths of the range down from 1, then a step up and back with the arrows.
+    for (let i = 0; i < 5; i++) await page.keyboard.press('PageDown');
+    await page.keyboard.press('ArrowLeft');
+    await expect(t).not.toHaveValue('0.5');
+    await page.keyboard.press('ArrowRight');
     await expect(t).toHaveValue('0.5');
     await expect(gap).toContainText('meet here');
     await page.keyboard.press('PageDown');
