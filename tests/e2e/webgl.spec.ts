@@ -2,7 +2,8 @@
  * The WebGL rules of the demo stage (DESIGN.md "Three.js stage rules"): a canvas really
  * draws; visiting every slide with a demo or an exercise forward and back twice never exceeds
  * Chromium's context budget; without WebGL the demo says so in words and its numbers keep working; a lost context shows
- * a message and the demo recovers when it is restored.
+ * a message and the demo recovers when it is restored; in a browser that composites through the GPU
+ * (not the tests' CPU compositor, see scripts/browser.mjs) a demo draws and nothing is logged.
  */
 import { readdirSync, readFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
