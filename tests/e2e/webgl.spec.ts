@@ -10,7 +10,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium, type Page } from '@playwright/test';
 import { test, expect, openRoute } from './fixtures';
-import { SERVICE_WORKER_BLOCKED } from './site-url';
+import { SERVICE_WORKERS, SERVICE_WORKER_BLOCKED } from './site-url';
 import { demoStats, pixelStats, waitForVisibleDemos } from './demo-pixels';
 import { discoverExercises } from '../../build/exercises/discover';
 import { demoFolderNames, slidesWithDemo } from '../../build/demo-folders';
@@ -144,7 +144,7 @@ for (const name of DEMO_NAMES.filter((n) => n !== 'complex-plane' && n !== 'rota
 async function inBrowserWith(args: readonly string[], baseURL: string, run: (page: Page, problems: string[]) => Promise<void>): Promise<void> {
   const browser = await chromium.launch({ executablePath: (findTestBrowser() as { path: string } | undefined)?.path, args: [...args] });
   try {
-    const page = await browser.newPage({ baseURL, serviceWorkers: 'block' });
+    const page = await browser.newPage({ baseURL, serviceWorkers: SERVICE_WORKERS });
     const problems: string[] = [];
     page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
     page.on('console', (m) => {

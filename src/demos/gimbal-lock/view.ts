@@ -40,7 +40,7 @@ import { attachTrackball, screenBasis } from '../../scene/trackball';
 import { createStage, disposeObject, placeCamera, setQuaternion } from '../../scene/stage';
 import { defineDemo } from '../contract';
 import { meta } from './meta';
-import { advanceSwing, SWING_START } from './swing';
+import { advanceSwing, SWING_PHASES, SWING_START } from './swing';
 import './style.css';
 
 const RING_RADII = [2.1, 1.78, 1.46] as const;
@@ -285,9 +285,9 @@ export const { mount } = defineDemo({
         const angles: [number, number, number] = [
           base[0] + (phase < 2 ? out * SWING_DEG : 0),
           base[1],
-          base[2] + (phase >= 2 && phase < 4 ? out * sign * SWING_DEG : 0),
+          base[2] + (phase >= 2 && phase < SWING_PHASES ? out * sign * SWING_DEG : 0),
         ];
-        if (phase >= 4) {
+        if (phase >= SWING_PHASES) {
           setAngles(base);
           return false;
         }

@@ -167,13 +167,20 @@ test('with reduced motion, "Show a and c at the lock" holds each pose instead of
       if (!seen.stop) requestAnimationFrame(record);
     });
   }, sliders);
-  await root.getByRole('button', { name: 'Show a and c at the lock' }).click();
-  await expect(root.locator('.demo-swing-verdict')).toHaveText(/^The same orientation/, { timeout: 15_000 });
-  const seen = await page.evaluate(() => {
-    const s = (window as unknown as { __swingSeen: { a: string[]; c: string[]; stop: boolean } }).__swingSeen;
-    s.stop = true;
-    return { a: [...new Set(s.a)], c: [...new Set(s.c)] };
-  });
+  // The recorder stops however the wait ends: the page is shared with the worker's next tests.
+  const stopRecording = () =>
+    page.evaluate(() => {
+      const s = (window as unknown as { __swingSeen: { a: string[]; c: string[]; stop: boolean } }).__swingSeen;
+      s.stop = true;
+      return { a: [...new Set(s.a)], c: [...new Set(s.c)] };
+    });
+  let seen: { a: string[]; c: string[] };
+  try {
+    await root.getByRole('button', { name: 'Show a and c at the lock' }).click();
+    await expect(root.locator('.demo-swing-verdict')).toHaveText(/^The same orientation/, { timeout: 15_000 });
+  } finally {
+    seen = await stopRecording();
+  }
   // Only the poses, no values in between, and both poses shown.
   expect(seen.a.every((v) => v === '20' || v === '65'), `a took ${seen.a}`).toBe(true);
   expect(seen.c.every((v) => v === '15' || v === '60'), `c took ${seen.c}`).toBe(true);
