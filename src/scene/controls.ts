@@ -121,11 +121,6 @@ export function select<T extends string>(
 /** The readouts' and sliders' numbers: fixed digits, −0 as 0, a true minus sign (src/notation's `formatFixed`). */
 export const formatNumber = formatFixed;
 
-/** The camera's turn about the vertical, −180…180° in 5° steps from 0: "View from" beside a 3D view. */
-export function viewFromSlider(onInput: (deg: number) => void): Slider {
-  return slider({ label: 'View from', min: -180, max: 180, step: 5, value: 0, onInput });
-}
-
 /** Buttons that set a value to each of `values`: text "360°", accessible name "Go to α = 360°". */
 export function jumpButtons(name: string, values: readonly number[], onJump: (value: number) => void, unit = '°'): HTMLButtonElement[] {
   return values.map((v) => button(`${v}${unit}`, () => onJump(v), { 'aria-label': `Go to ${name} = ${v}${unit}` }));

@@ -4,6 +4,8 @@
  * a label that would cover an earlier label, a panel caption, or leave its view is moved a little in
  * screen space (through the sprite's anchor, `Sprite.center`), never in 3D. The placed rectangles are
  * written on the view element (`data-label-rects`) so tests can check that no two labels overlap.
+ * A label is never drawn with letters smaller than MIN_LABEL_PX: one far from the camera, or in a
+ * phone's small view, is scaled up on screen (its sprite, not its point).
  */
 import { Vector3, type PerspectiveCamera, type Scene, type Sprite } from 'three';
 
@@ -13,7 +15,18 @@ export interface LabelInfo {
   /** Width and height of the drawn text as fractions of the sprite (the texture has a margin). */
   readonly widthFraction: number;
   readonly heightFraction: number;
+  /** The font size as a fraction of the sprite's height (88 px letters on a 128 px canvas in createLabel). */
+  readonly fontFraction?: number;
 }
+
+/** The smallest letters a 3D label is drawn with, in CSS px: the site's smallest text (--text-xs, 13 px). */
+export const MIN_LABEL_PX = 13;
+
+/**
+ * What else is drawn over a view and must stay readable: its caption, badges, the gap words of
+ * slerp-nlerp and the orbit's hint and Reset button (`demo-view-chip`). Labels are placed clear of them.
+ */
+export const VIEW_CHIPS = '.demo-view-caption, .demo-badge, .demo-gap-badge, .demo-view-chip';
 
 /** A rectangle in CSS px, relative to the view's top-left corner. */
 export interface Rect {
@@ -26,6 +39,10 @@ export interface Rect {
 /** A placed label: its text and where its glyphs are drawn. */
 export interface PlacedLabel extends Rect {
   readonly text: string;
+  /** Its font size on screen, CSS px. */
+  readonly font: number;
+  /** How far the collision pass moved it from its point, CSS px (0: on its point). */
+  readonly moved: number;
 }
 
 /** True if two rectangles overlap by more than `slack` px in both directions. */
@@ -94,7 +111,7 @@ export function placeLabels(scene: Scene, camera: PerspectiveCamera, element: HT
   scene.updateMatrixWorld();
   camera.updateMatrixWorld();
   const tanHalf = Math.tan((camera.fov * Math.PI) / 360);
-  const rects: (Rect & { sprite: Sprite; spriteW: number; spriteH: number })[] = [];
+  const rects: (Rect & { sprite: Sprite; spriteW: number; spriteH: number; font: number })[] = [];
   for (const sprite of labels) {
     sprite.getWorldPosition(scratch);
     camSpace.copy(scratch).applyMatrix4(camera.matrixWorldInverse);
@@ -103,16 +120,21 @@ export function placeLabels(scene: Scene, camera: PerspectiveCamera, element: HT
     scratch.project(camera);
     const info = sprite.userData.label as LabelInfo;
     const pxPerUnit = height / (2 * depth * tanHalf);
+    // The sprite's own size (from createLabel), grown on screen when its letters would be too small.
+    const base = ((sprite.userData.baseScale as [number, number] | undefined) ??= [sprite.scale.x, sprite.scale.y]);
+    const font = base[1] * pxPerUnit * (info.fontFraction ?? 88 / 128);
+    const grow = font > 0 && font < MIN_LABEL_PX ? MIN_LABEL_PX / font : 1;
+    sprite.scale.set(base[0] * grow, base[1] * grow, 1);
     const spriteW = sprite.scale.x * pxPerUnit;
     const spriteH = sprite.scale.y * pxPerUnit;
     const w = spriteW * info.widthFraction;
     const h = spriteH * info.heightFraction;
     const cx = ((scratch.x + 1) / 2) * width;
     const cy = ((1 - scratch.y) / 2) * height;
-    rects.push({ sprite, spriteW, spriteH, x: cx - w / 2, y: cy - h / 2, w, h });
+    rects.push({ sprite, spriteW, spriteH, font: font * grow, x: cx - w / 2, y: cy - h / 2, w, h });
   }
   const viewBox = element.getBoundingClientRect();
-  const captions = [...element.querySelectorAll<HTMLElement>('.demo-view-caption')]
+  const captions = [...element.querySelectorAll<HTMLElement>(VIEW_CHIPS)]
     .filter((c) => c.checkVisibility?.() ?? true)
     .map((c) => {
       const r = c.getBoundingClientRect();
@@ -123,7 +145,15 @@ export function placeLabels(scene: Scene, camera: PerspectiveCamera, element: HT
     const { dx, dy } = moves[i]!;
     // Moving the anchor by a fraction of the sprite moves the drawing the other way on screen.
     r.sprite.center.set(0.5 - dx / r.spriteW, 0.5 + dy / r.spriteH);
-    return { text: (r.sprite.userData.label as LabelInfo).text, x: round(r.x + dx), y: round(r.y + dy), w: round(r.w), h: round(r.h) };
+    return {
+      text: (r.sprite.userData.label as LabelInfo).text,
+      x: round(r.x + dx),
+      y: round(r.y + dy),
+      w: round(r.w),
+      h: round(r.h),
+      font: round(r.font),
+      moved: round(Math.hypot(dx, dy)),
+    };
   });
   element.dataset.labelRects = JSON.stringify(placed);
 }

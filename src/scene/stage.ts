@@ -18,6 +18,7 @@
  * three.js only draws: orientations come from `src/math` quaternions (see `setQuaternion`).
  */
 import { placeLabels } from './labels';
+import { createOrbit, recordPose, type Orbit } from './orbit';
 import { frameDt } from './timeline';
 import {
   Color,
@@ -159,6 +160,22 @@ export interface StageView {
   fitPoints?: () => readonly { x: number; y: number; z: number }[];
 }
 
+/** Options of `Stage.addView`. */
+export interface ViewOptions {
+  readonly fov?: number;
+  readonly background?: number;
+  /** See `StageView.fitRadius`. */
+  readonly fitRadius?: number;
+  /** See `StageView.fitPoints`. */
+  readonly fitPoints?: () => readonly { x: number; y: number; z: number }[];
+  /**
+   * False for a view that is itself the control (dragging it turns the object, as gizmos' handles do):
+   * it stays off the stage's orbit. By default every view orbits (`src/scene/orbit.ts`); a view given
+   * to `attachTrackball` leaves the orbit by itself.
+   */
+  readonly orbit?: boolean;
+}
+
 /** Options of `createStage`. */
 export interface StageOptions {
   /** What the figure shows, for the canvas's accessible name (the demo's text description says more). */
@@ -181,12 +198,10 @@ export interface Stage {
   readonly reducedMotion: boolean;
   /**
    * Adds a view: a scene and a camera drawn into `element` (a child of `root` placed by CSS).
-   * The camera's aspect follows the element's size.
+   * The camera's aspect follows the element's size. The view orbits (drag, touch, arrow keys) with the
+   * stage's other views unless `options.orbit` is false.
    */
-  addView(
-    element: HTMLElement,
-    options?: { fov?: number; background?: number; fitRadius?: number; fitPoints?: () => readonly { x: number; y: number; z: number }[] },
-  ): StageView;
+  addView(element: HTMLElement, options?: ViewOptions): StageView;
   /** Asks for one frame; many calls before the next animation frame draw once. */
   requestRender(): void;
   /**
@@ -442,6 +457,8 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
       if (rect.width <= 0 || rect.height <= 0) continue;
       const bottom = height - top - rect.height;
       view.camera.aspect = rect.width / rect.height;
+      // The orbit turns the camera about its target first; the fit then keeps that direction.
+      orbit?.aim(view);
       if (view.fitPoints) fitCameraToPoints(view.camera, view.fitPoints());
       else if (view.fitRadius) fitCamera(view.camera, view.fitRadius);
       view.camera.updateProjectionMatrix();
@@ -563,6 +580,9 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
     frameRequest = requestAnimationFrame(draw);
   }
 
+  // The views' shared orbit, made with the first view that orbits.
+  let orbit: Orbit | null = null;
+
   let resizeObserver: ResizeObserver | null = null;
   if (renderer && typeof ResizeObserver === 'function') {
     // The next frame sizes the drawing buffer (draw → resize): resizing here too would reallocate it
@@ -597,6 +617,8 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
       const camera = new PerspectiveCamera(viewOptions?.fov ?? 40, 1, 0.1, 100);
       const view: StageView = { scene, camera, element, fitRadius: viewOptions?.fitRadius, fitPoints: viewOptions?.fitPoints };
       views.push(view);
+      // Without WebGL nothing is drawn to turn.
+      if (renderer && viewOptions?.orbit !== false) (orbit ??= createOrbit({ requestRender, listen })).add(view);
       requestRender();
       return view;
     },
@@ -738,8 +760,12 @@ export function fitCameraToPoints(camera: PerspectiveCamera, points: readonly { 
   camera.lookAt(centre);
 }
 
-/** Points `camera` at `target` from `position` (three.js positions the camera; no lesson math here). */
+/**
+ * Points `camera` at `target` from `position` (three.js positions the camera; no lesson math here).
+ * The pose is recorded for the view's orbit, which turns the camera about `target` from there.
+ */
 export function placeCamera(camera: Camera, position: [number, number, number], target: [number, number, number] = [0, 0, 0]): void {
   camera.position.set(...position);
   camera.lookAt(...target);
+  if ((camera as PerspectiveCamera).isPerspectiveCamera) recordPose(camera as PerspectiveCamera, { position: { x: position[0], y: position[1], z: position[2] }, target: { x: target[0], y: target[1], z: target[2] } });
 }

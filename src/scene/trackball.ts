@@ -5,6 +5,8 @@
  * (15° with Shift), so the drag also works from the keyboard.
  */
 import { Quaternion, Vec3, type Vec3Like } from '../math';
+import { leaveOrbit } from './orbit';
+import { h } from '../ui/dom';
 
 /** The camera's right and up directions in world space (what a screen drag maps to). */
 export interface ScreenBasis {
@@ -59,17 +61,27 @@ export interface TrackballOptions {
   readonly label: string;
   /** Adds listeners that the caller's stage removes on dispose. */
   readonly listen: (target: HTMLElement, type: string, handler: (event: Event) => void) => void;
+  /**
+   * Words shown over the view, e.g. "Drag to turn the aircraft": dragging this view turns the object,
+   * unlike the other 3D views, where a drag turns the camera. None where the caption says it already.
+   */
+  readonly hint?: string;
 }
 
 /**
  * Makes `element` a trackball: pointer drag (mouse, pen, touch) and arrow keys rotate. The element
- * becomes focusable with role "application"-free semantics: a labelled group with tabindex 0.
+ * becomes focusable with role "application"-free semantics: a labelled group with tabindex 0. The
+ * view leaves the stage's orbit (orbit.ts): its camera stays where the demo put it.
  */
 export function attachTrackball(element: HTMLElement, options: TrackballOptions): void {
+  // Dragging this view turns the object, not the camera: it is a control, off the stage's orbit.
+  leaveOrbit(element);
   element.tabIndex = 0;
   element.dataset.drag = 'trackball';
   element.setAttribute('role', 'group');
   element.setAttribute('aria-label', options.label);
+  // The accessible name says it; the words are for the eye (placed by CSS, avoided by the labels).
+  if (options.hint) element.append(h('span', { class: 'demo-view-chip demo-control-hint', 'aria-hidden': 'true' }, options.hint));
   let last: { x: number; y: number; id: number } | null = null;
   // The element's height, read when a drag starts: read on every move, it forced a layout whenever the
   // page had changed since the last frame (the demos write their readouts on each move).

@@ -25,7 +25,7 @@ import {
 } from 'three';
 import { Quaternion, Vec3, degToRad, type Vec3Like } from '../../math';
 import { createStage, placeCamera, setQuaternion } from '../../scene/stage';
-import { button, checkbox, jumpButtons, presetSelect, slider, formatNumber, viewFromSlider } from '../../scene/controls';
+import { button, checkbox, jumpButtons, presetSelect, slider, formatNumber } from '../../scene/controls';
 import { lineReadout, quaternionReadout } from '../../scene/readouts';
 import { createAircraft, createArrow, createLabel, createLights } from '../../scene/model';
 import {
@@ -68,7 +68,6 @@ export const { mount } = defineDemo({
   build(ctx) {
     let { alphaDeg, untangle, showCopy } = ctx.state;
     let axisName: AxisPreset = ctx.state.axis;
-    let viewDeg = 0;
     const layout = ctx.layout;
     const stage = ctx.createStage({ label: 'An aircraft turning about an axis, tied by a belt to a fixed plate' });
     const view = stage.addView(layout.views[0], { fov: 38 });
@@ -193,11 +192,6 @@ export const { mount } = defineDemo({
     const swingButton = button('Try to untangle', () => swing());
     // What the belt shows, in words next to its controls (the full description may be for screen readers only).
     const beltNote = h('p', { class: 'demo-note', 'aria-live': 'polite' });
-    const viewSlider = viewFromSlider((v) => {
-      viewDeg = v;
-      placeView();
-      stage.requestRender();
-    });
     // The turn slider and play sit right under the status line (next to the picture on a phone).
     layout.readouts.append(
       h('div', { class: 'demo-main-controls' }, alphaSlider.element, h('div', { class: 'demo-buttons' }, playButton, ...jumps)),
@@ -209,7 +203,6 @@ export const { mount } = defineDemo({
       untangleSlider.element,
       h('div', { class: 'demo-buttons' }, swingButton),
       beltNote,
-      viewSlider.element,
     );
 
     // --- drawing ---------------------------------------------------------------------------------
@@ -226,10 +219,13 @@ export const { mount } = defineDemo({
       return side.normalize().scale(2.6);
     }
 
-    /** The direction from the scene's centre to the camera: roughly across the axis, so the belt is seen from the side. */
+    /**
+     * The direction from the scene's centre to the demo's camera: roughly across the axis, so the belt is
+     * seen from the side (the student turns the view from there: the stage's orbit).
+     */
     function cameraDirection(): Vec3 {
       const a = axis();
-      const base = Quaternion.fromAxisAngle(yUp, degToRad(viewDeg)).rotate(new Vec3(0.6, 0.55, 0.7).normalize());
+      const base = new Vec3(0.6, 0.55, 0.7).normalize();
       const across = base.sub(a.scale(0.55 * base.dot(a)));
       return across.normalize();
     }

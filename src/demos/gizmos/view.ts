@@ -59,8 +59,11 @@ export const { mount } = defineDemo({
     let dragging = false;
 
     const stage = ctx.createStage({ label: 'An aircraft with a rotation, translation or scale gizmo, as in a 3D editor' });
-    const view = stage.addView(layout.views[0]!, { fov: 40 });
+    // The view is the control: its handles move the model and three.js's OrbitControls turn the camera
+    // (dragging off the handles), as in an editor; it stays off the stage's own orbit.
+    const view = stage.addView(layout.views[0]!, { fov: 40, orbit: false });
     const viewElement = layout.views[0]!;
+    viewElement.append(h('span', { class: 'demo-view-chip demo-control-hint', 'aria-hidden': 'true' }, 'Drag a handle to move the model, elsewhere to turn the view'));
     placeCamera(view.camera, [3.2, 2.4, 4.2]);
     view.scene.add(...createLights());
     const grid = new GridHelper(8, 16, 0x94a3b8, 0xcbd5e1);

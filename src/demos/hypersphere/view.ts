@@ -14,10 +14,10 @@
  */
 import { METHOD_COLOR } from '../../ui/palette';
 import { CatmullRomCurve3, Line, LineBasicMaterial, LineDashedMaterial, BufferGeometry, Mesh, MeshBasicMaterial, MeshStandardMaterial, SphereGeometry, TubeGeometry, Vector3, type Object3D } from 'three';
-import { Quaternion, Vec3, degToRad, type Vec3Like } from '../../math';
+import { Quaternion, Vec3, type Vec3Like } from '../../math';
 import { formatQuaternion, formatNumber as printNumber } from '../../notation/print';
 import { createStage, placeCamera, setQuaternion, disposeObject } from '../../scene/stage';
-import { button, jumpButtons, parameterSlider, presetSelect, select, slider, viewFromSlider } from '../../scene/controls';
+import { button, jumpButtons, parameterSlider, presetSelect, select, slider } from '../../scene/controls';
 import { sweepTimeline, type SweepOptions } from '../../scene/timeline';
 import { lineReadout } from '../../scene/readouts';
 import { AXIS_COLORS, createArrow, createAircraft, createAxes, createLabel, createLights, createVectorArrow } from '../../scene/model';
@@ -65,7 +65,6 @@ export const { mount } = defineDemo({
   layout: { viewCaptions: ['S³ projected from −1', 'The same rotation'], classes: ['demo--wide', 'demo-hypersphere'] },
   build(ctx) {
     let { angleDeg, axis, keys, t, model: modelShows } = ctx.state;
-    let viewDeg = 0;
     const layout = ctx.layout;
     const stage = ctx.createStage({
       label: 'Left: unit quaternions as points of a 3-sphere, projected to 3D from −1, with q, −q and the path of the turn. Right: an aircraft turned by the same rotation',
@@ -226,11 +225,6 @@ export const { mount } = defineDemo({
         update();
       },
     );
-    const viewSlider = viewFromSlider((v) => {
-      viewDeg = v;
-      placeCameras();
-      update();
-    });
 
     layout.readouts.append(
       status,
@@ -240,15 +234,16 @@ export const { mount } = defineDemo({
       angleLine.element,
       whereLine.element,
     );
-    layout.controls.append(axisSelect.element, modelSelect.element, viewSlider.element);
+    layout.controls.append(axisSelect.element, modelSelect.element);
     // The interpolation is a column of its own in the wide layout (beside the readouts and the controls).
     layout.panel.insertBefore(interpolation, layout.controls.nextSibling);
 
     // --- drawing -------------------------------------------------------------------------------------
     const yUp = new Vec3(0, 1, 0);
-    const cameraDirection = (): Vec3 => Quaternion.fromAxisAngle(yUp, degToRad(viewDeg)).rotate(new Vec3(0.75, 0.55, 1).normalize());
+    const cameraDirection = (): Vec3 => new Vec3(0.75, 0.55, 1).normalize();
     function placeCameras(): void {
-      // The same direction for both views, so a direction in the projection reads as the same axis in the model.
+      // The same direction for both views, so a direction in the projection reads as the same axis in the
+      // model (the stage's orbit turns both views together).
       const eye = cameraDirection().scale(8);
       placeCamera(sphereView.camera, [eye.x, eye.y, eye.z]);
       placeCamera(modelView.camera, [eye.x, eye.y, eye.z]);

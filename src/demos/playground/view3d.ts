@@ -52,6 +52,7 @@ export function createPlaygroundView(createStage: (options: StageOptions) => Sta
   const basis = screenBasis({ x: CAMERA[0], y: CAMERA[1], z: CAMERA[2] });
   attachTrackball(viewElement, {
     label: 'The rotated aircraft: drag, or use the arrow keys, to turn it; every field follows',
+    hint: 'Drag to turn the aircraft',
     basis: () => basis,
     listen: (target, type, handler) => stage.listen(target, type, handler),
     onRotate,

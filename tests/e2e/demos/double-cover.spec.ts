@@ -82,7 +82,7 @@ test.describe('double-cover', () => {
     await expect(minus).toBeVisible();
     await expect(root.locator('.demo-description')).toContainText('turned by −q');
 
-    // Belt swing slider and the untangle button; the view slider turns the camera.
+    // Belt swing slider and the untangle button; the arrow keys on the view turn the camera.
     const belt = readoutTitled(root, 'Belt');
     await root.getByRole('button', { name: 'Go to α = 720°' }).press('Enter');
     await expect(belt).toContainText('720°');
@@ -97,11 +97,11 @@ test.describe('double-cover', () => {
     await page.keyboard.press('Home');
     await root.getByRole('button', { name: 'Try to untangle' }).press('Enter');
     await expect(swing).toHaveValue('100', { timeout: 8000 });
-    const view = root.getByLabel('View from');
+    const view = root.getByRole('group', { name: /turn the view/ });
     const before2 = await picture(root);
     await view.focus();
     await page.keyboard.press('ArrowRight');
-    await expect(view).toHaveValue('5');
+    await expect(view).toHaveAttribute('data-orbit', 'turned');
     await expectPictureChanges(root, before2);
   });
 

@@ -129,12 +129,12 @@ test.describe('hypersphere', () => {
     await expect(root.locator('.hypersphere-interpolation')).toBeHidden();
     await expect(model).toHaveValue('q');
 
-    // The view slider turns both cameras.
+    // The arrow keys on the first view turn both cameras (the stage's orbit; orbit.spec.ts tests it fully).
     const before = await picture(root);
-    const view = root.getByLabel('View from');
+    const view = root.getByRole('group', { name: /turn the view/ });
     await view.focus();
     await page.keyboard.press('ArrowRight');
-    await expect(view).toHaveValue('5');
+    await expect(root.locator('.demo-view[data-orbit="turned"]')).toHaveCount(2);
     await expectPictureChanges(root, before);
 
     // Describe opens the text description.
