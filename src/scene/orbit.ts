@@ -29,6 +29,9 @@ export const KEY_STEP = degToRad(5);
 /** and by this much with Shift. */
 export const KEY_STEP_SHIFT = degToRad(15);
 
+/** How far a finger moves before the orbit decides between a sideways turn and the page's scroll. */
+export const TOUCH_SLOP_PX = 8;
+
 /** A camera direction seen from its target, in radians. */
 export interface OrbitAngles {
   /** About world up (+Y), from +Z towards +X (a turn to the left, seen from above, increases it). */
@@ -196,8 +199,11 @@ export interface Orbit {
   add(view: OrbitView): void;
   /** Takes a view off (it is a control of its own): its camera stays where the demo put it. */
   remove(element: HTMLElement): void;
-  /** Points `view`'s camera as the orbit says; the stage calls it before fitting and drawing each frame. */
-  aim(view: OrbitView): void;
+  /**
+   * Points `view`'s camera as the orbit says, from the pose the demo gave it; the stage calls it before
+   * fitting and drawing each frame. False for a view not on this orbit (its camera is left alone).
+   */
+  aim(view: OrbitView): boolean;
 }
 
 /** The orbit each element is on, so that `leaveOrbit` can find it. */
@@ -297,14 +303,17 @@ export function createOrbit(options: OrbitOptions): Orbit {
 
   function listenDrags(member: Member): void {
     const element = member.view.element;
-    let drag: { x: number; y: number; id: number; height: number } | null = null;
+    // A touch drag turns the view only once it has gone sideways: a swipe that starts up or down is
+    // the page's scroll (touch-action: pan-y), and the browser may still send a move or two before it
+    // cancels the pointer.
+    let drag: { x: number; y: number; id: number; height: number; startX: number; startY: number; decided: boolean } | null = null;
     let active = true;
     element.dataset.orbit = 'home';
     options.listen(element, 'pointerdown', (event) => {
       const e = event as PointerEvent;
       if (!active || (e.pointerType === 'mouse' && e.button !== 0)) return;
       // The height is read once, when the drag starts: read on every move it would force a layout.
-      drag = { x: e.clientX, y: e.clientY, id: e.pointerId, height: element.clientHeight };
+      drag = { x: e.clientX, y: e.clientY, id: e.pointerId, height: element.clientHeight, startX: e.clientX, startY: e.clientY, decided: e.pointerType !== 'touch' };
       if (e.pointerType !== 'touch') {
         // A mouse drag would otherwise select the page's text.
         e.preventDefault();
@@ -315,6 +324,16 @@ export function createOrbit(options: OrbitOptions): Orbit {
     options.listen(element, 'pointermove', (event) => {
       const e = event as PointerEvent;
       if (!drag || e.pointerId !== drag.id) return;
+      if (!drag.decided) {
+        const sideways = Math.abs(e.clientX - drag.startX);
+        const upDown = Math.abs(e.clientY - drag.startY);
+        if (Math.max(sideways, upDown) < TOUCH_SLOP_PX) return;
+        if (upDown >= sideways) {
+          drag = null;
+          return;
+        }
+        drag.decided = true;
+      }
       model.drag(e.clientX - drag.x, e.clientY - drag.y, drag.height);
       drag.x = e.clientX;
       drag.y = e.clientY;
@@ -374,7 +393,7 @@ export function createOrbit(options: OrbitOptions): Orbit {
     },
     aim(view) {
       const member = members.find((m) => m.view === view);
-      if (!member) return;
+      if (!member) return false;
       const pose = poseOf(view.camera);
       if (pose !== member.pose) {
         const offset = Vec3.from(pose.position).sub(pose.target);
@@ -384,12 +403,13 @@ export function createOrbit(options: OrbitOptions): Orbit {
         // The first view's direction is the orbit's home: its elevation is what the clamp is measured from.
         if (member === members[0]) model.setHome(member.home);
       }
-      if (!(member.distance > 0)) return;
+      if (!(member.distance > 0)) return false;
       const target = pose.target;
       const eye = Vec3.from(target).add(model.directionFor(member.home).scale(member.distance));
       view.camera.position.set(eye.x, eye.y, eye.z);
       view.camera.up.set(0, 1, 0);
       view.camera.lookAt(target.x, target.y, target.z);
+      return true;
     },
   };
   return orbit;

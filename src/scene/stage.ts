@@ -18,7 +18,8 @@
  * three.js only draws: orientations come from `src/math` quaternions (see `setQuaternion`).
  */
 import { placeLabels } from './labels';
-import { createOrbit, recordPose, type Orbit } from './orbit';
+import { createOrbit, recordPose, POSE_KEY, type CameraPose, type Orbit } from './orbit';
+import { clearOfChips } from './clear-of-chips';
 import { frameDt } from './timeline';
 import {
   Color,
@@ -458,9 +459,10 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
       const bottom = height - top - rect.height;
       view.camera.aspect = rect.width / rect.height;
       // The orbit turns the camera about its target first; the fit then keeps that direction.
-      orbit?.aim(view);
+      const aimed = orbit?.aim(view) ?? false;
       if (view.fitPoints) fitCameraToPoints(view.camera, view.fitPoints());
       else if (view.fitRadius) fitCamera(view.camera, view.fitRadius);
+      keepClearOfChips(view, rect.width, rect.height, aimed);
       view.camera.updateProjectionMatrix();
       renderer.setViewport(left, bottom, rect.width, rect.height);
       renderer.setScissor(left, bottom, rect.width, rect.height);
@@ -712,6 +714,39 @@ function disposeMaterial(material: Material): void {
     if (value && typeof value === 'object' && (value as Texture).isTexture) (value as Texture).dispose();
   }
   material.dispose();
+}
+
+/** What a fitted picture keeps clear of: the view's caption and any chip marked `data-keep-clear` (always shown). */
+const KEEP_CLEAR = '.demo-view-caption, [data-keep-clear]';
+
+/**
+ * Draws a view's content smaller and shifted (clearOfChips) where its caption or a lasting badge would
+ * cover the top or bottom of it, as in a phone's narrow views. Only for a camera placed again before
+ * every frame (by the fit or the orbit: `fitRadius`, or a pose from placeCamera), so nothing adds up.
+ */
+function keepClearOfChips(view: StageView, width: number, height: number, aimed: boolean): void {
+  const camera = view.camera;
+  const pose = camera.userData[POSE_KEY] as CameraPose | undefined;
+  const target = view.fitPoints ? null : view.fitRadius ? { x: 0, y: 0, z: 0 } : aimed ? pose?.target : null;
+  const chips = target ? view.element.querySelectorAll<HTMLElement>(KEEP_CLEAR) : [];
+  const rects = [];
+  if (chips.length > 0) {
+    const box = view.element.getBoundingClientRect();
+    for (const chip of chips) {
+      if (!(chip.checkVisibility?.() ?? true)) continue;
+      const r = chip.getBoundingClientRect();
+      rects.push({ x: r.left - box.left, y: r.top - box.top, w: r.width, h: r.height });
+    }
+  }
+  const fit = clearOfChips(width, height, rects);
+  if (!target || (fit.scale === 1 && fit.shift === 0)) {
+    if (camera.view) camera.clearViewOffset();
+    return;
+  }
+  const p = camera.position;
+  p.set(target.x + (p.x - target.x) / fit.scale, target.y + (p.y - target.y) / fit.scale, target.z + (p.z - target.z) / fit.scale);
+  // A window above the picture's top shows the picture lower down.
+  camera.setViewOffset(width, height, 0, -fit.shift, width, height);
 }
 
 /**

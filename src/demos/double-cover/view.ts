@@ -240,9 +240,10 @@ export const { mount } = defineDemo({
     function placeView(): void {
       const a = axis();
       // Frame a sphere holding the plate, the belt, the model and its axis arrow (and the copy), so
-      // that it fits the view's height and width whatever the layout makes of them.
+      // that it fits the view's height and width whatever the layout makes of them; the axis label â
+      // included (at 2.5 from the centre), so that a caption over a phone's view keeps clear of it.
       const centre = a.scale(-0.55).add(showCopy ? copyOffset().scale(0.5) : Vec3.zero());
-      const radius = showCopy ? 3.5 : 2.45;
+      const radius = showCopy ? 3.7 : 2.75;
       const el = layout.views[0]!;
       const aspect = el.clientWidth > 0 && el.clientHeight > 0 ? el.clientWidth / el.clientHeight : 1.2;
       const vertical = degToRad(view.camera.fov);

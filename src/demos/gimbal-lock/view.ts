@@ -128,7 +128,7 @@ export const { mount } = defineDemo({
     layout.views[0]!.append(badge);
 
     // --- Euler view: stand, rings, aircraft.
-    const eulerView = stage.addView(layout.views[0]!, { fitRadius: RING_RADII[0] + 0.35 });
+    const eulerView = stage.addView(layout.views[0]!, { fitRadius: RING_RADII[0] + 0.6 });
     placeCamera(eulerView.camera, CAMERA_POSITION);
     eulerView.scene.add(...createLights());
     const gimbal = new Group();

@@ -69,8 +69,8 @@ export const { mount } = defineDemo({
     const stage = ctx.createStage({
       label: 'Left: unit quaternions as points of a 3-sphere, projected to 3D from −1, with q, −q and the path of the turn. Right: an aircraft turned by the same rotation',
     });
-    const sphereView = stage.addView(layout.views[0]!, { fov: 40, fitRadius: DRAW_RADIUS + 0.2 });
-    const modelView = stage.addView(layout.views[1]!, { fov: 40, fitRadius: 1.75 });
+    const sphereView = stage.addView(layout.views[0]!, { fov: 40, fitRadius: DRAW_RADIUS + 0.45 });
+    const modelView = stage.addView(layout.views[1]!, { fov: 40, fitRadius: 2.05 });
 
     // --- the projection ----------------------------------------------------------------------------
     const s = sphereView.scene;

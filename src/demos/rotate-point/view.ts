@@ -7,7 +7,7 @@
  * State and rules: `rotate-point-state.ts`; math: `src/math`; three.js only draws.
  * State keys: `p` = x,y,z; `axis`, `axis1` = X|Y|Z or x,y,z; `angle`, `angle1` (degrees); `compose` = 1.
  */
-import { BufferAttribute, BufferGeometry, GridHelper, Line, LineBasicMaterial, Mesh, MeshStandardMaterial, SphereGeometry, type Sprite } from 'three';
+import { BufferAttribute, BufferGeometry, GridHelper, Line, LineBasicMaterial, Mesh, MeshStandardMaterial, SphereGeometry, Vector3, type Sprite } from 'three';
 import type { Vec3Like } from '../../math';
 import { Vec3 } from '../../math';
 import { h } from '../../ui/dom';
@@ -98,7 +98,17 @@ export const { mount } = defineDemo({
     // The camera fits what is drawn (floor grid, axes, the axis of q, the points and their labels), not a
     // ball around the origin: the scene sits on a floor, so a ball would leave a band above it.
     const view = stage.addView(layout.views[0]!, { fitPoints: () => contentPoints() });
-    placeCamera(view.camera, [3.6, 2.2, 4.4]);
+    // One rotation: seen from the front right. Composing two: from higher up, where p, the result, the
+    // point after q₁ and the other order's ghost (and their labels) stand apart, and "after q₁" clear of
+    // the X arrow (which the axis of q₁ runs along by default). The student turns the view from there.
+    const CAMERA = { single: [3.6, 2.2, 4.4], composed: [2.75, 4.6, 2.75] } as const;
+    let cameraFor: 'single' | 'composed' | null = null;
+    const placeView = (): void => {
+      const wanted = state.compose ? 'composed' : 'single';
+      if (wanted === cameraFor) return;
+      cameraFor = wanted;
+      placeCamera(view.camera, [...CAMERA[wanted]]);
+    };
     // A floor grid and drop lines give the points a depth cue that a still picture otherwise lacks.
     const grid = new GridHelper(4, 8, 0xc0c6d0, 0xdde1e7);
     view.scene.add(...createLights(), createAxes(1.35), grid);
@@ -133,7 +143,15 @@ export const { mount } = defineDemo({
       // The world axes' tips with their letters.
       points.push({ x: 1.7, y: 0, z: 0 }, { x: 0, y: 1.7, z: 0 }, { x: 0, y: 0, z: 1.7 });
       const lift = (v: { x: number; y: number; z: number }, up = 0.3) => ({ x: v.x, y: v.y + up, z: v.z });
-      for (const label of [axis0Label, axis1Label]) if (label.visible) points.push(lift(label.position, 0.15), lift(label.position, -0.15));
+      // Each axis label with its width across the screen (the camera's right, as aimed this frame), so a
+      // long "axis of q₁" at an arrow's tip is not cut by the view's edge.
+      const right = new Vector3(1, 0, 0).applyQuaternion(view.camera.quaternion);
+      for (const label of [axis0Label, axis0LabelComposed, axis1Label]) {
+        if (!label.visible) continue;
+        const half = label.scale.x / 2 + 0.05;
+        for (const side of [-half, half]) points.push(lift({ x: label.position.x + right.x * side, y: label.position.y + right.y * side, z: label.position.z + right.z * side }, 0));
+        points.push(lift(label.position, 0.15), lift(label.position, -0.15));
+      }
       points.push(state.axis0.scale(-AXIS_LENGTH * 0.6));
       if (axis1Back.group.visible) points.push(state.axis1.scale(-AXIS_LENGTH * 0.6));
       for (const m of [pMarker, resultMarker, resultMarkerComposed, midMarker, ghostMarker]) if (m.mesh.visible) points.push(lift(m.mesh.position));
@@ -214,6 +232,7 @@ export const { mount } = defineDemo({
     layout.panel.prepend(layout.controls);
 
     function update(): void {
+      placeView();
       const q0 = rotationOf(state.axis0, state.angle0Deg);
       const q1 = rotationOf(state.axis1, state.angle1Deg);
       const comp = compose(q0, q1, state.p);
