@@ -17,6 +17,12 @@ export interface LabelInfo {
   readonly heightFraction: number;
   /** The font size as a fraction of the sprite's height (88 px letters on a 128 px canvas in createLabel). */
   readonly fontFraction?: number;
+  /**
+   * Where the label's point is across its text: 0.5 (the default) in the middle, 0 at the text's start
+   * (the text runs to the right of the point, so growing it for a small screen never covers what is on
+   * the point's left, such as the line it names).
+   */
+  readonly anchorX?: number;
 }
 
 /** The smallest letters a 3D label is drawn with, in CSS px: the site's smallest text (--text-xs, 13 px). */
@@ -111,7 +117,7 @@ export function placeLabels(scene: Scene, camera: PerspectiveCamera, element: HT
   scene.updateMatrixWorld();
   camera.updateMatrixWorld();
   const tanHalf = Math.tan((camera.fov * Math.PI) / 360);
-  const rects: (Rect & { sprite: Sprite; spriteW: number; spriteH: number; font: number })[] = [];
+  const rects: (Rect & { sprite: Sprite; spriteW: number; spriteH: number; anchorX: number; font: number })[] = [];
   for (const sprite of labels) {
     sprite.getWorldPosition(scratch);
     camSpace.copy(scratch).applyMatrix4(camera.matrixWorldInverse);
@@ -131,7 +137,10 @@ export function placeLabels(scene: Scene, camera: PerspectiveCamera, element: HT
     const h = spriteH * info.heightFraction;
     const cx = ((scratch.x + 1) / 2) * width;
     const cy = ((1 - scratch.y) / 2) * height;
-    rects.push({ sprite, spriteW, spriteH, font: font * grow, x: cx - w / 2, y: cy - h / 2, w, h });
+    // The glyphs' box: centred on the point, or starting at it (anchorX 0; the sprite's margin is half its spare width).
+    const anchorX = info.anchorX ?? 0.5;
+    const left = anchorX === 0.5 ? cx - w / 2 : cx - anchorX * w;
+    rects.push({ sprite, spriteW, spriteH, anchorX, font: font * grow, x: left, y: cy - h / 2, w, h });
   }
   const viewBox = element.getBoundingClientRect();
   const captions = [...element.querySelectorAll<HTMLElement>(VIEW_CHIPS)]
@@ -144,7 +153,9 @@ export function placeLabels(scene: Scene, camera: PerspectiveCamera, element: HT
   const placed: PlacedLabel[] = rects.map((r, i) => {
     const { dx, dy } = moves[i]!;
     // Moving the anchor by a fraction of the sprite moves the drawing the other way on screen.
-    r.sprite.center.set(0.5 - dx / r.spriteW, 0.5 + dy / r.spriteH);
+    // (For anchorX a: the sprite's centre sits where the glyphs' share a of their width is, on the point.)
+    const ax = 0.5 + (r.anchorX - 0.5) * (r.w / r.spriteW);
+    r.sprite.center.set(ax - dx / r.spriteW, 0.5 + dy / r.spriteH);
     return {
       text: (r.sprite.userData.label as LabelInfo).text,
       x: round(r.x + dx),

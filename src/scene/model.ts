@@ -60,9 +60,10 @@ export function createAircraft(): Group {
 
 /**
  * A text label that always faces the camera (a sprite with a canvas texture). `size` is the letter
- * height in world units; the sprite is as wide as the text needs.
+ * height in world units; the sprite is as wide as the text needs. `anchorX` 0 starts the text at the
+ * label's position instead of centring it there (labels.ts).
  */
-export function createLabel(text: string, color: string, size = 0.32): Sprite {
+export function createLabel(text: string, color: string, size = 0.32, options: { anchorX?: number } = {}): Sprite {
   const canvas = document.createElement('canvas');
   const ctx = canvas.getContext('2d');
   const font = 'bold 88px system-ui, sans-serif';
@@ -92,7 +93,7 @@ export function createLabel(text: string, color: string, size = 0.32): Sprite {
   sprite.scale.set((size * width) / 128, size, 1);
   sprite.renderOrder = 10;
   // For the stage's collision pass (labels.ts): the glyphs' box inside the sprite, outline included.
-  const label: LabelInfo = { text, widthFraction: Math.min(1, (textWidth + 12) / width), heightFraction: 0.68 };
+  const label: LabelInfo = { text, widthFraction: Math.min(1, (textWidth + 12) / width), heightFraction: 0.68, anchorX: options.anchorX ?? 0.5 };
   sprite.userData.label = label;
   return sprite;
 }

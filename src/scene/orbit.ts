@@ -235,13 +235,13 @@ function accessibleName(caption: string, views: number): string {
 
 /**
  * Creates the orbit of one stage (the stage makes it with its first view). The first view carries the
- * keyboard (it is the one tab stop), the hint "Drag to turn the view" and, once turned, the quiet
+ * keyboard (it is the one tab stop) and, once turned, the quiet
  * "Reset view" button; every view on the orbit can be dragged.
  */
 export function createOrbit(options: OrbitOptions): Orbit {
   const model = new OrbitModel();
   const members: Member[] = [];
-  let anchor: { element: HTMLElement; hint: HTMLElement; reset: HTMLButtonElement; caption: string } | null = null;
+  let anchor: { element: HTMLElement; reset: HTMLButtonElement; caption: string } | null = null;
 
   /** Writes the state on the views (for tests: `data-orbit`, `data-orbit-turn` in degrees) and shows Reset. */
   function sync(): void {
@@ -254,7 +254,6 @@ export function createOrbit(options: OrbitOptions): Orbit {
     }
     if (anchor) {
       anchor.reset.hidden = !turned;
-      anchor.hint.hidden = turned;
     }
   }
 
@@ -266,12 +265,13 @@ export function createOrbit(options: OrbitOptions): Orbit {
   function makeAnchor(member: Member): void {
     const element = member.view.element;
     const caption = element.querySelector('.demo-view-caption')?.textContent?.trim() ?? '';
-    const hint = h('span', { class: 'demo-view-chip demo-orbit-hint', 'aria-hidden': 'true' }, h('span', { class: 'hint-pointer' }, 'Drag to turn the view'), h('span', { class: 'hint-touch' }, 'Swipe sideways to turn the view'));
     const reset = h('button', { type: 'button', class: 'demo-view-chip demo-orbit-reset', hidden: true }, 'Reset view');
-    element.append(hint, reset);
+    // No hint over the picture (it covered content in a phone's small views): the cursor, the accessible
+    // name and the demo's own words say that the view turns.
+    element.append(reset);
     element.tabIndex = 0;
     element.setAttribute('role', 'group');
-    anchor = { element, hint, reset, caption };
+    anchor = { element, reset, caption };
     const stop = (event: Event) => event.stopPropagation();
     options.listen(reset, 'pointerdown', stop);
     options.listen(reset, 'click', () => {
@@ -288,7 +288,6 @@ export function createOrbit(options: OrbitOptions): Orbit {
       changed();
     });
     member.detach.push(() => {
-      hint.remove();
       reset.remove();
       element.removeAttribute('tabindex');
       element.removeAttribute('role');

@@ -3,7 +3,7 @@
  * figure's view turns by a mouse drag, a touch drag and the arrow keys, and Reset view puts it back;
  * a view that is itself the control (gimbal-lock's quaternion view, the playground, gizmos) turns its
  * object instead and says so. At the demos' own cameras, on a laptop (1280×800) and a phone (390×844,
- * touch), no 3D label overlaps another label or a chip over the view (caption, badge, hint), none had
+ * touch), no 3D label overlaps another label or a chip over the view (caption, badge, Reset view), none had
  * to be pushed off its point or sits on the view's edge, and every label is at least 13 CSS px.
  */
 import type { Locator, Page } from '@playwright/test';
@@ -65,7 +65,7 @@ interface Box {
   moved?: number;
 }
 
-/** Per view: its size, its placed 3D labels and the chips over it (caption, badges, hint, Reset). */
+/** Per view: its size, its placed 3D labels and the chips over it (caption, badges, hints, Reset view). */
 function viewBoxes(demo: Locator): Promise<{ w: number; h: number; labels: Box[]; chips: Box[] }[]> {
   return demo.evaluate((root) =>
     [...root.querySelectorAll<HTMLElement>('.demo-view')].map((view) => {
@@ -146,7 +146,6 @@ test.describe('laptop, mouse and keyboard', () => {
         const keys = keyView(demo);
         await expect(keys).toHaveCount(1);
         await expect(keys).toHaveAccessibleName(/drag, or use the arrow keys, to turn the view/);
-        await expect(keys.locator('.demo-orbit-hint')).toBeVisible();
         const reset = keys.getByRole('button', { name: 'Reset view' });
         await expect(reset).toBeHidden();
         const home = await labelSpots(keys);
@@ -167,7 +166,6 @@ test.describe('laptop, mouse and keyboard', () => {
         expect((await picture(demo)).equals(before), 'the picture changed').toBe(false);
         expect(await labelProblems(demo, false), 'labels stay apart while turned').toEqual([]);
         await expect(reset).toBeVisible();
-        await expect(keys.locator('.demo-orbit-hint')).toBeHidden();
 
         // Reset view: back to the demo's camera (the same label spots as before any turn).
         await reset.scrollIntoViewIfNeeded();
@@ -232,7 +230,6 @@ test.describe('phone, touch', () => {
       const views = orbitViews(demo);
       const keys = keyView(demo);
       if ((await views.count()) === 0) return; // the playground and gizmos: the view is the control
-      await expect(keys.locator('.demo-orbit-hint')).toHaveText(/Swipe sideways to turn the view/);
       const view = views.last();
       await view.scrollIntoViewIfNeeded();
       const { x, y } = await middle(view);

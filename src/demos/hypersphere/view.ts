@@ -97,13 +97,16 @@ export const { mount } = defineDemo({
     // The loop of the turn: out along +â, then (through infinity) back in from −â.
     const outward = createVectorArrow(Q_COLOR.hex, 0.016);
     const back = createVectorArrow(Q_COLOR.hex, 0.016);
-    const toInfinity = createLabel('to −1 at ∞', Q_COLOR.css, 0.27);
-    const fromInfinity = createLabel('from ∞', Q_COLOR.css, 0.27);
+    // The text starts beside the line it names, so a phone's larger letters grow away from the line.
+    const toInfinity = createLabel('to −1 at ∞', Q_COLOR.css, 0.27, { anchorX: 0 });
+    const fromInfinity = createLabel('from ∞', Q_COLOR.css, 0.27, { anchorX: 0 });
     s.add(outward.group, back.group, toInfinity, fromInfinity);
     const qDot = dot(Q_COLOR.hex, 0.075);
     const minusDot = dot(MINUS_COLOR.hex, 0.075);
-    const qLabel = createLabel('q', Q_COLOR.css, 0.34);
-    const minusLabel = createLabel('−q', MINUS_COLOR.css, 0.34);
+    // Beside their dots, not on the path's line through them: q on the right, −q on the left (the words
+    // about infinity take the right of the line's ends).
+    const qLabel = createLabel('q', Q_COLOR.css, 0.34, { anchorX: 0 });
+    const minusLabel = createLabel('−q', MINUS_COLOR.css, 0.34, { anchorX: 1 });
     s.add(qDot, minusDot, qLabel, minusLabel);
     // A ring around the point the model shows.
     const halo = new Mesh(new SphereGeometry(0.13, 20, 14), new MeshBasicMaterial({ color: 0xf59e0b, transparent: true, opacity: 0.35, depthWrite: false }));
@@ -296,13 +299,14 @@ export const { mount } = defineDemo({
       back.set(home[0]!, home[home.length - 1]!.sub(home[0]!).scale(0.93));
       // The ends' words sit beside the line (towards the screen's right), clear of the arrowheads.
       const across = sideways(a);
-      toInfinity.position.copy(v3(a.scale(DRAW_RADIUS - 0.15).add(across.scale(toInfinity.scale.x / 2 + 0.1))));
-      fromInfinity.position.copy(v3(a.scale(-DRAW_RADIUS + 0.15).add(across.scale(fromInfinity.scale.x / 2 + 0.1))));
+      toInfinity.position.copy(v3(a.scale(DRAW_RADIUS - 0.15).add(across.scale(0.12))));
+      fromInfinity.position.copy(v3(a.scale(-DRAW_RADIUS + 0.15).add(across.scale(0.12))));
 
+      const lift = new Vec3(0, 0.1, 0);
       place(qDot, r.p);
-      place(qLabel, r.p === null ? null : r.p.add(new Vec3(0, 0.2, 0)));
+      place(qLabel, r.p === null ? null : r.p.add(across.scale(0.12)).add(lift));
       place(minusDot, r.pMinus);
-      place(minusLabel, r.pMinus === null ? null : r.pMinus.add(new Vec3(0, 0.2, 0)));
+      place(minusLabel, r.pMinus === null ? null : r.pMinus.add(across.scale(-0.12)).add(lift));
       oneLabel.position.set(0.12, -0.16, 0);
 
       // Off the picture: say so over the view.

@@ -221,7 +221,8 @@ describe('createOrbit (the controller on the views)', () => {
     const { orbit, views } = setup(2);
     leaveOrbit(views[0]!.element);
     expect(views[0]!.element.hasAttribute('tabindex')).toBe(false);
-    expect(views[0]!.element.querySelector('.demo-orbit-hint')).toBeNull();
+    expect(views[0]!.element.querySelector('.demo-orbit-reset')).toBeNull();
+    expect(views[1]!.element.querySelector('.demo-orbit-reset')).not.toBeNull();
     expect(views[1]!.element.tabIndex).toBe(0);
     views[1]!.element.dispatchEvent(new KeyboardEvent('keydown', { key: 'ArrowLeft', bubbles: true }));
     orbit.aim(views[0]!);
