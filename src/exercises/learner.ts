@@ -5,7 +5,7 @@
  * Inside an LMS the learner is the LMS's `student_id` and the deployment is the package's path, so
  * two students on one lab PC, or two packages of the course in one LMS, never share progress.
  */
-import { hashString } from '../math/index.ts';
+import { hashString } from '../math/random';
 
 /** The learner the page works for. */
 export interface Learner {

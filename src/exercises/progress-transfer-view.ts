@@ -9,7 +9,7 @@ import { inLms } from './learner';
 import { exportProgress, importProgress, MAX_FILE_BYTES, parseProgressFile, summarize } from './progress-transfer';
 import { ProgressStore } from './progress';
 import { setScore } from './set-score';
-import { LIMITS } from '../notation';
+import { LIMITS } from '../notation/errors';
 import { quote, shorten, visibleText } from '../notation/errors';
 
 function storage(): Storage | null {

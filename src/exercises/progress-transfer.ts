@@ -16,7 +16,7 @@ import { onAttempt } from './attempt-event';
 import { inLms, storagePrefix } from './learner';
 import { PROGRESS_KEY_PREFIX, progressKey, ProgressStore, type Progress } from './progress';
 import { exerciseCredit } from './set-score';
-import { LIMITS } from '../notation';
+import { LIMITS } from '../notation/errors';
 import { quote } from '../notation/errors';
 
 /** Where the last answers of an exercise are kept (`{ at, answers: { partId: text } }`). */
