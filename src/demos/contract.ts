@@ -12,6 +12,7 @@
 import { h } from '../ui/dom';
 import { nextTask } from '../ui/next-task';
 import { createLayout, type DemoLayout } from '../scene/layout';
+import { showDrawingNote } from '../scene/drawing-note';
 // Only the types: a 3D demo hands its definition createStage itself (DemoDefinition.createStage), so an
 // SVG demo's chunk does not import the stage and three.js with it.
 import type { createStage, Stage, StageOptions } from '../scene/stage';
@@ -137,6 +138,8 @@ export function defineDemo<S>(definition: DemoDefinition<S>): DemoModule {
       onDispose: (cleanup) => void cleanups.push(cleanup),
     };
     definition.build(context);
+    // A 3D figure shows the demo's title and "drawing…" until every stage has drawn its first frame.
+    if (stages.length > 0) cleanups.push(showDrawingNote(layout.figure, definition.meta.title, Promise.all(stages.map((stage) => stage.firstFrame))));
 
     let disposed = false;
     const handle: DemoHandle = {

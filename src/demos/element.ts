@@ -14,6 +14,9 @@ import { DEMO_TITLES, demoMeta, isDemoName, type DemoName } from './names';
 import { loadDemo } from './registry';
 import type { DemoHandle } from './types';
 import { VISIBILITY_MARGIN, watchVisibility } from '../scene/visibility';
+import { DRAWING_TEXT } from '../scene/drawing-note';
+import { h } from '../ui/dom';
+import { afterFirstPaint, afterNextPaint } from '../ui/next-task';
 import './element.css';
 
 /** Attributes that are HTML's own, never demo state. */
@@ -127,10 +130,14 @@ class RotationDemoElement extends HTMLElement {
   }
 
   #showPlaceholder(name: DemoName): void {
-    const box = document.createElement('div');
-    box.className = 'rotation-demo-placeholder';
-    box.setAttribute('role', 'status');
-    box.textContent = `Demo: ${DEMO_TITLES[name]} (loading when it scrolls into view…)`;
+    // The same words as the figure's note until its first picture (scene/drawing-note.ts), so the
+    // swap from this box to the demo shows no change of text.
+    const box = h(
+      'div',
+      { class: 'rotation-demo-placeholder', role: 'status', 'aria-label': `${DEMO_TITLES[name]}: loading the demo` },
+      h('p', { class: 'demo-drawing-title' }, DEMO_TITLES[name]),
+      h('p', { class: 'demo-drawing-text' }, DRAWING_TEXT),
+    );
     // Keep the height the demo had (here, or earlier at this width), so the text around it never moves.
     const height = this.#lastHeight || rememberedHeight(name, this.clientWidth);
     if (height > 0) box.style.height = `${height}px`;
@@ -143,6 +150,12 @@ class RotationDemoElement extends HTMLElement {
     host.className = 'rotation-demo-host';
     this.#host = host;
     try {
+      // The slide's text and math first: the demo's code (three.js), and the GPU after it, are asked
+      // for once the page has painted, so they share neither the network nor the main thread with
+      // that paint (Lighthouse's mobile preset counts requests started before a paint towards it).
+      await afterFirstPaint();
+      await afterNextPaint();
+      if (mine !== this.#generation) return;
       const mount = await loadDemo(name);
       if (mine !== this.#generation) return;
       // Mount off to the side first, then swap, so the placeholder stays until the demo has content.

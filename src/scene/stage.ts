@@ -180,6 +180,12 @@ export interface Stage {
   /** True when the user asked for reduced motion: demos jump instead of animating on their own. */
   readonly reducedMotion: boolean;
   /**
+   * Settles once the first picture is on the canvas (its first frame drawn), or at once when there is
+   * no WebGL (the figure says so in words instead): until then the demo shows a placeholder, not the
+   * blank canvas. Never rejects; stays pending for a stage disposed before its first frame.
+   */
+  readonly firstFrame: Promise<void>;
+  /**
    * Adds a view: a scene and a camera drawn into `element` (a child of `root` placed by CSS).
    * The camera's aspect follows the element's size.
    */
@@ -339,6 +345,9 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
     root.classList.toggle('demo-stage--no-webgl', text !== null);
   };
 
+  let firstFrameDrawn!: () => void;
+  const firstFrame = new Promise<void>((resolve) => (firstFrameDrawn = resolve));
+
   const sizeScratch = new Vector2();
   const reduceQuery = typeof matchMedia === 'function' ? matchMedia('(prefers-reduced-motion: reduce)') : null;
 
@@ -355,6 +364,7 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
   if (!renderer) {
     canvas.remove();
     showStatus(NO_WEBGL_MESSAGE);
+    firstFrameDrawn();
   }
 
   const listen: Stage['listen'] = (target, type, handler, opts) => {
@@ -453,6 +463,7 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
     stats.frames++;
     stats.lastFrameMs = performance.now() - start;
     root.dataset.frames = String(Number(root.dataset.frames ?? 0) + 1);
+    firstFrameDrawn();
     const memory = renderer.info.memory;
     root.dataset.geometries = String(memory.geometries);
     root.dataset.textures = String(memory.textures);
@@ -591,6 +602,7 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
     get reducedMotion() {
       return reduceQuery?.matches ?? false;
     },
+    firstFrame,
     addView(element, viewOptions) {
       const scene = new Scene();
       scene.background = new Color(viewOptions?.background ?? options.background ?? 0xf4f5f7);

@@ -31,7 +31,7 @@ async function embeddedWithPlaceholder(page: Page, name: string): Promise<Locato
   await openRoute(page, `#/slide/${slides[0]}`);
   const element = page.locator(`rotation-demo[name="${name}"]`).first();
   await element.scrollIntoViewIfNeeded(); // in view, so it starts loading (held above)
-  await expect(element.locator('.rotation-demo-placeholder')).toContainText('Demo:');
+  await expect(element.locator('.rotation-demo-placeholder')).toContainText(`${(await demoMetaOf(name)).title}drawing…`);
   const placeholder = (await element.boundingBox())!.height;
   release();
   await expect(element).toHaveAttribute('data-state', 'mounted');

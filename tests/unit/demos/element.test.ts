@@ -6,13 +6,13 @@
  */
 import { afterEach, beforeEach, describe, expect, test, vi } from 'vitest';
 
-const demo = vi.hoisted(() => ({ mounts: 0, disposes: 0 }));
+const demo = vi.hoisted(() => ({ loads: 0, mounts: 0, disposes: 0 }));
 vi.mock('../../../src/demos/registry', () => ({
-  loadDemo: async () => (host: HTMLElement) => {
+  loadDemo: async () => (demo.loads++, (host: HTMLElement) => {
     demo.mounts++;
     host.append(Object.assign(document.createElement('p'), { textContent: 'the demo' }));
     return { dispose: () => demo.disposes++ };
-  },
+  }),
 }));
 
 /** A stand-in IntersectionObserver: the test says when the element is in or out of view. */
@@ -29,16 +29,18 @@ class FakeObserver {
 }
 
 const { UNMOUNT_DELAY_MS } = await import('../../../src/demos/element');
+const { FIRST_PAINT_WAIT_MS, PAINT_WAIT_MS } = await import('../../../src/ui/next-task');
 
 let element: HTMLElement;
-/** Lets the stand-in demo's (async) load and mount finish. */
-const settle = () => vi.advanceTimersByTimeAsync(0);
+/** Lets the page's paint be reported (or its waits time out) and the stand-in demo's (async) load and mount finish. */
+const settle = () => vi.advanceTimersByTimeAsync(FIRST_PAINT_WAIT_MS + PAINT_WAIT_MS);
 /** Where the element's box is: on screen, or far below it. */
 const placeAt = (top: number) => vi.spyOn(element, 'getBoundingClientRect').mockReturnValue({ top, bottom: top + 300, height: 300, left: 0, right: 800, width: 800, x: 0, y: top, toJSON: () => ({}) });
 
 beforeEach(async () => {
   vi.useFakeTimers();
   vi.stubGlobal('IntersectionObserver', FakeObserver);
+  demo.loads = 0;
   demo.mounts = 0;
   demo.disposes = 0;
   element = document.createElement('rotation-demo');
@@ -65,7 +67,7 @@ describe('<rotation-demo> mounting while visible', () => {
     await vi.advanceTimersByTimeAsync(UNMOUNT_DELAY_MS / 2);
     FakeObserver.last!.report(true);
     await vi.advanceTimersByTimeAsync(UNMOUNT_DELAY_MS * 3);
-    expect(demo).toEqual({ mounts: 1, disposes: 0 });
+    expect(demo).toEqual({ loads: 1, mounts: 1, disposes: 0 });
     expect(element.dataset.state).toBe('mounted');
   });
 
@@ -91,6 +93,21 @@ describe('<rotation-demo> mounting while visible', () => {
     FakeObserver.last!.report(true);
     await settle();
     expect(demo.mounts).toBe(2);
+  });
+
+  test('asks for the demo\'s code only after the page has painted', async () => {
+    const second = document.createElement('rotation-demo');
+    second.setAttribute('name', 'hypersphere');
+    document.body.append(second);
+    FakeObserver.last!.report(true);
+    await vi.advanceTimersByTimeAsync(0);
+    expect(demo.loads).toBe(1); // the first element's only
+    expect(second.dataset.state).toBe('placeholder');
+    expect(second.querySelector('.rotation-demo-placeholder')?.textContent).toMatch(/drawing…$/);
+    await settle();
+    expect(demo.loads).toBe(2);
+    expect(second.dataset.state).toBe('mounted');
+    second.remove();
   });
 
   test('leaving the page disposes the demo at once', () => {
