@@ -3,9 +3,12 @@
 //  - first slide: navigation → slide text and math painted
 //  - each demo: navigation → first rendered frame; median script time per frame while a control moves;
 //    frames rendered during 2 s of idling (render on demand: should be 0)
+//  - first picture: navigation → the 3D figure's first frame (its "drawing…" note ends) per demo page and
+//    slide 58, median of BENCH_RUNS cold loads at 1280×800 and at a 390×844 phone
 //  - blocking time on load per route (text slide, exercise, every demo): the long tasks (> 50 ms)
 //    after the first contentful paint, as Lighthouse's total blocking time counts them, unthrottled
-//  - Lighthouse 12 (desktop and mobile presets) on the same routes: scores, TBT, LCP, FCP
+//  - Lighthouse 12 on the same routes and slide 58: desktop with the service worker, and mobile both with
+//    it (a real first visit) and with sw.js refused: scores, TBT, LCP, FCP, bytes transferred
 // Environment: BENCH_PORT (4399), BENCH_DIST (the build to serve, dist/), BENCH_RUNS (cold loads per
 // timing, 5), BENCH_ROUTES (a regular expression: only the routes it matches), BENCH_LIGHTHOUSE=0
 // (skip Lighthouse), BENCH_LH_RUNS (Lighthouse runs per route and preset, 1; the median is shown),
@@ -31,7 +34,7 @@ const report = {};
 // Injected before any page script: times rAF callbacks and the first WebGL draw, and when the
 // slide heading and math appear.
 const INSTRUMENT = () => {
-  const stats = { rafCount: 0, rafDurations: [], handlerDurations: [], firstDraw: null, h1At: null, mathAt: null, svgAt: null, longTasks: [] };
+  const stats = { rafCount: 0, rafDurations: [], handlerDurations: [], firstDraw: null, h1At: null, mathAt: null, svgAt: null, pictureAt: null, longTasks: [] };
   window.__bench = stats;
   // Long tasks (> 50 ms on the main thread) from the very start: the observer exists before any page script.
   try {
@@ -72,8 +75,14 @@ const INSTRUMENT = () => {
     if (stats.h1At === null && document.querySelector('main h1')) stats.h1At = now;
     if (stats.mathAt === null && document.querySelector('main .katex')) stats.mathAt = now;
     if (stats.svgAt === null && document.querySelector('main svg, main canvas')) stats.svgAt = now;
-  }).observe(document, { childList: true, subtree: true });
+    // The first picture: a 3D figure's first frame ends its "drawing…" note (src/scene/drawing-note.ts).
+    if (stats.pictureAt === null && document.querySelector('main .demo-figure[data-picture="drawn"]')) stats.pictureAt = now;
+  }).observe(document, { childList: true, subtree: true, attributes: true, attributeFilter: ['data-picture'] });
 };
+
+/** The two sizes pages are measured at: a laptop, and a phone (390 px wide at 3 device pixels per CSS pixel, touch). */
+const DESKTOP = { viewport: { width: 1280, height: 800 } };
+const PHONE = { viewport: { width: 390, height: 844 }, deviceScaleFactor: 3, isMobile: true, hasTouch: true };
 
 const median = (xs) => {
   const s = [...xs].sort((a, b) => a - b);
@@ -102,8 +111,8 @@ async function main() {
     await waitForServer();
     const found = findChromium();
     const browser = await chromium.launch({ executablePath: found?.path, args: CHROMIUM_ARGS });
-    const newPage = async () => {
-      const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, serviceWorkers: 'block' });
+    const newPage = async (size = DESKTOP) => {
+      const context = await browser.newContext({ ...size, serviceWorkers: 'block' });
       await context.addInitScript(INSTRUMENT);
       return { context, page: await context.newPage() };
     };
@@ -155,8 +164,34 @@ async function main() {
     }
     console.log('\nGoals: first frame < 1000 ms, script per move < 4 ms, 0 frames while idle.');
 
+    // First picture: navigation → the first frame of the 3D figure (its "drawing…" note ends), or the
+    // SVG drawn, per demo page and for the slide that opens with a demo (58), at a laptop's and a phone's size.
+    const pictureRoutes = [...shownDemos.map((n) => `#/demo/${n}`), '#/slide/58'].filter((r) => ROUTE_FILTER.test(r));
+    report.firstPicture = [];
+    console.log(`\nFirst picture (navigation → first frame drawn; median of ${RUNS} cold loads)`);
+    console.log('  route                      1280×800     390×844 (phone, 3× pixels)');
+    for (const route of pictureRoutes) {
+      const row = { route };
+      for (const [key, size] of [['desktopMs', DESKTOP], ['phoneMs', PHONE]]) {
+        const samples = [];
+        for (let r = 0; r < RUNS; r++) {
+          const { context, page } = await newPage(size);
+          await page.goto(`${BASE}${route}`);
+          await page
+            .waitForFunction(() => window.__bench.pictureAt !== null || (window.__bench.svgAt !== null && !document.querySelector('main .demo-figure[data-picture="drawing"]') && document.querySelector('main section.demo')), null, { timeout: 30000 })
+            .catch(() => undefined);
+          const s = await page.evaluate(() => window.__bench);
+          samples.push(s.pictureAt ?? s.svgAt ?? NaN);
+          await context.close();
+        }
+        row[key] = median(samples.filter(Number.isFinite));
+      }
+      report.firstPicture.push(row);
+      console.log(`  ${route.padEnd(24)} ${fmt(row.desktopMs).padStart(11)} ${fmt(row.phoneMs).padStart(11)}`);
+    }
+
     // Blocking time on load, per route, unthrottled (Lighthouse below adds its presets' throttling).
-    const routes = ['#/slide/47', '#/exercise/left-90', ...DEMO_NAMES.map((n) => `#/demo/${n}`)].filter((r) => ROUTE_FILTER.test(r));
+    const routes = ['#/slide/47', '#/slide/58', '#/exercise/left-45', ...DEMO_NAMES.map((n) => `#/demo/${n}`)].filter((r) => ROUTE_FILTER.test(r));
     report.blocking = [];
     console.log(`\nBlocking time on load (long tasks after first contentful paint, no throttling; median of ${RUNS} cold loads)`);
     console.log('  route                    TBT        longest task   long tasks');
@@ -177,9 +212,13 @@ async function main() {
     if (process.env.BENCH_LIGHTHOUSE !== '0') {
       const runs = Number(process.env.BENCH_LH_RUNS ?? 1);
       console.log(`\nLighthouse 12 (headless Chromium, WebGL through SwiftShader; median of ${runs} run${runs === 1 ? '' : 's'})`);
-      report.lighthouse = await lighthouseRoutes({ executablePath: found?.path, base: BASE, routes, runs });
+      // Desktop with the worker as a student's browser runs it; mobile both with it and with sw.js refused,
+      // so that what the worker's own work costs a first visit on a phone is seen beside the page's.
+      const desktop = await lighthouseRoutes({ executablePath: found?.path, base: BASE, routes, runs, presets: ['desktop'], workers: ['active'] });
+      const mobile = await lighthouseRoutes({ executablePath: found?.path, base: BASE, routes, runs, presets: ['mobile'], workers: ['active', 'blocked'] });
+      report.lighthouse = [...desktop, ...mobile];
       console.log(formatLighthouse(report.lighthouse));
-      console.log('\nGoals: demo pages performance ≥ 90 (desktop) and ≥ 75 (mobile), TBT < 200 ms.');
+      console.log('\nGoals: performance ≥ 95 (desktop) and ≥ 90 (mobile, worker active) on every route; a text slide\'s first visit ≤ 300 KB.');
       if (process.env.BENCH_NO_WEBGL === '1') {
         const demoRoutes = routes.filter((r) => r.startsWith('#/demo/'));
         console.log('\nThe same demo pages with WebGL turned off (--disable-3d-apis): what drawing through SwiftShader costs');

@@ -50,37 +50,46 @@ const median = (xs) => {
   return s.length ? (s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2) : NaN;
 };
 
+/** How each run treats the site's service worker: `active` (a real first visit registers it) or `blocked` (sw.js is refused). */
+export const WORKER_MODES = ['active', 'blocked'];
+
 /**
- * Runs Lighthouse `runs` times per route and preset; returns one row per (route, preset) with the
- * median of each number: scores 0–100, TBT/LCP/FCP in ms, CLS, and the main thread's script time.
+ * Runs Lighthouse `runs` times per route, preset and worker mode; returns one row per (route, preset,
+ * worker) with the median of each number: scores 0–100, TBT/LCP/FCP in ms, CLS, the main thread's
+ * script time and the bytes transferred (KB). `workers: ['blocked']` refuses `sw.js` (Lighthouse's
+ * blockedUrlPatterns), which shows what the worker's own work costs a first visit.
  * `extraArgs` go to Chromium (e.g. `--disable-3d-apis` to see what WebGL costs).
  */
-export async function lighthouseRoutes({ executablePath, base, routes, presets = Object.keys(PRESETS), runs = 1, extraArgs = [] }) {
+export async function lighthouseRoutes({ executablePath, base, routes, presets = Object.keys(PRESETS), runs = 1, extraArgs = [], workers = ['active'] }) {
   const browser = await launchChromium(executablePath, extraArgs);
   const rows = [];
   try {
     for (const route of routes) {
       for (const preset of presets) {
-        const samples = [];
-        for (let r = 0; r < runs; r++) {
-          const result = await lighthouse(`${base}${route}`, { port: browser.port, hostname: '127.0.0.1', output: 'json', logLevel: 'error', onlyCategories: CATEGORIES }, PRESETS[preset]);
-          const lhr = result?.lhr;
-          if (!lhr) throw new Error(`Lighthouse returned nothing for ${route}`);
-          if (lhr.runtimeError) throw new Error(`Lighthouse on ${route}: ${lhr.runtimeError.code} ${lhr.runtimeError.message}`);
-          const audit = (id) => lhr.audits[id]?.numericValue ?? NaN;
-          samples.push({
-            ...Object.fromEntries(CATEGORIES.map((c) => [c, Math.round((lhr.categories[c]?.score ?? NaN) * 100)])),
-            tbt: audit('total-blocking-time'),
-            lcp: audit('largest-contentful-paint'),
-            fcp: audit('first-contentful-paint'),
-            cls: audit('cumulative-layout-shift'),
-            script: audit('bootup-time'),
-            lcpElement: lhr.audits['largest-contentful-paint-element']?.details?.items?.[0]?.items?.[0]?.node?.snippet ?? '',
-          });
+        for (const worker of workers) {
+          const samples = [];
+          for (let r = 0; r < runs; r++) {
+            const flags = { port: browser.port, hostname: '127.0.0.1', output: 'json', logLevel: 'error', onlyCategories: CATEGORIES, ...(worker === 'blocked' ? { blockedUrlPatterns: ['*sw.js'] } : {}) };
+            const result = await lighthouse(`${base}${route}`, flags, PRESETS[preset]);
+            const lhr = result?.lhr;
+            if (!lhr) throw new Error(`Lighthouse returned nothing for ${route}`);
+            if (lhr.runtimeError) throw new Error(`Lighthouse on ${route}: ${lhr.runtimeError.code} ${lhr.runtimeError.message}`);
+            const audit = (id) => lhr.audits[id]?.numericValue ?? NaN;
+            samples.push({
+              ...Object.fromEntries(CATEGORIES.map((c) => [c, Math.round((lhr.categories[c]?.score ?? NaN) * 100)])),
+              tbt: audit('total-blocking-time'),
+              lcp: audit('largest-contentful-paint'),
+              fcp: audit('first-contentful-paint'),
+              cls: audit('cumulative-layout-shift'),
+              script: audit('bootup-time'),
+              kb: audit('total-byte-weight') / 1024,
+              lcpElement: lhr.audits['largest-contentful-paint-element']?.details?.items?.[0]?.items?.[0]?.node?.snippet ?? '',
+            });
+          }
+          const row = { route, preset, worker, runs };
+          for (const key of Object.keys(samples[0])) row[key] = key === 'lcpElement' ? samples[0][key] : median(samples.map((s) => s[key]));
+          rows.push(row);
         }
-        const row = { route, preset, runs };
-        for (const key of Object.keys(samples[0])) row[key] = key === 'lcpElement' ? samples[0][key] : median(samples.map((s) => s[key]));
-        rows.push(row);
       }
     }
   } finally {
@@ -92,10 +101,10 @@ export async function lighthouseRoutes({ executablePath, base, routes, presets =
 /** The rows as an aligned table for the terminal. */
 export function formatLighthouse(rows) {
   const ms = (v) => (Number.isFinite(v) ? `${Math.round(v)} ms` : 'n/a');
-  const lines = ['  route                    preset    perf  a11y  best  seo     TBT       LCP       FCP     CLS    script'];
+  const lines = ['  route                    preset   worker    perf  a11y  best  seo     TBT       LCP       FCP     CLS    script   transfer'];
   for (const r of rows) {
     lines.push(
-      `  ${r.route.padEnd(24)} ${r.preset.padEnd(8)} ${String(r.performance).padStart(5)} ${String(r.accessibility).padStart(5)} ${String(r['best-practices']).padStart(5)} ${String(r.seo).padStart(4)} ${ms(r.tbt).padStart(9)} ${ms(r.lcp).padStart(9)} ${ms(r.fcp).padStart(9)} ${r.cls.toFixed(3).padStart(7)} ${ms(r.script).padStart(9)}`,
+      `  ${r.route.padEnd(24)} ${r.preset.padEnd(8)} ${(r.worker ?? 'active').padEnd(8)} ${String(r.performance).padStart(5)} ${String(r.accessibility).padStart(5)} ${String(r['best-practices']).padStart(5)} ${String(r.seo).padStart(4)} ${ms(r.tbt).padStart(9)} ${ms(r.lcp).padStart(9)} ${ms(r.fcp).padStart(9)} ${r.cls.toFixed(3).padStart(7)} ${ms(r.script).padStart(9)} ${(Number.isFinite(r.kb) ? `${Math.round(r.kb)} KB` : 'n/a').padStart(10)}`,
     );
   }
   return lines.join('\n');
