@@ -35,6 +35,16 @@ export function stateFromAttributes(element: Element): Record<string, string> {
 function heightKey(name: DemoName, width: number): string {
   return `rotation-demo-height:${name}:${Math.round(width / 20) * 20}`;
 }
+/** True when some height of this demo is remembered (at any width): only then is the element's width worth reading. */
+function anyRememberedHeight(name: DemoName): boolean {
+  try {
+    const prefix = `rotation-demo-height:${name}:`;
+    for (let i = 0; i < sessionStorage.length; i++) if (sessionStorage.key(i)?.startsWith(prefix)) return true;
+    return false;
+  } catch {
+    return false;
+  }
+}
 function rememberedHeight(name: DemoName, width: number): number {
   try {
     return Number(sessionStorage.getItem(heightKey(name, width))) || 0;
@@ -139,7 +149,10 @@ class RotationDemoElement extends HTMLElement {
       h('p', { class: 'demo-drawing-text' }, DRAWING_TEXT),
     );
     // Keep the height the demo had (here, or earlier at this width), so the text around it never moves.
-    const height = this.#lastHeight || rememberedHeight(name, this.clientWidth);
+    // The width is read only when a height is remembered: reading it lays out the page while the
+    // slide is being built (about 100 ms on slide 58 on a loaded 2-core machine), and on a first
+    // visit the CSS estimate from meta.ts is all there is anyway.
+    const height = this.#lastHeight || (anyRememberedHeight(name) ? rememberedHeight(name, this.clientWidth) : 0);
     if (height > 0) box.style.height = `${height}px`;
     this.replaceChildren(box);
   }

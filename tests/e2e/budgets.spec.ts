@@ -12,7 +12,7 @@ import { SERVICE_WORKERS } from './site-url';
 import { demoMetaOf } from './site-routes';
 
 const KB = 1024;
-const BUDGET = { textSlideJs: 80 * KB, demoPage: 250 * KB, css: 40 * KB };
+const BUDGET = { textSlideJs: 50 * KB, demoPage: 250 * KB, css: 40 * KB };
 
 interface Loaded {
   js: number;
@@ -52,7 +52,7 @@ async function measure(page: Page, baseURL: string, hash: string, settle: () => 
 
 const kb = (n: number) => `${(n / KB).toFixed(1)} KB`;
 
-test('a text slide loads at most 80 KB of JavaScript gzipped, without three.js', async ({ browser, baseURL }) => {
+test('a text slide loads at most 50 KB of JavaScript gzipped, without three.js', async ({ browser, baseURL }) => {
   for (const slide of [40, 47, 60]) {
     // A fresh context per slide: a cold cache, so everything the slide needs is counted.
     const context = await browser.newContext({ serviceWorkers: SERVICE_WORKERS });
