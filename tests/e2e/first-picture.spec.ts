@@ -77,3 +77,27 @@ for (const viewport of [{ width: 1280, height: 800 }, { width: 390, height: 844 
     });
   });
 }
+
+test('a demo slide paints its text before it asks for the demo\'s code and three.js', async ({ page }) => {
+  await page.addInitScript(() => {
+    const seen: { lcp: number[] } = { lcp: [] };
+    (window as unknown as { __paints: typeof seen }).__paints = seen;
+    new PerformanceObserver((list) => {
+      for (const entry of list.getEntries()) if ((entry as PerformanceEntry & { element?: Element }).element?.matches('h1.slide-title')) seen.lcp.push(entry.startTime);
+    }).observe({ type: 'largest-contentful-paint', buffered: true });
+  });
+  await openRoute(page, '#/slide/58');
+  await expect(page.locator('rotation-demo').first().locator('.demo-figure')).toHaveAttribute('data-picture', 'drawn');
+  const timings = await page.evaluate(() => {
+    const resources = performance.getEntriesByType('resource') as PerformanceResourceTiming[];
+    const firstOf = (pattern: RegExp) => Math.min(...resources.filter((r) => pattern.test(new URL(r.name).pathname)).map((r) => r.startTime));
+    return {
+      titlePainted: (window as unknown as { __paints: { lcp: number[] } }).__paints.lcp[0] ?? NaN,
+      demoRequested: firstOf(/\/assets\/slerp-nlerp-[^/]+\.js$/),
+      threeRequested: firstOf(/\/assets\/model-[^/]+\.js$/),
+    };
+  });
+  expect(timings.titlePainted, 'the slide title is painted (largest contentful paint)').toBeGreaterThan(0);
+  expect(timings.demoRequested, "the demo's code is asked for after the slide's title is painted").toBeGreaterThan(timings.titlePainted);
+  expect(timings.threeRequested, 'three.js is asked for after the slide\'s title is painted').toBeGreaterThan(timings.titlePainted);
+});
