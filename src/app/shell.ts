@@ -6,6 +6,7 @@ import slideIndex from 'virtual:slides-index';
 import { DEMO_NAMES, DEMO_TITLES } from '../demos/names';
 import { h } from '../ui/dom';
 import { renderNotFound } from './not-found';
+import { newVersionReady, reloadToNewVersion } from './offline';
 import { parseRoute } from './router';
 import type { AppContext, MountView, PageRoute, Route, ViewHandle } from '../ui/view';
 
@@ -106,6 +107,24 @@ export function startApp(root: HTMLElement): void {
       current = { kind: route.kind, handle };
       settled();
     } catch (error) {
+      if (mine !== generation) return;
+      // A tab opened before an update may ask for a file the new build no longer has: offer the new
+      // version instead of an error.
+      if (await newVersionReady()) {
+        if (mine !== generation) return;
+        main.replaceChildren(
+          h(
+            'section',
+            { class: 'load-error', role: 'alert' },
+            h('h1', {}, 'A new version of the course is ready'),
+            h('p', {}, 'This page changed in the new version. Reload to open it.'),
+            h('p', {}, h('button', { type: 'button', class: 'primary', 'data-reload': 'true' }, 'Reload')),
+          ),
+        );
+        main.querySelector('[data-reload]')!.addEventListener('click', () => void reloadToNewVersion());
+        settled();
+        return;
+      }
       if (mine !== generation) return;
       main.replaceChildren(
         h(
