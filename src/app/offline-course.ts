@@ -106,9 +106,15 @@ export function startCourseControl(root: HTMLElement, { returning }: { returning
   button.addEventListener('click', () => void makeAvailable());
 
   /** Starts by itself after `trigger`, then in idle time; never where the browser asks to save data. */
-  const startLater = (trigger: Promise<void>) => {
-    if (savesData()) return;
+  // data-auto says what the control waits for (tests and a curious student's devtools read it).
+  const startLater = (trigger: Promise<void>, waitingFor: string) => {
+    if (savesData()) {
+      footer.dataset.auto = 'save-data';
+      return;
+    }
+    footer.dataset.auto = waitingFor;
     void trigger.then(idle).then(() => {
+      footer.dataset.auto = 'started';
       if (footer.dataset.state === 'partial') return makeAvailable();
     });
   };
@@ -133,7 +139,7 @@ export function startCourseControl(root: HTMLElement, { returning }: { returning
         } catch {
           return; // a worker that does not answer (an older one): no control
         }
-        startLater(returning ? Promise.resolve() : firstStep());
+        startLater(returning ? Promise.resolve() : firstStep(), returning ? 'idle' : 'first-step');
       })();
     },
   };

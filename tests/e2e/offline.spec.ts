@@ -1,23 +1,56 @@
 /**
  * Offline on a real static host. The built site is served by a strict static server
  * (scripts/static-server.mjs: a missing file is a 404, no index.html fallback), at the root (the
- * suite's web server) and under a sub-path, as on GitHub Pages or an institute's web space.
- * After the first visit the service worker has precached the site; with the network off, a reload
- * shows a slide, and the exercise and demo routes (lazy chunks never loaded online) still work.
+ * suite's web server), under a sub-path (GitHub Pages, an institute's web space) and as two
+ * deployments on one origin (two SCORM packages in one Moodle).
+ * The service worker precaches the shell at install and caches what the student opens; "Make the
+ * whole course available offline" fetches the rest. A new build waits until the page's "Reload".
  */
-import type { BrowserContext, Page } from '@playwright/test';
-import { resolve } from 'node:path';
+import type { Browser, BrowserContext, Page } from '@playwright/test';
+import { cpSync, mkdtempSync, readFileSync, readdirSync, renameSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, resolve } from 'node:path';
 // @ts-expect-error plain ES module without types, shared with playwright.config.ts
 import { startStaticServer } from '../../scripts/static-server.mjs';
+import { readOfflineManifest } from '../../build/offline-precache';
 import { test, expect, openRoute } from './fixtures';
+// @ts-expect-error plain ES module without types, shared with playwright.config.ts
+import { SOFTWARE_COMPOSITOR_MESSAGE } from '../../scripts/browser.mjs';
 
 const DIST = resolve(process.env.E2E_DIST ?? 'dist');
 const SUB_PATH = '/courses/geometry/rotations/';
+const MANIFEST = readOfflineManifest(readFileSync(join(DIST, 'sw.js'), 'utf8'));
+
+interface Host {
+  url: string;
+  server: import('node:http').Server;
+  close(): Promise<void>;
+}
+
+/** Every route kind of the site: a text slide, a demo slide, an exercise, the exercise list, a demo page. */
+const ROUTES: { hash: string; shows: (page: Page) => Promise<void> }[] = [
+  { hash: '#/slide/47', shows: (page) => expect(page.locator('main#main h1, main#main h2').first()).toBeVisible() },
+  { hash: '#/slide/58', shows: (page) => expect(page.locator('main#main .demo-figure').first()).toHaveAttribute('data-frames', /^[1-9]/, { timeout: 30_000 }) },
+  { hash: '#/exercise/left-90', shows: (page) => expect(page.getByRole('textbox', { name: /^Answer/ })).toBeVisible() },
+  { hash: '#/exercises', shows: (page) => expect(page.locator('main#main a[href^="#/exercise/"]').first()).toBeVisible() },
+  { hash: '#/demo/hypersphere', shows: (page) => expect(page.locator('main section.demo .demo-figure').first()).toHaveAttribute('data-frames', /^[1-9]/, { timeout: 30_000 }) },
+];
+
+/** Opens `hash` and checks that the view stands and is not the load error. */
+async function expectRouteWorks(page: Page, hash: string): Promise<void> {
+  await openRoute(page, hash);
+  await expect(page.locator('.load-error'), `${hash} loads`).toHaveCount(0);
+  await shows(page, hash);
+}
+
+/** Checks that the view of `hash` stands (a slide not in ROUTES: its heading). */
+function shows(page: Page, hash: string): Promise<void> {
+  return (ROUTES.find((r) => r.hash === hash)?.shows ?? ROUTES[0].shows)(page);
+}
 
 /**
- * Waits until a service worker controls the page (it installed, i.e. precached everything, and
- * activated) and returns its scope; says so at once when the install failed (a first registration
- * whose install rejects, e.g. on a 404, is removed again).
+ * Waits until a service worker controls the page and returns its scope; says so at once when the
+ * install failed (a first registration whose install rejects, e.g. on a 404, is removed again).
  */
 async function waitForServiceWorker(page: Page): Promise<string> {
   return page.evaluate(async () => {
@@ -33,10 +66,39 @@ async function waitForServiceWorker(page: Page): Promise<string> {
   });
 }
 
+/** The course control at the page's foot, once the worker answered it. */
+const control = (page: Page) => page.locator('footer.offline-course:not([hidden])');
+
+async function makeAvailableOffline(page: Page): Promise<void> {
+  await control(page).getByRole('button', { name: /^Make the whole course available offline \(\d+(\.\d)? MB\)$/ }).click();
+  await expect(control(page).getByRole('status')).toHaveText('Available offline', { timeout: 120_000 });
+}
+
+/** Every cache of the origin with the URLs it holds. */
+function cacheContents(page: Page): Promise<Record<string, string[]>> {
+  return page.evaluate(async () => {
+    const result: Record<string, string[]> = {};
+    for (const name of await caches.keys()) result[name] = (await (await caches.open(name)).keys()).map((r) => r.url);
+    return result;
+  });
+}
+
+/** A context that reports console errors and warnings and page errors into `problems`. */
+async function watchedContext(browser: Browser, baseURL: string, problems: string[], saveData = false): Promise<BrowserContext> {
+  const context = await browser.newContext({ baseURL, serviceWorkers: 'allow' });
+  if (saveData) {
+    await context.addInitScript(() => Object.defineProperty(navigator, 'connection', { value: { saveData: true, effectiveType: '4g' }, configurable: true }));
+  }
+  context.on('console', (m) => (m.type() === 'error' || m.type() === 'warning') && !SOFTWARE_COMPOSITOR_MESSAGE.test(m.text()) && problems.push(m.text()));
+  context.on('weberror', (e) => problems.push(e.error().message));
+  return context;
+}
+
 async function checkOffline(page: Page, context: BrowserContext, expectedScope: string): Promise<void> {
   await openRoute(page, '#/slide/40');
-  // Fails here when a precached file is a 404: addAll rejects, the worker never activates.
+  // Fails here when a precached file is a 404: the install rejects, the worker never activates.
   expect(await waitForServiceWorker(page)).toBe(expectedScope);
+  await makeAvailableOffline(page);
   await context.setOffline(true);
   await expect(page.locator('.offline-note')).toBeVisible();
 
@@ -45,7 +107,7 @@ async function checkOffline(page: Page, context: BrowserContext, expectedScope: 
   await expect(page.locator('main#main')).toContainText(/3D rotations/i);
   await expect(page.locator('.offline-note')).toBeVisible();
 
-  // An exercise, graded offline (its chunk and KaTeX come from the cache).
+  // An exercise, graded offline (its chunk and KaTeX come from the cache), never opened online.
   await openRoute(page, '#/exercise/left-90');
   await page.getByRole('textbox', { name: /^Answer/ }).fill('cos(45°) + sin(45°) j');
   await page.getByRole('button', { name: 'Check' }).click();
@@ -58,25 +120,44 @@ async function checkOffline(page: Page, context: BrowserContext, expectedScope: 
   await expect(page.locator('.offline-note')).toBeHidden();
 }
 
+/**
+ * Build B from build A: every hashed file renamed (its name and every reference to it), index.html's
+ * revision and the build's version changed, as a rebuild after an edit does. The files of A are gone from B.
+ */
+function makeBuildB(from: string, to: string): void {
+  cpSync(from, to, { recursive: true });
+  const assets = readdirSync(join(to, 'assets'));
+  const renamed = new Map(assets.map((f) => [f, f.replace(/(-[A-Za-z0-9_-]{8})(\.[a-z0-9]+)$/, '$1b$2')]));
+  for (const [old, now] of renamed) renameSync(join(to, 'assets', old), join(to, 'assets', now));
+  const texts = ['index.html', 'sw.js', ...[...renamed.values()].filter((f) => /\.(js|css)$/.test(f)).map((f) => 'assets/' + f)];
+  const names = [...renamed.keys()].sort((a, b) => b.length - a.length);
+  const pattern = new RegExp(names.map((n) => n.replace(/[.*+?^${}()|[\]\\-]/g, '\\$&')).join('|'), 'g');
+  for (const file of texts) {
+    let text = readFileSync(join(to, file), 'utf8').replace(pattern, (name) => renamed.get(name)!);
+    if (file === 'sw.js') text = text.replace(/"revision":"([0-9a-f]+)"/g, '"revision":"$1b"').replace(/"version":"([0-9a-z]+)"/, '"version":"$1b"');
+    if (file === 'index.html') text = text.replace('</body>', '<!-- build B -->\n</body>');
+    writeFileSync(join(to, file), text);
+  }
+}
+
 test.describe('offline on a strict static host', () => {
   // The one spec that lets the site's service worker register (the others block it: playwright.config.ts).
   test.use({ serviceWorkers: 'allow' });
-  // A first visit that precaches the whole site, then three routes offline: slower than most tests.
+  // Whole-course downloads and several page loads offline: slower than most tests.
   test.slow();
-  test('at the site root: the worker installs, and offline a slide, an exercise and a demo work', async ({ page, context, baseURL }) => {
+
+  test('at the site root: the worker installs, and after "Make available offline" a slide, an exercise and a demo work offline', async ({ page, context, baseURL }) => {
     const missing = await page.request.get('./assets/no-such-file.js');
     expect(missing.status(), 'the suite must run on a strict server (404 for a missing file)').toBe(404);
     await checkOffline(page, context, baseURL!);
   });
 
   test('under a sub-path: the worker installs with that scope, and offline the site works', async ({ browser }) => {
-    const host = await startStaticServer({ dir: DIST, prefix: SUB_PATH });
+    const host: Host = await startStaticServer({ dir: DIST, prefix: SUB_PATH });
     try {
-      const context = await browser.newContext({ baseURL: host.url, serviceWorkers: 'allow' });
-      const page = await context.newPage();
       const problems: string[] = [];
-      page.on('console', (m) => (m.type() === 'error' || m.type() === 'warning') && problems.push(m.text()));
-      page.on('pageerror', (e) => problems.push(e.message));
+      const context = await watchedContext(browser, host.url, problems);
+      const page = await context.newPage();
       expect((await page.request.get(new URL('../', host.url).href)).status(), 'nothing is served above the sub-path').toBe(404);
       await checkOffline(page, context, host.url);
       expect(problems).toEqual([]);
@@ -84,5 +165,216 @@ test.describe('offline on a strict static host', () => {
     } finally {
       await host.close();
     }
+  });
+
+  test('a visited slide, exercise and demo reload offline without "Make available offline"; nothing else was fetched', async ({ browser, baseURL }) => {
+    const problems: string[] = [];
+    const context = await watchedContext(browser, baseURL!, problems, true);
+    const page = await context.newPage();
+    // The first route loads before the worker controls the page: the page hands its files over.
+    await openRoute(page, '#/slide/47');
+    expect(await waitForServiceWorker(page)).toBe(baseURL);
+    await expect(control(page)).toHaveAttribute('data-auto', 'save-data');
+    await expectRouteWorks(page, '#/exercise/left-90');
+    await expectRouteWorks(page, '#/demo/hypersphere');
+    await expect(control(page).getByRole('button', { name: /^Make the whole course available offline/ })).toBeVisible();
+    await context.setOffline(true);
+    for (const hash of ['#/slide/47', '#/exercise/left-90', '#/demo/hypersphere']) {
+      await expectRouteWorks(page, hash);
+      await page.reload();
+      await page.locator('main#main[data-route]:not([aria-busy])').waitFor();
+      await expect(page.locator('.load-error'), `${hash} reloads offline`).toHaveCount(0);
+      await shows(page, hash);
+    }
+    // Not visited, not fetched: the exercise list's chunk is not in any cache.
+    await openRoute(page, '#/exercises');
+    await expect(page.locator('.load-error')).toBeVisible();
+    problems.length = 0; // the failed chunk above is the expected error
+    await context.close();
+  });
+
+  test('after "Make available offline", every route kind loads offline, none visited before', async ({ browser, baseURL }) => {
+    const problems: string[] = [];
+    const context = await watchedContext(browser, baseURL!, problems, true);
+    const page = await context.newPage();
+    await openRoute(page, '#/slide/40');
+    expect(await waitForServiceWorker(page)).toBe(baseURL);
+    await makeAvailableOffline(page);
+    // Workbox keys an unhashed precached file by its revision (index.html?__WB_REVISION__=…).
+    const cached = Object.values(await cacheContents(page))
+      .flat()
+      .map((url) => url.replace(/\?__WB_REVISION__=.*$/, ''));
+    for (const entry of MANIFEST.course) expect(cached, entry.url).toContain(new URL(entry.url, baseURL).href);
+    expect(cached.filter((url) => /\.(woff|ttf)$/.test(url)), 'no font that a woff2 browser never uses').toEqual([]);
+    await context.setOffline(true);
+    for (const { hash } of ROUTES) await expectRouteWorks(page, hash);
+    expect(problems).toEqual([]);
+    await context.close();
+  });
+
+  test('a saveData browser precaches the shell only; elsewhere the course follows by itself after the first step', async ({ browser, baseURL }) => {
+    const problems: string[] = [];
+    const saving = await watchedContext(browser, baseURL!, problems, true);
+    const page = await saving.newPage();
+    await openRoute(page, '#/slide/47');
+    expect(await waitForServiceWorker(page)).toBe(baseURL);
+    await expect(control(page)).toHaveAttribute('data-auto', 'save-data');
+    await expectRouteWorks(page, '#/slide/48'); // a first step: would start the download elsewhere
+    const caches = await cacheContents(page);
+    const precache = Object.entries(caches).find(([name]) => name.startsWith('rotations-precache-'))!;
+    expect(precache[1].map((url) => new URL(url).pathname.slice(1)).sort(), 'the precache holds the shell').toEqual(MANIFEST.shell.map((e) => e.url).sort());
+    const loaded = await page.evaluate(() => performance.getEntriesByType('resource').map((e) => e.name.split('?')[0]));
+    const course = Object.entries(caches).find(([name]) => name.startsWith('rotations-course-'))![1];
+    expect(course.filter((url) => !loaded.includes(url)), 'nothing cached that the page did not load').toEqual([]);
+    expect(course.length).toBeLessThan(MANIFEST.course.length / 4);
+    await saving.close();
+
+    const normal = await watchedContext(browser, baseURL!, problems);
+    const other = await normal.newPage();
+    await openRoute(other, '#/slide/47');
+    expect(await waitForServiceWorker(other)).toBe(baseURL);
+    await expect(control(other)).toHaveAttribute('data-auto', 'first-step');
+    await expectRouteWorks(other, '#/slide/48');
+    await expect(control(other).getByRole('status')).toHaveText('Available offline', { timeout: 120_000 });
+    expect(problems).toEqual([]);
+    await normal.close();
+  });
+
+  test('the first visit to a text slide transfers at most 300 KB (gzipped), the worker installed', async ({ browser }) => {
+    const host: Host = await startStaticServer({ dir: DIST });
+    let bytes = 0;
+    const files: string[] = [];
+    // Counted as the server writes them (before its own handler runs: prependListener).
+    host.server.prependListener('request', (req, res) => {
+      let sent = 0;
+      const { write, end } = res;
+      const count = (chunk: unknown) => (sent += typeof chunk === 'string' ? Buffer.byteLength(chunk) : chunk instanceof Uint8Array ? chunk.length : 0);
+      res.write = ((chunk: unknown, ...rest: unknown[]) => (count(chunk), (write as (...a: unknown[]) => boolean).call(res, chunk, ...rest))) as typeof res.write;
+      res.end = ((chunk?: unknown, ...rest: unknown[]) => (count(chunk), (end as (...a: unknown[]) => typeof res).call(res, chunk, ...rest))) as typeof res.end;
+      res.on('finish', () => {
+        bytes += sent;
+        files.push(`${sent}\t${req.url}`);
+      });
+    });
+    try {
+      const problems: string[] = [];
+      const context = await watchedContext(browser, host.url, problems);
+      const page = await context.newPage();
+      await openRoute(page, '#/slide/47');
+      expect(await waitForServiceWorker(page)).toBe(host.url);
+      // The control shows once the worker has cached what the page loaded before it took over.
+      await expect(control(page)).toHaveAttribute('data-auto', 'first-step');
+      await page.waitForLoadState('networkidle');
+      console.log(`[offline] first visit of #/slide/47: ${files.length} responses, ${(bytes / 1000).toFixed(1)} KB\n  ${files.join('\n  ')}`);
+      expect(bytes).toBeLessThanOrEqual(300_000);
+      expect(problems).toEqual([]);
+      await context.close();
+    } finally {
+      await host.close();
+    }
+  });
+
+  test('two deployments on one origin both work offline after visiting both', async ({ browser }) => {
+    const root = mkdtempSync(join(tmpdir(), 'two-deployments-'));
+    symlinkSync(DIST, join(root, 'a'));
+    symlinkSync(DIST, join(root, 'b'));
+    const host: Host = await startStaticServer({ dir: root });
+    try {
+      const problems: string[] = [];
+      const context = await watchedContext(browser, host.url, problems, true);
+      const page = await context.newPage();
+      for (const site of ['a/', 'b/']) {
+        await page.goto(`${host.url}${site}#/slide/47`);
+        await page.locator('main#main[data-route]:not([aria-busy])').waitFor();
+        expect(await waitForServiceWorker(page)).toBe(host.url + site);
+        await expect(control(page)).toBeVisible();
+      }
+      const names = Object.keys(await cacheContents(page));
+      for (const site of ['a/', 'b/']) expect(names.filter((n) => n.endsWith('-' + host.url + site))).toHaveLength(2);
+      await context.setOffline(true);
+      for (const site of ['a/', 'b/']) {
+        await page.goto(`${host.url}${site}#/slide/47`);
+        await page.locator('main#main[data-route]:not([aria-busy])').waitFor();
+        await expect(page.locator('.load-error'), `/${site} offline`).toHaveCount(0);
+        await expect(page.locator('main#main h1, main#main h2').first()).toBeVisible();
+      }
+      expect(problems).toEqual([]);
+      await context.close();
+    } finally {
+      await host.close();
+      rmSync(root, { recursive: true, force: true });
+    }
+  });
+
+  test.describe('a tab opened before an update', () => {
+    let root = '';
+    let host: Host;
+    test.beforeEach(async () => {
+      root = mkdtempSync(join(tmpdir(), 'update-'));
+      makeBuildB(DIST, join(root, 'B'));
+      symlinkSync(DIST, join(root, 'site'));
+      host = await startStaticServer({ dir: join(root, 'site') });
+    });
+    test.afterEach(async () => {
+      await host.close();
+      rmSync(root, { recursive: true, force: true });
+    });
+    const swapToB = () => {
+      rmSync(join(root, 'site'));
+      symlinkSync(join(root, 'B'), join(root, 'site'));
+    };
+    const entryScript = (page: Page) => page.evaluate(() => document.querySelector<HTMLScriptElement>('script[type=module][src*="/index-"]')!.src);
+
+    test('keeps every route working after "Make available offline", shows the reload note, and Reload gets the new version', async ({ browser }) => {
+      const problems: string[] = [];
+      const context = await watchedContext(browser, host.url, problems, true);
+      const page = await context.newPage();
+      await openRoute(page, '#/slide/40');
+      expect(await waitForServiceWorker(page)).toBe(host.url);
+      await makeAvailableOffline(page);
+      const scriptA = await entryScript(page);
+      swapToB();
+      expect((await page.request.get(scriptA)).status(), "build A's files are gone from the host").toBe(404);
+      await page.evaluate(async () => (await navigator.serviceWorker.getRegistration())!.update());
+      const note = page.locator('.update-note');
+      await expect(note).toBeVisible({ timeout: 30_000 });
+      await expect(note).toHaveText(/A new version of the course is ready/);
+      // Routes the tab has never shown, in the same page (hash navigation: the old version's code).
+      for (const { hash, shows } of ROUTES) {
+        await page.evaluate((h) => (location.hash = h), hash);
+        await page.waitForFunction((h) => document.querySelector('main#main')?.getAttribute('data-route') === h, hash);
+        await expect(page.locator('.load-error'), `${hash} in the old tab`).toHaveCount(0);
+        await shows(page);
+      }
+      expect(await entryScript(page)).toBe(scriptA);
+      await note.getByRole('button', { name: 'Reload' }).click();
+      await page.waitForFunction((a) => document.querySelector<HTMLScriptElement>('script[type=module][src*="/index-"]')?.src !== a, scriptA, { timeout: 30_000 });
+      expect(await entryScript(page)).toMatch(/index-[A-Za-z0-9_-]{8}b\.js$/);
+      await page.locator('main#main[data-route]:not([aria-busy])').waitFor();
+      await expect(page.locator('.update-note')).toBeHidden();
+      await expect(page.locator('.load-error')).toHaveCount(0);
+      expect(problems).toEqual([]);
+      await context.close();
+    });
+
+    test('offers the new version instead of an error for a route whose files the host no longer has', async ({ browser }) => {
+      const problems: string[] = [];
+      const context = await watchedContext(browser, host.url, problems, true);
+      const page = await context.newPage();
+      await openRoute(page, '#/slide/47');
+      expect(await waitForServiceWorker(page)).toBe(host.url);
+      await expect(control(page)).toBeVisible();
+      swapToB();
+      await page.evaluate(() => (location.hash = '#/exercise/left-90'));
+      const offer = page.getByRole('alert').filter({ hasText: 'A new version of the course is ready' });
+      await expect(offer).toBeVisible({ timeout: 30_000 });
+      await expect(page.locator('.update-note')).toBeVisible();
+      await offer.getByRole('button', { name: 'Reload' }).click();
+      await expect(page.getByRole('textbox', { name: /^Answer/ })).toBeVisible({ timeout: 30_000 });
+      expect(await entryScript(page)).toMatch(/index-[A-Za-z0-9_-]{8}b\.js$/);
+      // The failed chunk of build A is the one expected message.
+      expect(problems.filter((p) => !/Failed to fetch dynamically imported module|404/.test(p))).toEqual([]);
+      await context.close();
+    });
   });
 });

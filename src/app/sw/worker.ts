@@ -76,8 +76,11 @@ async function cacheFiles(urls: readonly string[], event: ExtendableEvent): Prom
   const results = await Promise.allSettled(
     hrefs.map(async (href) => {
       if (getCacheKeyForURL(href) !== undefined) return; // precached at install
-      const response = await courseFiles.handle({ event, request: new Request(href, { credentials: 'same-origin' }) });
-      if (!response.ok) throw new Error(`${href}: ${response.status}`);
+      // handleAll: the response, and the cache write, which ends after the response is handed back.
+      const [response, written] = courseFiles.handleAll({ event, request: new Request(href, { credentials: 'same-origin' }) });
+      const { ok, status } = await response;
+      await written;
+      if (!ok) throw new Error(`${href}: ${status}`);
     }),
   );
   const failed = hrefs.filter((_, i) => results[i].status === 'rejected');
