@@ -68,7 +68,6 @@ export function startCourseControl(root: HTMLElement, { returning }: { returning
     footer.hidden = false;
     const done = status.missing.length === 0;
     button.hidden = done;
-    button.disabled = false;
     button.textContent = `Make the whole course available offline (${formatBytes(status.totalBytes)})`;
     state.textContent = done ? 'Available offline' : '';
     footer.dataset.state = done ? 'done' : 'partial';
@@ -83,7 +82,7 @@ export function startCourseControl(root: HTMLElement, { returning }: { returning
       const total = status.totalBytes;
       let have = total - status.missing.reduce((sum, e) => sum + e.bytes, 0);
       footer.dataset.state = 'running';
-      button.disabled = true;
+      button.hidden = true; // the status says the progress
       for (const batch of planBatches(status.missing)) {
         state.textContent = `Making the course available offline… ${Math.floor((100 * have) / total)} %`;
         await idle();
@@ -97,7 +96,7 @@ export function startCourseControl(root: HTMLElement, { returning }: { returning
     } catch {
       // Offline or the host failed: what was cached stays; the button tries the rest again.
       footer.dataset.state = 'partial';
-      button.disabled = false;
+      button.hidden = false;
       state.textContent = navigator.onLine ? 'Some files could not be saved.' : 'Paused while offline.';
     } finally {
       running = false;
