@@ -121,23 +121,36 @@ async function checkOffline(page: Page, context: BrowserContext, expectedScope: 
 }
 
 /**
- * Build B from build A: every hashed file renamed (its name and every reference to it), index.html's
- * revision and the build's version changed, as a rebuild after an edit does. The files of A are gone from B.
+ * Build B from build A, as a rebuild after an edit: the files `changed` picks (all by default) get new
+ * hashed names, and so does every script or style that names a renamed file (its content changed: the
+ * bundler's hashes cascade to importers); every reference is rewritten, index.html's revision and the
+ * build's version change. The renamed files of A are gone from B.
  */
-function makeBuildB(from: string, to: string): void {
+function makeBuildB(from: string, to: string, changed: (file: string) => boolean = () => true): void {
   cpSync(from, to, { recursive: true });
-  const assets = readdirSync(join(to, 'assets'));
-  const renamed = new Map(assets.map((f) => [f, f.replace(/(-[A-Za-z0-9_-]{8})(\.[a-z0-9]+)$/, '$1b$2')]));
-  for (const [old, now] of renamed) renameSync(join(to, 'assets', old), join(to, 'assets', now));
-  const texts = ['index.html', 'sw.js', ...[...renamed.values()].filter((f) => /\.(js|css)$/.test(f)).map((f) => 'assets/' + f)];
-  const names = [...renamed.keys()].sort((a, b) => b.length - a.length);
-  const pattern = new RegExp(names.map((n) => n.replace(/[.*+?^${}()|[\]\\-]/g, '\\$&')).join('|'), 'g');
-  for (const file of texts) {
-    let text = readFileSync(join(to, file), 'utf8').replace(pattern, (name) => renamed.get(name)!);
+  const files = readdirSync(join(to, 'assets'));
+  const texts = files.filter((f) => /\.(js|css)$/.test(f));
+  const read = (file: string) => readFileSync(join(to, file), 'utf8');
+  const renamed = new Map(files.filter(changed).map((f) => [f, f.replace(/(-[A-Za-z0-9_-]{8})(\.[a-z0-9]+)$/, '$1b$2')]));
+  const namePattern = (flags: string) =>
+    new RegExp([...renamed.keys()].sort((a, b) => b.length - a.length).map((n) => n.replace(/[.*+?^${}()|[\]\\-]/g, '\\$&')).join('|'), flags);
+  for (let grew = true; grew; ) {
+    grew = false;
+    const names = namePattern('');
+    for (const f of texts) {
+      if (renamed.has(f) || !names.test(read('assets/' + f))) continue;
+      renamed.set(f, f.replace(/(-[A-Za-z0-9_-]{8})(\.[a-z0-9]+)$/, '$1b$2'));
+      grew = true;
+    }
+  }
+  const names = namePattern('g');
+  for (const file of ['index.html', 'sw.js', ...texts.map((f) => 'assets/' + f)]) {
+    let text = read(file).replace(names, (name) => renamed.get(name)!);
     if (file === 'sw.js') text = text.replace(/"revision":"([0-9a-f]+)"/g, '"revision":"$1b"').replace(/"version":"([0-9a-z]+)"/, '"version":"$1b"');
     if (file === 'index.html') text = text.replace('</body>', '<!-- build B -->\n</body>');
     writeFileSync(join(to, file), text);
   }
+  for (const [old, now] of renamed) renameSync(join(to, 'assets', old), join(to, 'assets', now));
 }
 
 test.describe('offline on a strict static host', () => {
@@ -309,9 +322,10 @@ test.describe('offline on a strict static host', () => {
   test.describe('a tab opened before an update', () => {
     let root = '';
     let host: Host;
-    test.beforeEach(async () => {
+    test.beforeEach(async ({}, testInfo) => {
       root = mkdtempSync(join(tmpdir(), 'update-'));
-      makeBuildB(DIST, join(root, 'B'));
+      // One test edits one slide (its chunk and the chunks that name it change); the others change every file.
+      makeBuildB(DIST, join(root, 'B'), testInfo.title.includes('unchanged') ? (f) => /^47-[A-Za-z0-9_-]{8}\.js$/.test(f) : undefined);
       symlinkSync(DIST, join(root, 'site'));
       host = await startStaticServer({ dir: join(root, 'site') });
     });
@@ -374,6 +388,71 @@ test.describe('offline on a strict static host', () => {
       expect(await entryScript(page)).toMatch(/index-[A-Za-z0-9_-]{8}b\.js$/);
       // The failed chunk of build A is the one expected message.
       expect(problems.filter((p) => !/Failed to fetch dynamically imported module|404/.test(p))).toEqual([]);
+      await context.close();
+    });
+
+    test('a second tab of the old version keeps every route after Reload in the first', async ({ browser }) => {
+      const problems: string[] = [];
+      const context = await watchedContext(browser, host.url, problems, true);
+      const first = await context.newPage();
+      await openRoute(first, '#/slide/40');
+      expect(await waitForServiceWorker(first)).toBe(host.url);
+      await makeAvailableOffline(first);
+      const second = await context.newPage();
+      await openRoute(second, '#/slide/47');
+      await expect(control(second)).toBeVisible();
+      const scriptA = await entryScript(second);
+      swapToB();
+      await first.evaluate(async () => (await navigator.serviceWorker.getRegistration())!.update());
+      await expect(first.locator('.update-note')).toBeVisible({ timeout: 30_000 });
+      await first.locator('.update-note').getByRole('button', { name: 'Reload' }).click();
+      await first.waitForFunction((a) => document.querySelector<HTMLScriptElement>('script[type=module][src*="/index-"]')?.src !== a, scriptA, { timeout: 30_000 });
+      // The new worker controls the second tab too now: it offers the reload and still finds build A's files.
+      await expect(second.locator('.update-note')).toBeVisible({ timeout: 30_000 });
+      for (const { hash, shows } of ROUTES) {
+        await second.evaluate((h) => (location.hash = h), hash);
+        await second.waitForFunction((h) => document.querySelector('main#main')?.getAttribute('data-route') === h, hash);
+        await expect(second.locator('.load-error'), `${hash} in the second tab`).toHaveCount(0);
+        await shows(second);
+      }
+      expect(await entryScript(second)).toBe(scriptA);
+      expect(problems).toEqual([]);
+      await context.close();
+    });
+
+    test('the new version copies the unchanged files from the old one instead of downloading them', async ({ browser }) => {
+      let bytes = 0;
+      host.server.prependListener('request', (_req: unknown, res: import('node:http').ServerResponse) => {
+        const { end } = res;
+        res.end = ((chunk?: unknown, ...rest: unknown[]) => {
+          if (chunk instanceof Uint8Array) bytes += chunk.length;
+          return (end as (...a: unknown[]) => typeof res).call(res, chunk, ...rest);
+        }) as typeof res.end;
+        res.on('pipe', () => (bytes += Number(res.getHeader('content-length') ?? 0)));
+      });
+      const problems: string[] = [];
+      const context = await watchedContext(browser, host.url, problems, true);
+      const page = await context.newPage();
+      await openRoute(page, '#/slide/40');
+      expect(await waitForServiceWorker(page)).toBe(host.url);
+      await makeAvailableOffline(page);
+      swapToB();
+      bytes = 0;
+      await page.evaluate(async () => (await navigator.serviceWorker.getRegistration())!.update());
+      await page.locator('.update-note').getByRole('button', { name: 'Reload' }).click();
+      await page.waitForFunction(() => /index-[A-Za-z0-9_-]{8}b\.js$/.test(document.querySelector<HTMLScriptElement>('script[type=module][src*="/index-"]')?.src ?? ''), undefined, { timeout: 30_000 });
+      await expect(control(page)).toBeVisible({ timeout: 30_000 });
+      await makeAvailableOffline(page);
+      const course = MANIFEST.course.reduce((sum, e) => sum + e.bytes, 0);
+      console.log(`[offline] update to a build with one slide edited: ${(bytes / 1000).toFixed(1)} KB downloaded (whole course ${(course / 1000).toFixed(0)} KB)`);
+      // An edited slide renames its chunk and, by the hash cascade, the chunks that import it and theirs (the
+      // entry among them): about 30 % of the course here; without the copy it would be all of it again.
+      expect(bytes).toBeLessThan(course / 2);
+      const names = Object.keys(await cacheContents(page)).filter((n) => n.startsWith('rotations-course-'));
+      expect(names, "the old build's course cache is gone once the new one is complete").toHaveLength(1);
+      await context.setOffline(true);
+      for (const { hash } of ROUTES) await expectRouteWorks(page, hash);
+      expect(problems).toEqual([]);
       await context.close();
     });
   });

@@ -56,6 +56,18 @@ export function outdatedCourseCaches(names: readonly string[], scope: string, ve
   });
 }
 
+/**
+ * Which of this scope's course caches of other builds to delete now. All of them once at most one tab
+ * of the site is open and this build's course is complete; until then the newest other one stays (a
+ * tab still running it finds its files there, and this build copies the files that did not change
+ * instead of downloading them again), so at most two builds are kept. `names` is in creation order,
+ * as `caches.keys()` gives it.
+ */
+export function courseCachesToDelete(names: readonly string[], scope: string, version: string, now: { tabs: number; complete: boolean }): string[] {
+  const outdated = outdatedCourseCaches(names, scope, version);
+  return now.tabs <= 1 && now.complete ? outdated : outdated.slice(0, -1);
+}
+
 /** A cache of the hand-written worker before Workbox (`rotations-<12 hex>`, one per origin). */
 export function isLegacyCacheName(name: string): boolean {
   return /^rotations-[0-9a-f]{12}$/.test(name);

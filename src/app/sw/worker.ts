@@ -7,13 +7,15 @@
  * - pages load network-first and fall back to the precached index.html offline;
  * - a new version waits (no skipWaiting of its own) until the page's "Reload" asks for it, so the old
  *   worker keeps serving open tabs from the old version's caches;
- * - caches are named by the worker's scope, and cleanup deletes only this scope's old caches.
+ * - caches are named by the worker's scope, and cleanup deletes only this scope's caches of other
+ *   builds, all of them once one tab is open and this build's course is complete (until then the
+ *   newest other build's stays: its tabs find their files, and unchanged files are copied from it).
  */
 import { clientsClaim, setCacheNameDetails, type WorkboxPlugin } from 'workbox-core';
 import { addPlugins, getCacheKeyForURL, matchPrecache, precacheAndRoute } from 'workbox-precaching';
 import { NavigationRoute, registerRoute } from 'workbox-routing';
 import { CacheFirst } from 'workbox-strategies';
-import { CACHE_PREFIX, courseCacheName, isHashedAsset, isLegacyCacheName, outdatedCourseCaches, type OfflineManifest } from './manifest';
+import { CACHE_PREFIX, courseCacheName, courseCachesToDelete, isHashedAsset, isLegacyCacheName, outdatedCourseCaches, type OfflineManifest } from './manifest';
 import type { CacheFilesResult, CourseStatus, WorkerRequest } from './protocol';
 
 declare const self: ServiceWorkerGlobalScope & { __ROTATIONS_OFFLINE: OfflineManifest };
@@ -53,11 +55,29 @@ registerRoute(
 addPlugins([hashedFromHttpCache]);
 precacheAndRoute(shell);
 
+/**
+ * A hashed file this build's cache lacks may be in this scope's cache of another build: a file that did
+ * not change between builds is not downloaded again, and a tab of the old build that this worker took
+ * over (Reload in another tab) still finds its files. Copied into this build's cache when found.
+ */
+const earlierBuilds: WorkboxPlugin = {
+  cachedResponseWillBeUsed: async ({ request, cachedResponse }) => {
+    if (cachedResponse || !isHashedAsset(request.url, scope)) return cachedResponse;
+    for (const name of outdatedCourseCaches(await caches.keys(), scope, version)) {
+      const hit = await (await caches.open(name)).match(request, { ignoreVary: true });
+      if (!hit) continue;
+      await (await caches.open(COURSE_CACHE)).put(request, hit.clone());
+      return hit;
+    }
+    return null;
+  },
+};
+
 const courseFiles = new CacheFirst({
   cacheName: COURSE_CACHE,
   // The static host may answer 'Vary: Origin' or 'Accept-Encoding'; module scripts send an Origin header.
   matchOptions: { ignoreVary: true },
-  plugins: [hashedFromHttpCache],
+  plugins: [earlierBuilds, hashedFromHttpCache],
 });
 registerRoute(({ url }) => url.href.startsWith(scope), courseFiles);
 
@@ -95,7 +115,7 @@ self.addEventListener('message', (event) => {
       void self.skipWaiting();
       break;
     case 'COURSE_STATUS':
-      event.waitUntil(courseStatus().then(reply));
+      event.waitUntil(courseStatus().then(reply).then(deleteOutdatedCaches));
       break;
     case 'CACHE_FILES':
       event.waitUntil(cacheFiles(data.urls, event).then(reply));
@@ -104,16 +124,18 @@ self.addEventListener('message', (event) => {
 });
 
 /**
- * This scope's caches of other builds, and the per-origin caches of the worker before Workbox that
- * held this scope's files. Not workbox's cleanupOutdatedCaches: it matches the scope as a substring,
- * so the worker at `/` would delete the caches of a deployment at `/a/`.
+ * This scope's caches of other builds (src/app/sw/manifest.ts says which, when), and the per-origin
+ * caches of the worker before Workbox that held this scope's files. Not workbox's cleanupOutdatedCaches:
+ * it matches the scope as a substring, so the worker at `/` would delete the caches of one at `/a/`.
  */
 async function deleteOutdatedCaches(): Promise<void> {
   const names = await caches.keys();
+  const tabs = (await self.clients.matchAll({ type: 'window', includeUncontrolled: true })).filter((tab) => tab.url.startsWith(scope));
+  const complete = (await courseStatus()).missing.length === 0;
   const legacy = await Promise.all(
     names.filter(isLegacyCacheName).map(async (name) => ((await (await caches.open(name)).match(scope + 'index.html', { ignoreVary: true })) ? name : undefined)),
   );
-  const outdated = [...outdatedCourseCaches(names, scope, version), ...legacy.filter((name): name is string => name !== undefined)];
+  const outdated = [...courseCachesToDelete(names, scope, version, { tabs: tabs.length, complete }), ...legacy.filter((name): name is string => name !== undefined)];
   await Promise.all(outdated.map((name) => caches.delete(name)));
 }
 

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { courseCacheName, isHashedAsset, isLegacyCacheName, outdatedCourseCaches, parseCourseCacheName } from '../../../../src/app/sw/manifest';
+import { courseCacheName, courseCachesToDelete, isHashedAsset, isLegacyCacheName, outdatedCourseCaches, parseCourseCacheName } from '../../../../src/app/sw/manifest';
 
 const A = 'http://host/a/';
 const ROOT = 'http://host/';
@@ -22,6 +22,14 @@ describe('course cache names', () => {
     ];
     expect(outdatedCourseCaches(names, A, 'new')).toEqual([courseCacheName(A, 'old')]);
     expect(outdatedCourseCaches(names, ROOT, 'new')).toEqual([courseCacheName(ROOT, 'old')]);
+  });
+
+  it('of other builds go all at once one tab is open and the course is complete, else the newest other stays', () => {
+    const names = [courseCacheName(A, 'v1'), courseCacheName(ROOT, 'v1'), courseCacheName(A, 'v2'), courseCacheName(A, 'v3')];
+    expect(courseCachesToDelete(names, A, 'v3', { tabs: 1, complete: true })).toEqual([courseCacheName(A, 'v1'), courseCacheName(A, 'v2')]);
+    expect(courseCachesToDelete(names, A, 'v3', { tabs: 2, complete: true })).toEqual([courseCacheName(A, 'v1')]);
+    expect(courseCachesToDelete(names, A, 'v3', { tabs: 1, complete: false })).toEqual([courseCacheName(A, 'v1')]);
+    expect(courseCachesToDelete([courseCacheName(A, 'v3')], A, 'v3', { tabs: 0, complete: true })).toEqual([]);
   });
 
   it('tell the hand-written worker\'s caches from workbox\'s and ours', () => {
