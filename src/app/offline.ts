@@ -96,7 +96,8 @@ export async function newVersionReady(): Promise<boolean> {
   const registration = await navigator.serviceWorker.getRegistration();
   if (!registration) return false;
   if (!registration.waiting) {
-    await registration.update().catch(() => undefined);
+    // A slow host must not keep the page at "Loading…": the error page shows after 10 s at most.
+    await Promise.race([registration.update().catch(() => undefined), new Promise((done) => setTimeout(done, 10_000))]);
     const installing = registration.installing;
     if (installing) await installed(installing);
   }
