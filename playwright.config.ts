@@ -24,9 +24,9 @@ export default defineConfig({
       executablePath: browser?.path,
       args: E2E_CHROMIUM_ARGS,
     },
-    // The service worker precaches the whole site (about 200 files, 9 MB) in the background of every
-    // new context: about 1.4 s of CPU per test on two cores, for tests that never go offline. Only
-    // offline.spec.ts, which tests it, lets it register (see SERVICE_WORKERS in tests/e2e/site-url.ts).
+    // The service worker would precache the shell in every new context and, after a test's first step,
+    // fetch the whole course (173 files) in the background: CPU and requests for tests that never go
+    // offline. Only offline.spec.ts, which tests it, lets it register (see SERVICE_WORKERS in tests/e2e/site-url.ts).
     serviceWorkers: SERVICE_WORKERS,
     trace: 'off',
     screenshot: 'off',

@@ -5,7 +5,7 @@ export const BASE_URL = `http://127.0.0.1:${E2E_PORT}/`;
 export const DEFAULT_VIEWPORT = { width: 1280, height: 800 } as const;
 /**
  * Service workers are blocked in every test context but offline.spec.ts's: a registration would
- * precache the whole site behind each test (see playwright.config.ts).
+ * download the whole course behind each test (see playwright.config.ts).
  */
 export const SERVICE_WORKERS = 'block' as const;
 /** What Playwright logs in the page when it blocks the site's `navigator.serviceWorker.register`. */
