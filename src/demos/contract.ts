@@ -16,7 +16,7 @@ import { createLayout, type DemoLayout } from '../scene/layout';
 // SVG demo's chunk does not import the stage and three.js with it.
 import type { createStage, Stage, StageOptions } from '../scene/stage';
 import { createTimeline, type Timeline, type TimelineOptions } from '../scene/timeline';
-import type { DemoMeta } from './meta-types';
+import { tryThisFor, type DemoMeta } from './meta-types';
 import type { DemoHandle, DemoStateModule, MountDemo } from './types';
 import { shorten } from '../notation/errors';
 
@@ -43,6 +43,11 @@ export interface DemoContext<S> {
   timeline(options: TimelineOptions): Timeline;
   /** Runs `cleanup` on dispose (before the stages are freed). */
   onDispose(cleanup: () => void): void;
+  /**
+   * Shows the Try-this line of `meta.tryThisBy` for `value` (e.g. when gizmos changes mode); a line the
+   * slide gave (`try="…"`) stays.
+   */
+  showTryFor(value: string): void;
 }
 
 /** How the contract lays a demo out. */
@@ -74,6 +79,25 @@ export interface DemoModule {
   readonly mount: MountDemo;
 }
 
+/**
+ * The attribute (or deep-link key) with which a slide gives a demo its own Try-this line, when the
+ * slide asks something specific: `<rotation-demo name="rotate-point" compose="1" try="…">`. It is not
+ * part of the demo's state.
+ */
+export const TRY_KEY = 'try';
+
+/** The Try-this line's element: "Try this:" and the line, first in the demo (under the page's or slide's title). */
+function tryThisLine(text: string): { element: HTMLElement; set(text: string): void } {
+  const words = h('span', { class: 'demo-try-text' }, text);
+  const element = h('p', { class: 'demo-try', 'data-testid': 'demo-try' }, h('strong', { class: 'demo-try-label' }, 'Try this: '), words);
+  return {
+    element,
+    set(next) {
+      if (words.textContent !== next) words.textContent = next;
+    },
+  };
+}
+
 /** The most problems of one link a note lists, and the longest each may be (the values in it are cut already: `quote`). */
 const MAX_PROBLEMS = 8;
 const MAX_PROBLEM_LENGTH = 240;
@@ -91,12 +115,18 @@ export function problemsNote(problems: readonly string[]): string {
 /** Defines a demo: `export const { meta, mount } = defineDemo({ meta, state, build })`. */
 export function defineDemo<S>(definition: DemoDefinition<S>): DemoModule {
   const mountNow: MountDemo = (host, options) => {
-    const parsed = definition.state.parse(options.state);
+    const { [TRY_KEY]: slideLine, ...query } = options.state;
+    const parsed = definition.state.parse(query);
     const spec = typeof definition.layout === 'function' ? definition.layout(parsed.state, options.embedded) : (definition.layout ?? {});
     const wrapper = spec.wrapper ? h('div', { class: spec.wrapper }) : null;
     if (wrapper) host.append(wrapper);
     const layout = createLayout(wrapper ?? host, { label: definition.meta.label, embedded: options.embedded, viewCaptions: spec.viewCaptions });
     layout.root.dataset.demo = definition.meta.name;
+    const byKey = definition.meta.tryThisBy?.key;
+    const stateValue = byKey === undefined ? undefined : (parsed.state as Record<string, unknown>)[byKey];
+    const ownLine = slideLine?.trim() ? slideLine.trim() : undefined;
+    const tryLine = tryThisLine(ownLine ?? tryThisFor(definition.meta, typeof stateValue === 'string' ? stateValue : undefined));
+    layout.root.prepend(tryLine.element);
     if (spec.classes?.length) layout.root.classList.add(...spec.classes);
     const problemsText = parsed.problems.length ? problemsNote(parsed.problems) : '';
     if (problemsText) layout.panel.append(h('p', { class: 'demo-note demo-link-problems', role: 'note' }, problemsText));
@@ -135,6 +165,9 @@ export function defineDemo<S>(definition: DemoDefinition<S>): DemoModule {
         return timeline;
       },
       onDispose: (cleanup) => void cleanups.push(cleanup),
+      showTryFor(value) {
+        if (ownLine === undefined) tryLine.set(tryThisFor(definition.meta, value));
+      },
     };
     definition.build(context);
 

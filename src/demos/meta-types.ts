@@ -21,6 +21,17 @@ export interface PlaceholderHeights {
   readonly narrow: number;
 }
 
+/** A demo's Try-this lines for the values of one of its state keys. */
+export interface TryThisBy {
+  /** The state field (and deep-link key) whose value picks the line, e.g. `mode`. */
+  readonly key: string;
+  /** The line for each value; a value without one gets the demo's `tryThis`. */
+  readonly lines: Readonly<Record<string, string>>;
+}
+
+/** The longest a Try-this line may be: one line on a laptop, two or three on a phone. */
+export const TRY_THIS_MAX = 160;
+
 /** The metadata of one demo. */
 export interface DemoMeta {
   /** The folder name, as in `#/demo/<name>` and `<rotation-demo name="…">`. */
@@ -33,6 +44,13 @@ export interface DemoMeta {
   readonly label: string;
   /** What the demo shows, in words: printed in place of the demo and read by screen readers. */
   readonly description: string;
+  /**
+   * The one-line suggestion shown under the demo's title ("Try this: …"): what to do and what to
+   * notice, in the words of the slides up to the demo's own. At most `TRY_THIS_MAX` characters.
+   */
+  readonly tryThis: string;
+  /** Lines in place of `tryThis` for the values of one state key (gizmos: one per mode). */
+  readonly tryThisBy?: TryThisBy;
   readonly placeholder: PlaceholderHeights;
   /**
    * How the demo draws: `webgl` (a three.js stage) or `svg`. A WebGL demo's page connects to the GPU
@@ -52,6 +70,9 @@ export interface MetaSpec {
   /** Defaults to the title with " demo" after its first phrase: "Gimbal lock" → "Gimbal lock demo". */
   readonly label?: string;
   readonly description: string;
+  /** What to try, one line (see `DemoMeta.tryThis`). */
+  readonly tryThis: string;
+  readonly tryThisBy?: TryThisBy;
   /** `[wide, medium, narrow]` in rem, measured on the demo's slide. */
   readonly placeholder: readonly [wide: number, medium: number, narrow: number];
   /** Defaults to `webgl`. */
@@ -76,9 +97,19 @@ export function defineMeta(name: string, spec: MetaSpec): DemoMeta {
     title: spec.title,
     label: spec.label ?? defaultLabel(spec.title),
     description: spec.description,
+    tryThis: spec.tryThis,
+    ...(spec.tryThisBy === undefined ? {} : { tryThisBy: spec.tryThisBy }),
     placeholder: { wide, medium, narrow },
     draws: spec.draws ?? 'webgl',
     keys: Object.entries(spec.keys).map(([key, doc]) => ({ key, doc })),
     ...(spec.keysNote === undefined ? {} : { keysNote: spec.keysNote }),
   };
+}
+
+/**
+ * The Try-this line a demo shows for `value` of its `tryThisBy` key (e.g. gizmos in `scale` mode), or
+ * its general line.
+ */
+export function tryThisFor(meta: DemoMeta, value?: string): string {
+  return (value !== undefined && meta.tryThisBy?.lines[value]) || meta.tryThis;
 }

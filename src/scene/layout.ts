@@ -46,9 +46,10 @@ export function createLayout(host: HTMLElement, options: LayoutOptions): DemoLay
     h('div', { class: 'demo-view' }, caption ? h('span', { class: 'demo-view-caption', 'aria-hidden': 'true' }, caption) : null),
   );
   // The long text description is for screen readers (the figure's aria-describedby) and for print;
-  // on screen a "Describe" button shows it to anyone who wants the picture in words.
+  // on screen a "Describe the picture" button shows it to anyone who wants the picture in words (what to
+  // try is the Try-this line above the figure, contract.ts).
   const description = h('p', { class: 'demo-description is-collapsed', id: `${id}-description` });
-  const describeButton = h('button', { type: 'button', class: 'demo-describe', 'aria-expanded': 'false', 'aria-controls': `${id}-description` }, 'Describe');
+  const describeButton = h('button', { type: 'button', class: 'demo-describe', 'aria-expanded': 'false', 'aria-controls': `${id}-description` }, 'Describe the picture');
   describeButton.addEventListener('click', () => {
     const open = describeButton.getAttribute('aria-expanded') !== 'true';
     describeButton.setAttribute('aria-expanded', String(open));

@@ -222,6 +222,7 @@ export const { mount } = defineDemo({
     // --- behaviour ---------------------------------------------------------------------------------
     function setMode(next: GizmoMode): void {
       mode = next;
+      ctx.showTryFor(mode);
       applyGizmoSettings();
       buildNudgeButtons();
       update();

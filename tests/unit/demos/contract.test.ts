@@ -11,6 +11,8 @@ import { readNumberIn } from '../../../src/demos/link-values';
 const meta = defineMeta('fixture', {
   slide: 40, title: 'A fixture demo', label: 'Fixture demo',
   description: 'A test fixture: one number n, shown in the description.',
+  tryThis: 'Set n to 7 and watch the description.',
+  tryThisBy: { key: 'mode', lines: { big: 'n is big now: set it back.' } },
   placeholder: [20, 20, 20],
   keys: { n: '0…10' },
 });
@@ -22,7 +24,9 @@ const fixture = defineDemo({
     defaults: () => ({ n: 1 }),
     parse(query) {
       const problems: string[] = [];
-      return { state: { n: readNumberIn(query, 'n', 0, 10, problems) ?? 1 }, problems };
+      if ('try' in query) problems.push('the state saw the slide\'s Try-this line');
+      const n = readNumberIn(query, 'n', 0, 10, problems) ?? 1;
+      return { state: { n, mode: n > 5 ? 'big' : 'small' }, problems };
     },
   },
   layout: { classes: ['demo-fixture'] },
@@ -33,6 +37,7 @@ const fixture = defineDemo({
     ctx.timeline({ button, labels: { play: 'Play', pause: 'Pause' }, step: () => true, frames: () => () => log.push('timeline stopped'), onStop: () => log.push('timeline onStop') });
     ctx.onDispose(() => log.push('first clean-up'));
     ctx.onDispose(() => log.push('second clean-up'));
+    button.addEventListener('click', () => ctx.showTryFor('big'));
   },
 });
 
@@ -49,6 +54,21 @@ async function mounted(state: Record<string, string>) {
 }
 
 describe('defineDemo', () => {
+  test('shows the Try-this line first in the demo: the general line, the line for the state, or the slide\'s own', async () => {
+    const line = (host: HTMLElement) => host.querySelector('section.demo > .demo-try:first-child')?.textContent;
+    expect(line((await mounted({})).host)).toBe('Try this: Set n to 7 and watch the description.');
+    expect(line((await mounted({ n: '7' })).host)).toBe('Try this: n is big now: set it back.');
+    const slide = await mounted({ try: ' Only on this slide. ', n: '7' });
+    expect(line(slide.host)).toBe('Try this: Only on this slide.');
+    // The slide's line is not state: the demo's parser never sees it, and a change of mode keeps it.
+    expect(slide.host.querySelector('[role="note"]')).toBeNull();
+    slide.host.querySelector('button:not(.demo-describe)')!.dispatchEvent(new Event('click'));
+    expect(line(slide.host)).toBe('Try this: Only on this slide.');
+    const own = (await mounted({})).host;
+    own.querySelector<HTMLButtonElement>('.demo-controls button')!.click();
+    expect(line(own)).toBe('Try this: n is big now: set it back.');
+  });
+
   test('lays the demo out under its label and describes the state read from the link', async () => {
     const { host } = await mounted({ n: '7' });
     const root = host.querySelector('section.demo')!;

@@ -6,7 +6,7 @@ import { readdirSync, readFileSync } from 'node:fs';
 import { describe, expect, test } from 'vitest';
 import { demoFolderNames } from '../../../build/demo-folders';
 import { deepLinkKeysTable } from '../../../src/demos/keys-table';
-import { defaultLabel, defineMeta } from '../../../src/demos/meta-types';
+import { TRY_THIS_MAX, defaultLabel, defineMeta, tryThisFor } from '../../../src/demos/meta-types';
 import { DEMO_METAS, DEMO_NAMES, DEMO_TITLES, isDemoName } from '../../../src/demos/names';
 import { DEMO_DESCRIPTIONS } from '../../../src/lecture/demo-descriptions';
 
@@ -51,12 +51,34 @@ describe('the demo registry', () => {
   test('defineMeta fills in the label, the drawing (WebGL unless said) and the keys in their order', () => {
     expect(defaultLabel('Gimbal lock')).toBe('Gimbal lock demo');
     expect(defaultLabel('Double cover: q and −q')).toBe('Double cover demo: q and −q');
-    const meta = defineMeta('fixture', { slide: 40, title: 'Fixture', description: 'd', placeholder: [30, 40, 50], keys: { b: 'second', a: 'first' } });
+    const meta = defineMeta('fixture', { slide: 40, title: 'Fixture', description: 'd', tryThis: 't', placeholder: [30, 40, 50], keys: { b: 'second', a: 'first' } });
     expect(meta).toEqual({
-      name: 'fixture', slide: 40, title: 'Fixture', label: 'Fixture demo', description: 'd',
+      name: 'fixture', slide: 40, title: 'Fixture', label: 'Fixture demo', description: 'd', tryThis: 't',
       placeholder: { wide: 30, medium: 40, narrow: 50 }, draws: 'webgl',
       keys: [{ key: 'b', doc: 'second' }, { key: 'a', doc: 'first' }],
     });
-    expect(defineMeta('fixture', { slide: 40, title: 'Fixture', description: 'd', placeholder: [30, 40, 50], keys: {}, draws: 'svg' }).draws).toBe('svg');
+    expect(defineMeta('fixture', { slide: 40, title: 'Fixture', description: 'd', tryThis: 't', placeholder: [30, 40, 50], keys: {}, draws: 'svg' }).draws).toBe('svg');
+  });
+
+  test('every demo has a Try-this line: one short line, and a line for each value of its tryThisBy key', () => {
+    for (const meta of DEMO_METAS) {
+      const lines = [meta.tryThis, ...Object.values(meta.tryThisBy?.lines ?? {})];
+      for (const line of lines) {
+        expect(line.trim().length, `${meta.name}: a Try-this line`).toBeGreaterThan(20);
+        expect(line.length, `${meta.name}: "${line}" is at most ${TRY_THIS_MAX} characters`).toBeLessThanOrEqual(TRY_THIS_MAX);
+        expect(line, `${meta.name}: one line`).not.toMatch(/\n/);
+        // Words of the slides, not of the site's source or of the projection's jargon.
+        expect(line, `${meta.name}: no jargon`).not.toMatch(/src\/|stereographic|S³|∞/);
+      }
+    }
+    const gizmos = DEMO_METAS.find((m) => m.name === 'gizmos')!;
+    expect(Object.keys(gizmos.tryThisBy!.lines).sort()).toEqual(['rotate', 'scale', 'translate']);
+  });
+
+  test('tryThisFor picks the line for a value, else the general line', () => {
+    const meta = defineMeta('fixture', { slide: 40, title: 'F', description: 'd', tryThis: 'general', tryThisBy: { key: 'mode', lines: { a: 'line a' } }, placeholder: [1, 1, 1], keys: {} });
+    expect(tryThisFor(meta, 'a')).toBe('line a');
+    expect(tryThisFor(meta, 'b')).toBe('general');
+    expect(tryThisFor(meta)).toBe('general');
   });
 });
