@@ -64,7 +64,7 @@ const HOLD_AT_360_MS = 1500;
 export const { mount } = defineDemo({
   createStage,
   meta, state: doubleCoverState,
-  layout: { viewCaptions: ['Model, belt and fixed plate'], classes: ['demo-double-cover'] },
+  layout: { viewCaptions: ['A belt ties the model to a fixed plate'], classes: ['demo-double-cover'] },
   build(ctx) {
     let { alphaDeg, untangle, showCopy } = ctx.state;
     let axisName: AxisPreset = ctx.state.axis;

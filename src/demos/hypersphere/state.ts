@@ -65,6 +65,14 @@ const KEYS_NAMES = [...(Object.keys(KEY_PAIRS) as (keyof typeof KEY_PAIRS)[]), '
 export type ModelShows = 'q' | 'slerp' | 'nlerp';
 const MODEL_SHOWS: readonly ModelShows[] = ['q', 'slerp', 'nlerp'];
 
+/**
+ * Which of the demo's two ideas it shows: `both` (its own page), `turn` (q and −q of one turn α, slide
+ * 57: no keys, the model shows q) or `keys` (the interpolation between a and b, slide 58: no turn α,
+ * no q and −q, the model shows SLERP or NLERP).
+ */
+export type Panels = 'both' | 'turn' | 'keys';
+export const PANELS: readonly Panels[] = ['both', 'turn', 'keys'];
+
 /** What a deep link can set. */
 export interface HypersphereState {
   /** The turn α in degrees, 0…720. */
@@ -74,19 +82,32 @@ export interface HypersphereState {
   /** How far from a to b, 0…1. */
   readonly t: number;
   readonly model: ModelShows;
+  readonly panels: Panels;
 }
 
 /** 120° to the left (about +Y), the wide keys at t = 0.25, the model showing q. */
 export function defaultHypersphereState(): HypersphereState {
-  return { angleDeg: 120, axis: 'y', keys: 'wide', t: 0.25, model: 'q' };
+  return { angleDeg: 120, axis: 'y', keys: 'wide', t: 0.25, model: 'q', panels: 'both' };
 }
 
-/** Reads `angle` (0…720), `axis`, `keys`, `t` (0…1) and `model`; never throws. */
+/** Reads `angle` (0…720), `axis`, `keys`, `t` (0…1), `model` and `panels`; never throws. */
 export function parseHypersphereState(query: Readonly<Record<string, string>>): ParsedState<HypersphereState> {
   const problems: string[] = [];
   const d = defaultHypersphereState();
-  const keys = readChoice(query, 'keys', KEYS_NAMES, problems) ?? d.keys;
+  const panels = readChoice(query, 'panels', PANELS, problems) ?? d.panels;
+  let keys = readChoice(query, 'keys', KEYS_NAMES, problems) ?? d.keys;
   let model = readChoice(query, 'model', MODEL_SHOWS, problems) ?? d.model;
+  // One idea at a time: the turn alone has no keys; the keys alone need two and show SLERP or NLERP.
+  if (panels === 'turn') {
+    keys = 'none';
+    model = 'q';
+  } else if (panels === 'keys') {
+    if (keys === 'none') {
+      problems.push('panels="keys" needs two keys (keys="none" has none), so it shows the wide pair');
+      keys = d.keys;
+    }
+    if (model === 'q') model = 'slerp';
+  }
   if (model !== 'q' && keys === 'none') {
     problems.push(`model=${quote(model)} needs two keys (keys="none" has none), so the model shows q`);
     model = 'q';
@@ -97,6 +118,7 @@ export function parseHypersphereState(query: Readonly<Record<string, string>>): 
     keys,
     t: readNumberIn(query, 't', 0, 1, problems) ?? d.t,
     model,
+    panels,
   };
   return { state, problems };
 }
@@ -265,6 +287,8 @@ export function describeHypersphere(state: HypersphereState): string {
     `${r.status}.`,
     'Turning from 0° to 720° moves q along the axis line: out along +â to infinity at 360°, where q = −1, and back in from the other side to 1 at 720°.',
   ];
+  // The keys alone (slide 58): the turn α, q and −q are not drawn.
+  if (state.panels === 'keys') parts.splice(1);
   if (state.keys !== 'none') {
     const pair = KEY_PAIRS[state.keys];
     const i = interpolationAt(pair, state.t);

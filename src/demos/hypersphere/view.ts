@@ -62,9 +62,14 @@ export const { mount } = defineDemo({
   createStage,
   meta,
   state: hypersphereState,
-  layout: { viewCaptions: ['S³ projected from −1', 'The same rotation'], classes: ['demo--wide', 'demo-hypersphere'] },
+  // Words of slides 55–57 on screen (the projection's name is in the description, for those who know it).
+  layout: { viewCaptions: ['Every unit quaternion, drawn in 3D', 'The same rotation'], classes: ['demo--wide', 'demo-hypersphere'] },
   build(ctx) {
     let { angleDeg, axis, keys, t, model: modelShows } = ctx.state;
+    // One idea per slide: the turn alone (57), the keys alone (58), or both (the demo's page).
+    const { panels } = ctx.state;
+    const showsTurn = panels !== 'keys';
+    const showsKeys = panels !== 'turn';
     let viewDeg = 0;
     const layout = ctx.layout;
     const stage = ctx.createStage({
@@ -98,8 +103,9 @@ export const { mount } = defineDemo({
     // The loop of the turn: out along +â, then (through infinity) back in from −â.
     const outward = createVectorArrow(Q_COLOR.hex, 0.016);
     const back = createVectorArrow(Q_COLOR.hex, 0.016);
-    const toInfinity = createLabel('to −1 at ∞', Q_COLOR.css, 0.27);
-    const fromInfinity = createLabel('from ∞', Q_COLOR.css, 0.27);
+    // −1 (the turn by 360°) is infinitely far out: the line's ends say where it goes in words of α.
+    const toInfinity = createLabel('to −1 (α = 360°)', Q_COLOR.css, 0.27);
+    const fromInfinity = createLabel('back (α > 360°)', Q_COLOR.css, 0.27);
     s.add(outward.group, back.group, toInfinity, fromInfinity);
     const qDot = dot(Q_COLOR.hex, 0.075);
     const minusDot = dot(MINUS_COLOR.hex, 0.075);
@@ -204,14 +210,14 @@ export const { mount } = defineDemo({
     const interpolation = h(
       'fieldset',
       { class: 'demo-fieldset' },
-      h('legend', {}, 'Between two keys (slide 58)'),
+      h('legend', {}, 'Between two keys a and b'),
       keysSelect.element,
       interpolationBody,
     );
     const modelSelect = select<ModelShows>(
       'The model shows',
       [
-        { value: 'q', label: 'q (turn α)' },
+        ...(showsTurn ? [{ value: 'q' as const, label: 'q (turn α)' }] : []),
         { value: 'slerp', label: 'SLERP at t' },
         { value: 'nlerp', label: 'NLERP at t' },
       ],
@@ -243,6 +249,11 @@ export const { mount } = defineDemo({
     layout.controls.append(axisSelect.element, modelSelect.element, viewSlider.element);
     // The interpolation is a column of its own in the wide layout (beside the readouts and the controls).
     layout.panel.insertBefore(interpolation, layout.controls.nextSibling);
+    // Where a slide shows one idea, the other idea's panels are not there at all.
+    layout.root.dataset.panels = panels;
+    if (!showsKeys) interpolation.hidden = modelSelect.element.hidden = true;
+    if (!showsTurn) layout.readouts.hidden = axisSelect.element.hidden = true;
+    for (const o of [outward.group, back.group, toInfinity, fromInfinity]) o.visible = showsTurn;
 
     // --- drawing -------------------------------------------------------------------------------------
     const yUp = new Vec3(0, 1, 0);
@@ -304,17 +315,21 @@ export const { mount } = defineDemo({
       toInfinity.position.copy(v3(a.scale(DRAW_RADIUS - 0.15).add(across.scale(toInfinity.scale.x / 2 + 0.1))));
       fromInfinity.position.copy(v3(a.scale(-DRAW_RADIUS + 0.15).add(across.scale(fromInfinity.scale.x / 2 + 0.1))));
 
-      place(qDot, r.p);
-      place(qLabel, r.p === null ? null : r.p.add(new Vec3(0, 0.2, 0)));
-      place(minusDot, r.pMinus);
-      place(minusLabel, r.pMinus === null ? null : r.pMinus.add(new Vec3(0, 0.2, 0)));
+      place(qDot, showsTurn ? r.p : null);
+      place(qLabel, r.p === null || !showsTurn ? null : r.p.add(new Vec3(0, 0.2, 0)));
+      place(minusDot, showsTurn ? r.pMinus : null);
+      place(minusLabel, r.pMinus === null || !showsTurn ? null : r.pMinus.add(new Vec3(0, 0.2, 0)));
       oneLabel.position.set(0.12, -0.16, 0);
 
       // Off the picture: say so over the view.
       const far: string[] = [];
-      if (r.p === null) far.push('q = −1 is at infinity');
+      if (!showsTurn) {
+        // The keys alone: q and −q are not drawn, so nothing of them is off the picture.
+      } else if (r.p === null) far.push('q = −1 is at infinity');
       else if (r.p.length() > DRAW_RADIUS) far.push(`q is off the picture, ${num(r.p.length(), 2)} from the centre`);
-      if (r.pMinus === null) far.push('−q = −1 is at infinity');
+      if (!showsTurn) {
+        // As above.
+      } else if (r.pMinus === null) far.push('−q = −1 is at infinity');
       else if (r.pMinus.length() > DRAW_RADIUS) far.push(`−q is off the picture, ${num(r.pMinus.length(), 2)} from the centre`);
       farBadge.hidden = far.length === 0;
       farBadge.textContent = far.join(' · ');
@@ -363,7 +378,7 @@ export const { mount } = defineDemo({
       angleLine.set(`α = ${num(angleDeg, 0)}° about ${TURN_AXES[axis].label}; half angle α/2 = ${num(angleDeg / 2, 1)}°`);
       whereLine.set(whereText(r.p, r.pMinus));
       playback.sync();
-      ctx.describe(describeHypersphere({ angleDeg, axis, keys, t, model: modelShows }));
+      ctx.describe(describeHypersphere({ angleDeg, axis, keys, t, model: modelShows, panels }));
       stage.requestRender();
     }
 

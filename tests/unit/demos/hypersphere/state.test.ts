@@ -30,7 +30,7 @@ describe('the deep link', () => {
   test('good values are read', () => {
     const { state, problems } = parseHypersphereState({ angle: '360', axis: 'xy', keys: 'tilted', t: '0.75', model: 'nlerp' });
     expect(problems).toEqual([]);
-    expect(state).toEqual({ angleDeg: 360, axis: 'xy', keys: 'tilted', t: 0.75, model: 'nlerp' });
+    expect(state).toEqual({ angleDeg: 360, axis: 'xy', keys: 'tilted', t: 0.75, model: 'nlerp', panels: 'both' });
     expect(parseHypersphereState({ angle: '0', t: '1' }).state).toMatchObject({ angleDeg: 0, t: 1 });
     expect(parseHypersphereState({ angle: '720', t: '0' }).state).toMatchObject({ angleDeg: 720, t: 0 });
   });
@@ -55,6 +55,21 @@ describe('the deep link', () => {
     const { state, problems } = parseHypersphereState({ keys: 'none', model: 'slerp' });
     expect(state.model).toBe('q');
     expect(problems[0]).toMatch(/model="slerp" needs two keys/);
+  });
+
+  test('panels: one idea per slide, the turn alone without keys, the keys alone showing SLERP or NLERP', () => {
+    expect(parseHypersphereState({ panels: 'turn' })).toEqual({ state: { ...defaultHypersphereState(), panels: 'turn', keys: 'none', model: 'q' }, problems: [] });
+    expect(parseHypersphereState({ panels: 'turn', keys: 'wide', model: 'slerp' }).state).toMatchObject({ keys: 'none', model: 'q' });
+    expect(parseHypersphereState({ panels: 'keys' }).state).toMatchObject({ panels: 'keys', keys: 'wide', model: 'slerp' });
+    expect(parseHypersphereState({ panels: 'keys', model: 'nlerp', keys: 'tilted' }).state).toMatchObject({ keys: 'tilted', model: 'nlerp' });
+    const noKeys = parseHypersphereState({ panels: 'keys', keys: 'none' });
+    expect(noKeys.state.keys).toBe('wide');
+    expect(noKeys.problems[0]).toMatch(/panels="keys" needs two keys/);
+    expect(parseHypersphereState({ panels: 'all' }).problems[0]).toContain('panels="all" is not one of both, turn, keys');
+    // The keys alone describe no turn α, q or −q.
+    const keysOnly = describeHypersphere(parseHypersphereState({ panels: 'keys' }).state);
+    expect(keysOnly).toContain('SLERP');
+    expect(keysOnly).not.toContain('−q');
   });
 });
 
