@@ -1,5 +1,6 @@
 /**
- * The playground's guided example: three steps shown when it opens on its own page, until the student hides the
+ * The playground's guided example ("A first example, step by step": the demo's Try-this line says what
+ * to try in general, this walks one case): three steps shown when it opens on its own page, until the student hides the
  * guide (remembered in localStorage; a storage that throws or holds anything unexpected shows it again
  * and never breaks the page).
  *
@@ -71,7 +72,7 @@ export function createGuide(options: GuideOptions): Guide {
   const element = h(
     'aside',
     { class: 'pg-guide', 'aria-labelledby': `${id}-title` },
-    h('p', { class: 'pg-guide-title', id: `${id}-title` }, 'Try this first'),
+    h('p', { class: 'pg-guide-title', id: `${id}-title` }, 'A first example, step by step'),
     h('ol', { class: 'pg-guide-steps' }, ...steps),
     done,
     hideButton,

@@ -402,7 +402,7 @@ export function recapRows(seq: EulerSequence): RecapRow[] {
       scalars: 4,
       storageNote: 'or 3 ("smallest three", sign of w fixed)',
       apply: count((c) => rotateQ(c, unitQ(new Counter()), vec(c, sample.v))),
-      applyHow: 'q·v·q̄ as src/math computes it',
+      applyHow: 'q·v·q̄ (slide 53), multiplied out',
       invert: count((c) => conjugateQ(c, unitQ(new Counter()))),
       invertHow: 'conjugate: flip the imaginary part',
       compose: count((c) => mulQ(c, unitQ(new Counter()), unitQ(new Counter()))),

@@ -129,9 +129,11 @@ export const { mount } = defineDemo({
     const guide = createGuide({
       show: !embedded,
       focusAxisAngle: () => {
-        const box = fieldById('axisAngle').inputs[3];
-        box?.scrollIntoView({ block: 'center' });
-        box?.focus();
+        // The field's card comes into view below the sticky 3D view (its scroll-margin, style.css), which stays.
+        const field = fieldById('axisAngle');
+        field.root.scrollIntoView({ block: 'nearest' });
+        const box = field.inputs[3];
+        box?.focus({ preventScroll: true });
         box?.select();
       },
       showEngines: () => {
@@ -156,7 +158,10 @@ export const { mount } = defineDemo({
     // ------------------------------------------------------------ the fields
     const fields: FieldUi[] = [];
     const fieldGrid = h('div', { class: 'pg-fields' });
-    root.append(h('h2', { class: 'pg-heading' }, 'One rotation, every way of writing it'), fieldGrid);
+    // The fields sit in the panel, beside the 3D view on a wide screen and under it on a phone, where
+    // the view stays on screen (sticky, style.css) while they are edited: the model follows each
+    // keystroke in view ("one rotation, every way of writing it").
+    layout.panel.append(h('h2', { class: 'pg-heading' }, 'One rotation, every way of writing it'), fieldGrid);
 
     function messageFor(field: FieldUi, text: string, kind: 'error' | 'note' | ''): void {
       // Written only when it changes: this runs for every field on every drag move.
@@ -360,8 +365,8 @@ export const { mount } = defineDemo({
         'p',
         { class: 'pg-hint', id: `pg-recap-how-${nextId}` },
         'Scalars stored, and arithmetic per operation: × products, ± sums, ÷ divisions, neg sign flips, √ square roots, trig sin/cos/atan2. ',
-        'Counted by running each formula (the ones src/math uses; for Euler angles three elementary turns, and the product of three axis quaternions) with a counting arithmetic that tallies every operation and skips known zeros; ',
-        'a unit test checks that each counted formula gives the same numbers as src/math. The counts are the same for every rotation: the formulas have no branches that change them (gimbal lock and tiny angles aside).',
+        'Counted by running each formula (the ones this site computes with; for Euler angles three elementary turns, and the product of three axis quaternions) with an arithmetic that tallies every operation and skips known zeros; ',
+        'each counted formula gives the same numbers as the site\'s own. The counts are the same for every rotation: the formulas have no branches that change them (gimbal lock and tiny angles aside).',
       ),
     );
     root.append(recapSection);

@@ -208,7 +208,7 @@ test.describe('accessibility', () => {
 });
 
 test.describe('the guided example', () => {
-  const guideOf = (page: Page) => page.getByRole('complementary', { name: 'Try this first' });
+  const guideOf = (page: Page) => page.getByRole('complementary', { name: 'A first example, step by step' });
 
   test('opens the playground: 90° about Y in axis + angle, the quaternion, the engines, by keyboard; hidden for good', async ({ page }) => {
     await showRoute(page, '#/demo/playground?q=0,0,0,1');
