@@ -6,6 +6,7 @@
  */
 import { h, setTrustedHtml } from '../../ui/dom';
 import { LIMITS, quat as Qm, type Q } from '../../notation';
+import { ORIENTATION_KEYS_HELP } from './orientation-keys';
 import { visibleText } from '../../notation/errors';
 import type { AnswerPart, ChoicePart, ExplainPart, OrientationPart, Params, StudentAnswer } from '../types';
 import { partHelp } from './help';
@@ -439,7 +440,7 @@ function orientationPart(part: OrientationPart, count: number, env: PartEnv): Pa
     h(
       'p',
       { class: 'exercise-help' },
-      'Turn the solid aircraft until it covers the see-through ghost: drag it, use the arrow keys on the view (Shift for 15° steps), or the buttons, which turn ±5° about the world X, Y and Z axes. Then press Check.',
+      `Turn the solid aircraft until it covers the see-through ghost: drag it; or on the view, ${ORIENTATION_KEYS_HELP}; or the buttons, ±5° about the world X, Y and Z axes. Then press Check.`,
     ),
     figureSlot,
     controls,

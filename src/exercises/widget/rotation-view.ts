@@ -5,18 +5,19 @@
  * the target (orientation answers). Loaded lazily with three.js, only on exercise pages that need it.
  * three.js only draws: every orientation comes from the answer language's quaternions.
  */
-import { Group, Mesh, MeshStandardMaterial, type Material, type Object3D } from 'three';
+import { EdgesGeometry, Group, LineBasicMaterial, LineSegments, Mesh, MeshStandardMaterial, type Material, type Object3D } from 'three';
 import { Quaternion } from '../../math';
 import { createStage, placeCamera, setQuaternion, type Stage } from '../../scene/stage';
 import { createAircraft, createAxes, createLights } from '../../scene/model';
 import { attachTrackball, screenBasis } from '../../scene/trackball';
 import { h } from '../../ui/dom';
 import type { Q } from '../../notation';
+import { ORIENTATION_KEYS_HELP, orientationKeyTurn } from './orientation-keys';
 
 const EYE: [number, number, number] = [3.4, 2.6, 4.6];
 
-function addModelScene(stage: Stage, element: HTMLElement): { model: Group; view: ReturnType<Stage['addView']> } {
-  const view = stage.addView(element, { fov: 36, fitRadius: 1.9 });
+function addModelScene(stage: Stage, element: HTMLElement, fitRadius = 1.9): { model: Group; view: ReturnType<Stage['addView']> } {
+  const view = stage.addView(element, { fov: 36, fitRadius });
   placeCamera(view.camera, EYE);
   view.scene.add(...createLights(), createAxes(1.5));
   const model = createAircraft();
@@ -24,18 +25,32 @@ function addModelScene(stage: Stage, element: HTMLElement): { model: Group; view
   return { model, view };
 }
 
-/** A see-through copy of the aircraft for the target to match. */
+/** How see-through the ghost is, and the colour of its outline. */
+const GHOST_OPACITY = 0.42;
+const GHOST_EDGE = 0x334155;
+
+/**
+ * A see-through copy of the aircraft for the target to match, outlined: the outline keeps the ghost
+ * readable where it overlaps the solid model or is seen edge-on.
+ */
 function ghostOf(): Group {
   const ghost = createAircraft();
+  const meshes: Mesh[] = [];
   ghost.traverse((o: Object3D) => {
-    const mesh = o as Mesh;
-    if (!mesh.isMesh) return;
-    const old = mesh.material as Material & { color?: { getHex(): number } };
-    mesh.material = new MeshStandardMaterial({ color: old.color?.getHex() ?? 0x888888, transparent: true, opacity: 0.28, depthWrite: false });
-    old.dispose();
+    if ((o as Mesh).isMesh) meshes.push(o as Mesh);
   });
+  for (const mesh of meshes) {
+    const old = mesh.material as Material & { color?: { getHex(): number } };
+    mesh.material = new MeshStandardMaterial({ color: old.color?.getHex() ?? 0x888888, transparent: true, opacity: GHOST_OPACITY, depthWrite: false });
+    old.dispose();
+    const edges = new LineSegments(new EdgesGeometry(mesh.geometry, 30), new LineBasicMaterial({ color: GHOST_EDGE, transparent: true, opacity: 0.75 }));
+    mesh.add(edges);
+  }
   return ghost;
 }
+
+/** The orientation view frames the model more tightly than the compare views: a bigger model to turn. */
+const ORIENTATION_FIT_RADIUS = 1.45;
 
 /** Your rotation beside the target. */
 export interface CompareView {
@@ -79,14 +94,31 @@ export function createOrientationView(target: Q, onRotate: (delta: Q) => void): 
   const view = h('div', { class: 'demo-view' }, h('span', { class: 'demo-view-caption', 'aria-hidden': 'true' }, 'Drag the aircraft onto its ghost'));
   const figure = h('div', { class: 'demo-figure exercise-figure exercise-figure--orientation', 'data-views': 1 }, view);
   const stage = createStage(figure, { label: 'The aircraft you turn, and a see-through ghost showing the target orientation' });
-  const { model, view: v } = addModelScene(stage, view);
+  const { model, view: v } = addModelScene(stage, view, ORIENTATION_FIT_RADIUS);
   const ghost = ghostOf();
   setQuaternion(ghost, target);
   v.scene.add(ghost);
   const basis = screenBasis({ x: EYE[0], y: EYE[1], z: EYE[2] });
+  // The keys turn about the world's axes, as the buttons do (orientation-keys.ts), not about the
+  // screen's: registered in the capture phase, this listener runs before the trackball's own key
+  // handler on the same element and keeps the keys it handles from reaching it.
+  stage.listen(
+    view,
+    'keydown',
+    (event) => {
+      const e = event as KeyboardEvent;
+      if (e.altKey || e.ctrlKey || e.metaKey) return;
+      const delta = orientationKeyTurn(e.key, e.shiftKey);
+      if (!delta) return;
+      e.preventDefault();
+      e.stopImmediatePropagation();
+      onRotate(delta);
+    },
+    { capture: true },
+  );
   attachTrackball(view, {
     basis: () => basis,
-    label: 'Aircraft to turn: drag it, or use the arrow keys (Shift for bigger steps)',
+    label: `Aircraft to turn: drag it, or use the keys: ${ORIENTATION_KEYS_HELP}`,
     listen: (target, type, handler) => stage.listen(target, type, handler),
     onRotate: (delta: Quaternion) => onRotate({ x: delta.x, y: delta.y, z: delta.z, w: delta.w }),
   });
