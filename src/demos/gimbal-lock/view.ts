@@ -336,11 +336,12 @@ export const { mount } = defineDemo({
     const axisC = vectorReadout('axis of c');
     const between = readout('a∠c', ['angle']);
 
+    // The status and the three sliders first (what to turn and what to notice), the sequence after.
     layout.controls.append(
       status,
-      seqSelect.element,
       ...sliders.map((s) => s.element),
       h('div', { class: 'demo-buttons' }, goToLock, showButton, reset),
+      seqSelect.element,
       swingBox,
     );
     layout.readouts.append(numbersDisclosure(eulerReadout.element, quatReadout.element, axisA.element, axisC.element, between.element));

@@ -58,7 +58,10 @@ describe('slide 74: GLM interpolation, as GLM defines it', () => {
     expect(row).toContain('corrected');
   });
 
-  test('each GLM function equals the src/math call written beside it, also when the keys are far apart', () => {
+  test('each GLM function equals the interpolation written beside it (the site\'s calls in the notes), also when the keys are far apart', () => {
+    const row = tableRow(74, 'interpolate');
+    expect(row).toContain('SLERP with the flip (slide 58); SLERP without it; NLERP without it; LERP, not normalized');
+    expect(slides.get(74)!.notes).toContain('`slerp(a, b, t)`; `slerp(a, b, t, { shortestPath: false })`; `nlerp(a, b, t, { shortestPath: false })`; `lerp(a, b, t)`');
     fc.assert(
       fc.property(unitQuaternion, unitQuaternion, t01, (a, b, t) => {
         fc.pre(Math.abs(a.dot(b)) < 0.999 && glmLerp(a, b, t).norm() > 1e-3);
@@ -98,12 +101,23 @@ describe("slide 72: Unity's Euler angles in Unity's axes and in this site's", ()
   // From Unity's left-handed axes to this site's: mirror Z (slide 72's conventions box).
   const quatFromUnity = (q: Quaternion) => new Quaternion(-q.x, -q.y, q.z, q.w);
 
-  /** The sign of each argument of `fromEuler([±y, ±x, ±z]` in a table row, as +1/−1. */
+  /**
+   * The sign of each angle of the YXZ product `q_Y(±y)\,q_X(±x)\,q_Z(±z)` in a table row (the
+   * slides' notation, for students), as +1/−1; the row also names the same triple `(±y, ±x, ±z)`.
+   */
   function fromEulerSigns(row: string): [number, number, number] {
-    const m = /fromEuler\(\[(-?)y, (-?)x, (-?)z\]/.exec(row);
-    expect(m, `no fromEuler([…y, …x, …z] in "${row}"`).not.toBeNull();
-    return [m![1], m![2], m![3]].map((sign) => (sign === '-' ? -1 : 1)) as [number, number, number];
+    const m = /q_Y\((-?)y\)\\,q_X\((-?)x\)\\,q_Z\((-?)z\)/.exec(row);
+    expect(m, `no q_Y(…y)\\,q_X(…x)\\,q_Z(…z) in "${row}"`).not.toBeNull();
+    const signs = [m![1], m![2], m![3]];
+    expect(row).toContain(`Euler angles YXZ $(${signs[0]}y, ${signs[1]}x, ${signs[2]}z)$`);
+    return signs.map((sign) => (sign === '-' ? -1 : 1)) as [number, number, number];
   }
+
+  test("the site's code for each row moved to the notes, with the same signs", () => {
+    const notes = slides.get(72)!.notes;
+    expect(notes).toContain("`Quaternion.fromEuler([y, x, z].map(degToRad), 'YXZ')`");
+    expect(notes).toContain("`Quaternion.fromEuler([-y, -x, z].map(degToRad), 'YXZ')`");
+  });
 
   test("the Unity-axes row gives Unity's own numbers", () => {
     const [sy, sx, sz] = fromEulerSigns(tableRow(72, 'build from Euler angles (Unity'));
@@ -312,8 +326,14 @@ describe('production notes are for instructors, not on the slides', () => {
   test('no slide body talks about the text extraction, unit tests or where the code lives', () => {
     for (const s of slides.values()) {
       expect(s.body, `slide ${s.n}`).not.toMatch(/extracted to text|unit test|In this project:/);
+      // The site's source is no student's business: no folder, no "this project's" API column.
+      expect(s.body, `slide ${s.n}`).not.toMatch(/src\/|This project \(|this project's/);
     }
     expect(slides.get(61)!.notes).toContain('`Quaternion.fromMatrix3(m)` in `src/math`');
+    // The calls the slides 64, 72, 73 and 74 showed to students are kept for instructors in the notes.
+    expect(slides.get(64)!.notes).toContain("`Quaternion.fromEuler([a, b, c], 'YXZ')`");
+    expect(slides.get(73)!.notes).toContain("`Quaternion.fromEuler([yaw, -pitch, -roll].map(degToRad), 'ZYX')`");
+    expect(slides.get(74)!.notes).toContain('`Quaternion.fromAxisAngle({ x, y, z }, degToRad(angleDeg))`');
     for (const n of [62, 63]) expect(slides.get(n)!.notes).toContain('lost when the deck was extracted to text');
   });
 });
@@ -338,7 +358,7 @@ describe('issue 32: the claims corrected or qualified on slides 50, 62, 63, 72, 
     const row = tableRow(73, 'read Euler angles');
     expect(row).toContain('corrected');
     expect(row).toContain('`FVector(Roll, Pitch, Yaw)`');
-    expect(row).toContain('`Euler()` is $(30, 10, 20)$ and `toEuler(\'ZYX\')` gives $(20^\\circ, -10^\\circ, -30^\\circ)$');
+    expect(row).toContain('`Euler()` is $(30, 10, 20)$ and the Euler angles ZYX are $(20^\\circ, -10^\\circ, -30^\\circ)$');
     const [pitch, yaw, roll] = [10, 20, 30];
     expect([roll, pitch, yaw]).toEqual([30, 10, 20]); // FRotator::Euler() returns FVector(Roll, Pitch, Yaw)
     expect(deg(fromRotator(pitch, yaw, roll).toEuler('ZYX').angles)).toEqual([20, -10, -30]);
