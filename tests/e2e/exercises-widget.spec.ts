@@ -132,7 +132,31 @@ test('the orientation exercise can be solved with the keyboard alone', async ({ 
   await expect(status(page)).toHaveText(/^Correct\./);
 });
 
-test('the orientation view turns with the arrow keys and a wrong turn gets feedback', async ({ page }) => {
+test('the orientation view turns about the world axes with the keys: ← left about up, Shift for 30°, the target in four presses', async ({ page }) => {
+  await open(page, 'match-orientation');
+  const readout = page.getByTestId('orientation-readout');
+  const view = page.getByRole('group', { name: /Aircraft to turn/ });
+  await expect(page.locator('.exercise-figure canvas')).toBeVisible();
+  await view.focus();
+  // ← is a turn to the left about world up (+Y): 10°, so y = sin 5°, w = cos 5°, nothing about X or Z.
+  await page.keyboard.press('ArrowLeft');
+  await expect(readout).toHaveText(/^Model rotation: x = 0, y = 0\.0871\d*, z = 0, w = 0\.9961\d*$/);
+  // → turns back.
+  await page.keyboard.press('ArrowRight');
+  await expect(readout).toHaveText('Model rotation: x = 0, y = 0, z = 0, w = 1');
+  // ↑ about world X (the nose up: a negative turn about +X).
+  await page.keyboard.press('ArrowUp');
+  await expect(readout).toHaveText(/^Model rotation: x = -0\.0871\d*, y = 0, z = 0, w = 0\.9961\d*$/);
+  await page.keyboard.press('ArrowDown');
+  await expect(readout).toHaveText('Model rotation: x = 0, y = 0, z = 0, w = 1');
+  // Shift: 30° a press; the ghost, 120° to the left, is four presses away.
+  for (let i = 0; i < 4; i++) await page.keyboard.press('Shift+ArrowLeft');
+  await expect(readout).toHaveText('Model rotation: x = 0, y = 0.866025, z = 0, w = 0.5');
+  await page.getByRole('button', { name: 'Check' }).click();
+  await expect(status(page)).toHaveText(/^Correct\./);
+});
+
+test('a wrong turn of the orientation view gets feedback', async ({ page }) => {
   await open(page, 'match-orientation');
   const view = page.getByRole('group', { name: /Aircraft to turn/ });
   await view.focus();

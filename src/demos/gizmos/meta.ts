@@ -2,7 +2,7 @@
 import { defineMeta } from '../meta-types';
 
 export const meta = defineMeta('gizmos', {
-  slide: 69, title: 'Gizmos: rotate, translate, scale', placeholder: [46.6, 57.8, 81.2],
+  slide: 69, title: 'Gizmos: rotate, translate, scale', placeholder: [48.7, 54.5, 87],
   tryThis: 'Drag a coloured ring to turn about one axis, or the ball to turn freely; tick “local” and the rings turn with the model.',
   tryThisBy: {
     key: 'mode',

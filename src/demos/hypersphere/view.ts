@@ -204,7 +204,7 @@ export const { mount } = defineDemo({
     const interpolationNote = h(
       'p',
       { class: 'demo-note' },
-      'Purple: the SLERP arc (a great circle of S³). Teal: the straight chord of 4D. The dashed line normalizes the chord point onto the arc: that is NLERP.',
+      'Purple: the SLERP arc, on the sphere of unit quaternions. Teal: the straight line between a and b in 4D. The dashed line pushes its point out onto the arc: that is NLERP.',
     );
     const interpolationBody = h('div', { class: 'hypersphere-interpolation' }, tSlider.element, slerpLine.element, nlerpLine.element, gapLine.element, interpolationNote);
     const interpolation = h(

@@ -137,8 +137,8 @@ test.describe('hypersphere', () => {
     await expect(view).toHaveValue('5');
     await expectPictureChanges(root, before);
 
-    // Describe opens the text description.
-    const describe = root.getByRole('button', { name: 'Describe' });
+    // "Describe the picture" opens the text description.
+    const describe = root.getByRole('button', { name: 'Describe the picture' });
     await describe.press('Enter');
     await expect(describe).toHaveAttribute('aria-expanded', 'true');
     await expect(description).toBeVisible();
@@ -169,14 +169,24 @@ test.describe('hypersphere', () => {
     await expect(root.getByTestId('hypersphere-status')).toHaveText(/^q = −q₀/);
   });
 
-  for (const slide of [57, 58]) {
-    test(`embedded in slide ${slide}: mounts, draws and responds`, async ({ page }) => {
-      const root = await openDemo(page, 'hypersphere', slide);
-      await expectNotBlank(root);
-      const before = await picture(root);
-      await root.getByRole('button', { name: 'Go to α = 360°' }).press('Enter');
-      await expect(root.getByTestId('hypersphere-status')).toHaveText(/^q = −q₀/);
-      await expectPictureChanges(root, before);
-    });
-  }
+  test('embedded in slide 57: mounts, draws and responds', async ({ page }) => {
+    const root = await openDemo(page, 'hypersphere', 57);
+    await expectNotBlank(root);
+    const before = await picture(root);
+    await root.getByRole('button', { name: 'Go to α = 360°' }).press('Enter');
+    await expect(root.getByTestId('hypersphere-status')).toHaveText(/^q = −q₀/);
+    await expectPictureChanges(root, before);
+  });
+
+  test('embedded in slide 58 (the keys alone): mounts, draws and responds to t', async ({ page }) => {
+    const root = await openDemo(page, 'hypersphere', 58);
+    await expectNotBlank(root);
+    const before = await picture(root);
+    const slerp = await root.locator('.method-slerp').textContent();
+    const t = root.getByRole('slider', { name: 'Interpolation t' });
+    await t.focus();
+    for (let i = 0; i < 10; i++) await page.keyboard.press('ArrowRight');
+    await expect(root.locator('.method-slerp')).not.toHaveText(slerp!);
+    await expectPictureChanges(root, before);
+  });
 });

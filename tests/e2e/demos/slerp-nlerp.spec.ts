@@ -74,7 +74,7 @@ test.describe('slerp-nlerp', () => {
     await expect(root.locator('.plot').first()).toBeVisible();
     await numbersBox.locator('summary').press('Enter');
     await expect(methodLine(root, 2)).toBeVisible();
-    const describe = root.getByRole('button', { name: 'Describe' });
+    const describe = root.getByRole('button', { name: 'Describe the picture' });
     await expect(root.locator('.demo-description')).toHaveClass(/is-collapsed/);
     await describe.press('Enter');
     await expect(describe).toHaveAttribute('aria-expanded', 'true');
