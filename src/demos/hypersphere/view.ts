@@ -253,7 +253,7 @@ export const { mount } = defineDemo({
     layout.root.dataset.panels = panels;
     if (!showsKeys) interpolation.hidden = modelSelect.element.hidden = true;
     if (!showsTurn) layout.readouts.hidden = axisSelect.element.hidden = true;
-    for (const o of [outward.group, back.group, toInfinity, fromInfinity]) o.visible = showsTurn;
+    for (const o of [toInfinity, fromInfinity]) o.visible = showsTurn;
 
     // --- drawing -------------------------------------------------------------------------------------
     const yUp = new Vec3(0, 1, 0);
@@ -310,6 +310,8 @@ export const { mount } = defineDemo({
       const [out, home] = pathRuns(axis, DRAW_RADIUS);
       outward.set(out[0]!, out[out.length - 1]!.sub(out[0]!));
       back.set(home[0]!, home[home.length - 1]!.sub(home[0]!).scale(0.93));
+      // set() shows an arrow again: the keys alone draw no turn.
+      if (!showsTurn) outward.group.visible = back.group.visible = false;
       // The ends' words sit beside the line (towards the screen's right), clear of the arrowheads.
       const across = sideways(a);
       toInfinity.position.copy(v3(a.scale(DRAW_RADIUS - 0.15).add(across.scale(toInfinity.scale.x / 2 + 0.1))));

@@ -49,8 +49,12 @@ function ghostOf(): Group {
   return ghost;
 }
 
-/** The orientation view frames the model more tightly than the compare views: a bigger model to turn. */
-const ORIENTATION_FIT_RADIUS = 1.45;
+/**
+ * The orientation view draws the model (and its ghost) larger than the compare views, with the axes
+ * and their letters still inside the frame: a bigger model to turn, a ghost easier to match.
+ */
+const ORIENTATION_MODEL_SCALE = 1.3;
+const ORIENTATION_FIT_RADIUS = 1.8;
 
 /** Your rotation beside the target. */
 export interface CompareView {
@@ -95,7 +99,9 @@ export function createOrientationView(target: Q, onRotate: (delta: Q) => void): 
   const figure = h('div', { class: 'demo-figure exercise-figure exercise-figure--orientation', 'data-views': 1 }, view);
   const stage = createStage(figure, { label: 'The aircraft you turn, and a see-through ghost showing the target orientation' });
   const { model, view: v } = addModelScene(stage, view, ORIENTATION_FIT_RADIUS);
+  model.scale.setScalar(ORIENTATION_MODEL_SCALE);
   const ghost = ghostOf();
+  ghost.scale.setScalar(ORIENTATION_MODEL_SCALE);
   setQuaternion(ghost, target);
   v.scene.add(ghost);
   const basis = screenBasis({ x: EYE[0], y: EYE[1], z: EYE[2] });
