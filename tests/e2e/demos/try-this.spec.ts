@@ -151,6 +151,25 @@ for (const [size, viewport] of [['laptop', LAPTOP], ['phone', PHONE]] as const) 
   });
 }
 
+for (const [size, viewport] of [['laptop', LAPTOP], ['phone', PHONE]] as const) {
+  test(`playground in slide 63 on a ${size}: the 3D view stays on screen while each field is edited`, async ({ page }) => {
+    await page.setViewportSize(viewport);
+    await showRoute(page, '#/slide/63');
+    const element = page.locator('rotation-demo[name="playground"]');
+    await element.scrollIntoViewIfNeeded();
+    await expect(element).toHaveAttribute('data-state', 'mounted');
+    await expect(element.locator('.demo-figure canvas')).toBeVisible();
+    for (const [field, box] of FIELD_BOXES) {
+      const input = element.locator(`fieldset[data-field="${field}"] input`).nth(box);
+      await input.focus();
+      await expect(input).toBeInViewport();
+      await page.keyboard.press('End');
+      await page.keyboard.type('1');
+      await expectCanvasInView(page, `slide 63, editing ${field}`);
+    }
+  });
+}
+
 test('slide 56 on a 390 px phone: "= −q ← different quaternion" fits the screen', async ({ page }) => {
   await page.setViewportSize(PHONE);
   await showRoute(page, '#/slide/56');
