@@ -14,6 +14,9 @@ import { DEMO_TITLES, demoMeta, isDemoName, type DemoName } from './names';
 import { loadDemo } from './registry';
 import type { DemoHandle } from './types';
 import { VISIBILITY_MARGIN, watchVisibility } from '../scene/visibility';
+import { DRAWING_TEXT } from '../scene/drawing-note';
+import { h } from '../ui/dom';
+import { afterFirstPaint, afterNextPaint } from '../ui/next-task';
 import './element.css';
 
 /** Attributes that are HTML's own, never demo state. */
@@ -31,6 +34,16 @@ export function stateFromAttributes(element: Element): Record<string, string> {
 /** Where the exact height of a demo shown before at this width is kept (so the next placeholder matches it). */
 function heightKey(name: DemoName, width: number): string {
   return `rotation-demo-height:${name}:${Math.round(width / 20) * 20}`;
+}
+/** True when some height of this demo is remembered (at any width): only then is the element's width worth reading. */
+function anyRememberedHeight(name: DemoName): boolean {
+  try {
+    const prefix = `rotation-demo-height:${name}:`;
+    for (let i = 0; i < sessionStorage.length; i++) if (sessionStorage.key(i)?.startsWith(prefix)) return true;
+    return false;
+  } catch {
+    return false;
+  }
 }
 function rememberedHeight(name: DemoName, width: number): number {
   try {
@@ -127,12 +140,19 @@ class RotationDemoElement extends HTMLElement {
   }
 
   #showPlaceholder(name: DemoName): void {
-    const box = document.createElement('div');
-    box.className = 'rotation-demo-placeholder';
-    box.setAttribute('role', 'status');
-    box.textContent = `Demo: ${DEMO_TITLES[name]} (loading when it scrolls into view…)`;
+    // The same words as the figure's note until its first picture (scene/drawing-note.ts), so the
+    // swap from this box to the demo shows no change of text.
+    const box = h(
+      'div',
+      { class: 'rotation-demo-placeholder', role: 'status', 'aria-label': `${DEMO_TITLES[name]}: loading the demo` },
+      h('p', { class: 'demo-drawing-title' }, DEMO_TITLES[name]),
+      h('p', { class: 'demo-drawing-text' }, DRAWING_TEXT),
+    );
     // Keep the height the demo had (here, or earlier at this width), so the text around it never moves.
-    const height = this.#lastHeight || rememberedHeight(name, this.clientWidth);
+    // The width is read only when a height is remembered: reading it lays out the page while the
+    // slide is being built (about 100 ms on slide 58 on a loaded 2-core machine), and on a first
+    // visit the CSS estimate from meta.ts is all there is anyway.
+    const height = this.#lastHeight || (anyRememberedHeight(name) ? rememberedHeight(name, this.clientWidth) : 0);
     if (height > 0) box.style.height = `${height}px`;
     this.replaceChildren(box);
   }
@@ -143,6 +163,12 @@ class RotationDemoElement extends HTMLElement {
     host.className = 'rotation-demo-host';
     this.#host = host;
     try {
+      // The slide's text and math first: the demo's code (three.js), and the GPU after it, are asked
+      // for once the page has painted, so they share neither the network nor the main thread with
+      // that paint (Lighthouse's mobile preset counts requests started before a paint towards it).
+      await afterFirstPaint();
+      await afterNextPaint();
+      if (mine !== this.#generation) return;
       const mount = await loadDemo(name);
       if (mine !== this.#generation) return;
       // Mount off to the side first, then swap, so the placeholder stays until the demo has content.

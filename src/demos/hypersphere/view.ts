@@ -62,9 +62,14 @@ export const { mount } = defineDemo({
   createStage,
   meta,
   state: hypersphereState,
-  layout: { viewCaptions: ['S³ projected from −1', 'The same rotation'], classes: ['demo--wide', 'demo-hypersphere'] },
+  // Words of slides 55–57 on screen (the projection's name is in the description, for those who know it).
+  layout: { viewCaptions: ['Every unit quaternion, drawn in 3D', 'The same rotation'], classes: ['demo--wide', 'demo-hypersphere'] },
   build(ctx) {
     let { angleDeg, axis, keys, t, model: modelShows } = ctx.state;
+    // One idea per slide: the turn alone (57), the keys alone (58), or both (the demo's page).
+    const { panels } = ctx.state;
+    const showsTurn = panels !== 'keys';
+    const showsKeys = panels !== 'turn';
     const layout = ctx.layout;
     const stage = ctx.createStage({
       label: 'Left: unit quaternions as points of a 3-sphere, projected to 3D from −1, with q, −q and the path of the turn. Right: an aircraft turned by the same rotation',
@@ -97,9 +102,10 @@ export const { mount } = defineDemo({
     // The loop of the turn: out along +â, then (through infinity) back in from −â.
     const outward = createVectorArrow(Q_COLOR.hex, 0.016);
     const back = createVectorArrow(Q_COLOR.hex, 0.016);
-    // The text starts beside the line it names, so a phone's larger letters grow away from the line.
-    const toInfinity = createLabel('to −1 at ∞', Q_COLOR.css, 0.27, { anchorX: 0 });
-    const fromInfinity = createLabel('from ∞', Q_COLOR.css, 0.27, { anchorX: 0 });
+    // −1 (the turn by 360°) is infinitely far out: the line's ends say where it goes in words of α. The
+    // text starts beside the line it names, so a phone's larger letters grow away from the line.
+    const toInfinity = createLabel('to −1 (α = 360°)', Q_COLOR.css, 0.27, { anchorX: 0 });
+    const fromInfinity = createLabel('back (α > 360°)', Q_COLOR.css, 0.27, { anchorX: 0 });
     s.add(outward.group, back.group, toInfinity, fromInfinity);
     const qDot = dot(Q_COLOR.hex, 0.075);
     const minusDot = dot(MINUS_COLOR.hex, 0.075);
@@ -200,20 +206,20 @@ export const { mount } = defineDemo({
     const interpolationNote = h(
       'p',
       { class: 'demo-note' },
-      'Purple: the SLERP arc (a great circle of S³). Teal: the straight chord of 4D. The dashed line normalizes the chord point onto the arc: that is NLERP.',
+      'Purple: the SLERP arc, on the sphere of unit quaternions. Teal: the straight line between a and b in 4D. The dashed line pushes its point out onto the arc: that is NLERP.',
     );
     const interpolationBody = h('div', { class: 'hypersphere-interpolation' }, tSlider.element, slerpLine.element, nlerpLine.element, gapLine.element, interpolationNote);
     const interpolation = h(
       'fieldset',
       { class: 'demo-fieldset' },
-      h('legend', {}, 'Between two keys (slide 58)'),
+      h('legend', {}, 'Between two keys a and b'),
       keysSelect.element,
       interpolationBody,
     );
     const modelSelect = select<ModelShows>(
       'The model shows',
       [
-        { value: 'q', label: 'q (turn α)' },
+        ...(showsTurn ? [{ value: 'q' as const, label: 'q (turn α)' }] : []),
         { value: 'slerp', label: 'SLERP at t' },
         { value: 'nlerp', label: 'NLERP at t' },
       ],
@@ -240,6 +246,11 @@ export const { mount } = defineDemo({
     layout.controls.append(axisSelect.element, modelSelect.element);
     // The interpolation is a column of its own in the wide layout (beside the readouts and the controls).
     layout.panel.insertBefore(interpolation, layout.controls.nextSibling);
+    // Where a slide shows one idea, the other idea's panels are not there at all.
+    layout.root.dataset.panels = panels;
+    if (!showsKeys) interpolation.hidden = modelSelect.element.hidden = true;
+    if (!showsTurn) layout.readouts.hidden = axisSelect.element.hidden = true;
+    for (const o of [toInfinity, fromInfinity]) o.visible = showsTurn;
 
     // --- drawing -------------------------------------------------------------------------------------
     const yUp = new Vec3(0, 1, 0);
@@ -297,23 +308,29 @@ export const { mount } = defineDemo({
       const [out, home] = pathRuns(axis, DRAW_RADIUS);
       outward.set(out[0]!, out[out.length - 1]!.sub(out[0]!));
       back.set(home[0]!, home[home.length - 1]!.sub(home[0]!).scale(0.93));
+      // set() shows an arrow again: the keys alone draw no turn.
+      if (!showsTurn) outward.group.visible = back.group.visible = false;
       // The ends' words sit beside the line (towards the screen's right), clear of the arrowheads.
       const across = sideways(a);
       toInfinity.position.copy(v3(a.scale(DRAW_RADIUS - 0.15).add(across.scale(0.12))));
       fromInfinity.position.copy(v3(a.scale(-DRAW_RADIUS + 0.15).add(across.scale(0.12))));
 
       const lift = new Vec3(0, 0.1, 0);
-      place(qDot, r.p);
-      place(qLabel, r.p === null ? null : r.p.add(across.scale(0.12)).add(lift));
-      place(minusDot, r.pMinus);
-      place(minusLabel, r.pMinus === null ? null : r.pMinus.add(across.scale(-0.12)).add(lift));
+      place(qDot, showsTurn ? r.p : null);
+      place(qLabel, r.p === null || !showsTurn ? null : r.p.add(across.scale(0.12)).add(lift));
+      place(minusDot, showsTurn ? r.pMinus : null);
+      place(minusLabel, r.pMinus === null || !showsTurn ? null : r.pMinus.add(across.scale(-0.12)).add(lift));
       oneLabel.position.set(0.12, -0.16, 0);
 
       // Off the picture: say so over the view.
       const far: string[] = [];
-      if (r.p === null) far.push('q = −1 is at infinity');
+      if (!showsTurn) {
+        // The keys alone: q and −q are not drawn, so nothing of them is off the picture.
+      } else if (r.p === null) far.push('q = −1 is at infinity');
       else if (r.p.length() > DRAW_RADIUS) far.push(`q is off the picture, ${num(r.p.length(), 2)} from the centre`);
-      if (r.pMinus === null) far.push('−q = −1 is at infinity');
+      if (!showsTurn) {
+        // As above.
+      } else if (r.pMinus === null) far.push('−q = −1 is at infinity');
       else if (r.pMinus.length() > DRAW_RADIUS) far.push(`−q is off the picture, ${num(r.pMinus.length(), 2)} from the centre`);
       farBadge.hidden = far.length === 0;
       farBadge.textContent = far.join(' · ');
@@ -362,7 +379,7 @@ export const { mount } = defineDemo({
       angleLine.set(`α = ${num(angleDeg, 0)}° about ${TURN_AXES[axis].label}; half angle α/2 = ${num(angleDeg / 2, 1)}°`);
       whereLine.set(whereText(r.p, r.pMinus));
       playback.sync();
-      ctx.describe(describeHypersphere({ angleDeg, axis, keys, t, model: modelShows }));
+      ctx.describe(describeHypersphere({ angleDeg, axis, keys, t, model: modelShows, panels }));
       stage.requestRender();
     }
 
