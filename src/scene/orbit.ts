@@ -257,6 +257,12 @@ export function createOrbit(options: OrbitOptions): Orbit {
     }
   }
 
+  /** Drags under way, ended when Reset is pressed (a finger still down must not turn the view away again). */
+  const dragEnders = new Set<() => void>();
+  function endDrags(): void {
+    for (const end of dragEnders) end();
+  }
+
   function changed(): void {
     sync();
     options.requestRender();
@@ -272,14 +278,31 @@ export function createOrbit(options: OrbitOptions): Orbit {
     element.tabIndex = 0;
     element.setAttribute('role', 'group');
     anchor = { element, reset, caption };
-    const stop = (event: Event) => event.stopPropagation();
-    options.listen(reset, 'pointerdown', stop);
-    options.listen(reset, 'click', () => {
+    const press = (): void => {
+      if (!model.turned) return;
+      endDrags();
       model.reset();
       changed();
       // The button hides: keep the focus on the view it belongs to.
       element.focus({ preventScroll: true });
+    };
+    // The button's own presses are not drags of the view. A finger's press counts when it is lifted on
+    // the button: right after a swipe, Chromium may drop the click of the next tap (the swipe's fling
+    // ends with it), and the student's first tap must not be lost.
+    let pressing: number | null = null;
+    options.listen(reset, 'pointerdown', (event) => {
+      event.stopPropagation();
+      pressing = (event as PointerEvent).pointerId;
     });
+    options.listen(reset, 'pointermove', (event) => event.stopPropagation());
+    options.listen(reset, 'pointerup', (event) => {
+      event.stopPropagation();
+      const e = event as PointerEvent;
+      const on = pressing === e.pointerId && e.pointerType === 'touch';
+      pressing = null;
+      if (on) press();
+    });
+    options.listen(reset, 'click', press);
     options.listen(element, 'keydown', (event) => {
       const e = event as KeyboardEvent;
       if (e.target !== element || e.altKey || e.ctrlKey || e.metaKey) return;
@@ -308,6 +331,10 @@ export function createOrbit(options: OrbitOptions): Orbit {
     let drag: { x: number; y: number; id: number; height: number; startX: number; startY: number; decided: boolean } | null = null;
     let active = true;
     element.dataset.orbit = 'home';
+    const cancel = (): void => {
+      drag = null;
+    };
+    dragEnders.add(cancel);
     options.listen(element, 'pointerdown', (event) => {
       const e = event as PointerEvent;
       if (!active || (e.pointerType === 'mouse' && e.button !== 0)) return;
@@ -346,6 +373,7 @@ export function createOrbit(options: OrbitOptions): Orbit {
     member.detach.push(() => {
       active = false;
       drag = null;
+      dragEnders.delete(cancel);
       delete element.dataset.orbit;
       delete element.dataset.orbitTurn;
     });
