@@ -18,6 +18,8 @@
  * three.js only draws: orientations come from `src/math` quaternions (see `setQuaternion`).
  */
 import { placeLabels } from './labels';
+import { createOrbit, recordPose, POSE_KEY, type CameraPose, type Orbit } from './orbit';
+import { clearOfChips } from './clear-of-chips';
 import { frameDt } from './timeline';
 import {
   Color,
@@ -159,6 +161,22 @@ export interface StageView {
   fitPoints?: () => readonly { x: number; y: number; z: number }[];
 }
 
+/** Options of `Stage.addView`. */
+export interface ViewOptions {
+  readonly fov?: number;
+  readonly background?: number;
+  /** See `StageView.fitRadius`. */
+  readonly fitRadius?: number;
+  /** See `StageView.fitPoints`. */
+  readonly fitPoints?: () => readonly { x: number; y: number; z: number }[];
+  /**
+   * False for a view that is itself the control (dragging it turns the object, as gizmos' handles do):
+   * it stays off the stage's orbit. By default every view orbits (`src/scene/orbit.ts`); a view given
+   * to `attachTrackball` leaves the orbit by itself.
+   */
+  readonly orbit?: boolean;
+}
+
 /** Options of `createStage`. */
 export interface StageOptions {
   /** What the figure shows, for the canvas's accessible name (the demo's text description says more). */
@@ -187,12 +205,10 @@ export interface Stage {
   readonly firstFrame: Promise<void>;
   /**
    * Adds a view: a scene and a camera drawn into `element` (a child of `root` placed by CSS).
-   * The camera's aspect follows the element's size.
+   * The camera's aspect follows the element's size. The view orbits (drag, touch, arrow keys) with the
+   * stage's other views unless `options.orbit` is false.
    */
-  addView(
-    element: HTMLElement,
-    options?: { fov?: number; background?: number; fitRadius?: number; fitPoints?: () => readonly { x: number; y: number; z: number }[] },
-  ): StageView;
+  addView(element: HTMLElement, options?: ViewOptions): StageView;
   /** Asks for one frame; many calls before the next animation frame draw once. */
   requestRender(): void;
   /**
@@ -452,8 +468,11 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
       if (rect.width <= 0 || rect.height <= 0) continue;
       const bottom = height - top - rect.height;
       view.camera.aspect = rect.width / rect.height;
+      // The orbit turns the camera about its target first; the fit then keeps that direction.
+      const aimed = orbit?.aim(view) ?? false;
       if (view.fitPoints) fitCameraToPoints(view.camera, view.fitPoints());
       else if (view.fitRadius) fitCamera(view.camera, view.fitRadius);
+      keepClearOfChips(view, rect.width, rect.height, aimed);
       view.camera.updateProjectionMatrix();
       renderer.setViewport(left, bottom, rect.width, rect.height);
       renderer.setScissor(left, bottom, rect.width, rect.height);
@@ -574,6 +593,9 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
     frameRequest = requestAnimationFrame(draw);
   }
 
+  // The views' shared orbit, made with the first view that orbits.
+  let orbit: Orbit | null = null;
+
   let resizeObserver: ResizeObserver | null = null;
   if (renderer && typeof ResizeObserver === 'function') {
     // The next frame sizes the drawing buffer (draw → resize): resizing here too would reallocate it
@@ -609,6 +631,8 @@ export function createStage(root: HTMLElement, options: StageOptions): Stage {
       const camera = new PerspectiveCamera(viewOptions?.fov ?? 40, 1, 0.1, 100);
       const view: StageView = { scene, camera, element, fitRadius: viewOptions?.fitRadius, fitPoints: viewOptions?.fitPoints };
       views.push(view);
+      // Without WebGL nothing is drawn to turn.
+      if (renderer && viewOptions?.orbit !== false) (orbit ??= createOrbit({ requestRender, listen })).add(view);
       requestRender();
       return view;
     },
@@ -704,6 +728,39 @@ function disposeMaterial(material: Material): void {
   material.dispose();
 }
 
+/** What a fitted picture keeps clear of: the view's caption and any chip marked `data-keep-clear` (always shown). */
+const KEEP_CLEAR = '.demo-view-caption, [data-keep-clear]';
+
+/**
+ * Draws a view's content smaller and shifted (clearOfChips) where its caption or a lasting badge would
+ * cover the top or bottom of it, as in a phone's narrow views. Only for a camera placed again before
+ * every frame (by the fit or the orbit: `fitRadius`, or a pose from placeCamera), so nothing adds up.
+ */
+function keepClearOfChips(view: StageView, width: number, height: number, aimed: boolean): void {
+  const camera = view.camera;
+  const pose = camera.userData[POSE_KEY] as CameraPose | undefined;
+  const target = view.fitPoints ? null : view.fitRadius ? { x: 0, y: 0, z: 0 } : aimed ? pose?.target : null;
+  const chips = target ? view.element.querySelectorAll<HTMLElement>(KEEP_CLEAR) : [];
+  const rects = [];
+  if (chips.length > 0) {
+    const box = view.element.getBoundingClientRect();
+    for (const chip of chips) {
+      if (!(chip.checkVisibility?.() ?? true)) continue;
+      const r = chip.getBoundingClientRect();
+      rects.push({ x: r.left - box.left, y: r.top - box.top, w: r.width, h: r.height });
+    }
+  }
+  const fit = clearOfChips(width, height, rects);
+  if (!target || (fit.scale === 1 && fit.shift === 0)) {
+    if (camera.view) camera.clearViewOffset();
+    return;
+  }
+  const p = camera.position;
+  p.set(target.x + (p.x - target.x) / fit.scale, target.y + (p.y - target.y) / fit.scale, target.z + (p.z - target.z) / fit.scale);
+  // A window above the picture's top shows the picture lower down.
+  camera.setViewOffset(width, height, 0, -fit.shift, width, height);
+}
+
 /**
  * Moves a perspective camera along its line to the origin so that a sphere of `radius` fits both the
  * view's height and width (framing only: no lesson math).
@@ -750,8 +807,12 @@ export function fitCameraToPoints(camera: PerspectiveCamera, points: readonly { 
   camera.lookAt(centre);
 }
 
-/** Points `camera` at `target` from `position` (three.js positions the camera; no lesson math here). */
+/**
+ * Points `camera` at `target` from `position` (three.js positions the camera; no lesson math here).
+ * The pose is recorded for the view's orbit, which turns the camera about `target` from there.
+ */
 export function placeCamera(camera: Camera, position: [number, number, number], target: [number, number, number] = [0, 0, 0]): void {
   camera.position.set(...position);
   camera.lookAt(...target);
+  if ((camera as PerspectiveCamera).isPerspectiveCamera) recordPose(camera as PerspectiveCamera, { position: { x: position[0], y: position[1], z: position[2] }, target: { x: target[0], y: target[1], z: target[2] } });
 }

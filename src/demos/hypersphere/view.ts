@@ -14,10 +14,10 @@
  */
 import { METHOD_COLOR } from '../../ui/palette';
 import { CatmullRomCurve3, Line, LineBasicMaterial, LineDashedMaterial, BufferGeometry, Mesh, MeshBasicMaterial, MeshStandardMaterial, SphereGeometry, TubeGeometry, Vector3, type Object3D } from 'three';
-import { Quaternion, Vec3, degToRad, type Vec3Like } from '../../math';
+import { Quaternion, Vec3, type Vec3Like } from '../../math';
 import { formatQuaternion, formatNumber as printNumber } from '../../notation/print';
 import { createStage, placeCamera, setQuaternion, disposeObject } from '../../scene/stage';
-import { button, jumpButtons, parameterSlider, presetSelect, select, slider, viewFromSlider } from '../../scene/controls';
+import { button, jumpButtons, parameterSlider, presetSelect, select, slider } from '../../scene/controls';
 import { sweepTimeline, type SweepOptions } from '../../scene/timeline';
 import { lineReadout } from '../../scene/readouts';
 import { AXIS_COLORS, createArrow, createAircraft, createAxes, createLabel, createLights, createVectorArrow } from '../../scene/model';
@@ -70,13 +70,12 @@ export const { mount } = defineDemo({
     const { panels } = ctx.state;
     const showsTurn = panels !== 'keys';
     const showsKeys = panels !== 'turn';
-    let viewDeg = 0;
     const layout = ctx.layout;
     const stage = ctx.createStage({
       label: 'Left: unit quaternions as points of a 3-sphere, projected to 3D from −1, with q, −q and the path of the turn. Right: an aircraft turned by the same rotation',
     });
-    const sphereView = stage.addView(layout.views[0]!, { fov: 40, fitRadius: DRAW_RADIUS + 0.2 });
-    const modelView = stage.addView(layout.views[1]!, { fov: 40, fitRadius: 1.75 });
+    const sphereView = stage.addView(layout.views[0]!, { fov: 40, fitRadius: DRAW_RADIUS + 0.45 });
+    const modelView = stage.addView(layout.views[1]!, { fov: 40, fitRadius: 2.05 });
 
     // --- the projection ----------------------------------------------------------------------------
     const s = sphereView.scene;
@@ -103,14 +102,17 @@ export const { mount } = defineDemo({
     // The loop of the turn: out along +â, then (through infinity) back in from −â.
     const outward = createVectorArrow(Q_COLOR.hex, 0.016);
     const back = createVectorArrow(Q_COLOR.hex, 0.016);
-    // −1 (the turn by 360°) is infinitely far out: the line's ends say where it goes in words of α.
-    const toInfinity = createLabel('to −1 (α = 360°)', Q_COLOR.css, 0.27);
-    const fromInfinity = createLabel('back (α > 360°)', Q_COLOR.css, 0.27);
+    // −1 (the turn by 360°) is infinitely far out: the line's ends say where it goes in words of α. The
+    // text starts beside the line it names, so a phone's larger letters grow away from the line.
+    const toInfinity = createLabel('to −1 (α = 360°)', Q_COLOR.css, 0.27, { anchorX: 0 });
+    const fromInfinity = createLabel('back (α > 360°)', Q_COLOR.css, 0.27, { anchorX: 0 });
     s.add(outward.group, back.group, toInfinity, fromInfinity);
     const qDot = dot(Q_COLOR.hex, 0.075);
     const minusDot = dot(MINUS_COLOR.hex, 0.075);
-    const qLabel = createLabel('q', Q_COLOR.css, 0.34);
-    const minusLabel = createLabel('−q', MINUS_COLOR.css, 0.34);
+    // Beside their dots, not on the path's line through them: q on the right, −q on the left (the words
+    // about infinity take the right of the line's ends).
+    const qLabel = createLabel('q', Q_COLOR.css, 0.34, { anchorX: 0 });
+    const minusLabel = createLabel('−q', MINUS_COLOR.css, 0.34, { anchorX: 1 });
     s.add(qDot, minusDot, qLabel, minusLabel);
     // A ring around the point the model shows.
     const halo = new Mesh(new SphereGeometry(0.13, 20, 14), new MeshBasicMaterial({ color: 0xf59e0b, transparent: true, opacity: 0.35, depthWrite: false }));
@@ -232,11 +234,6 @@ export const { mount } = defineDemo({
         update();
       },
     );
-    const viewSlider = viewFromSlider((v) => {
-      viewDeg = v;
-      placeCameras();
-      update();
-    });
 
     layout.readouts.append(
       status,
@@ -246,7 +243,7 @@ export const { mount } = defineDemo({
       angleLine.element,
       whereLine.element,
     );
-    layout.controls.append(axisSelect.element, modelSelect.element, viewSlider.element);
+    layout.controls.append(axisSelect.element, modelSelect.element);
     // The interpolation is a column of its own in the wide layout (beside the readouts and the controls).
     layout.panel.insertBefore(interpolation, layout.controls.nextSibling);
     // Where a slide shows one idea, the other idea's panels are not there at all.
@@ -257,9 +254,10 @@ export const { mount } = defineDemo({
 
     // --- drawing -------------------------------------------------------------------------------------
     const yUp = new Vec3(0, 1, 0);
-    const cameraDirection = (): Vec3 => Quaternion.fromAxisAngle(yUp, degToRad(viewDeg)).rotate(new Vec3(0.75, 0.55, 1).normalize());
+    const cameraDirection = (): Vec3 => new Vec3(0.75, 0.55, 1).normalize();
     function placeCameras(): void {
-      // The same direction for both views, so a direction in the projection reads as the same axis in the model.
+      // The same direction for both views, so a direction in the projection reads as the same axis in the
+      // model (the stage's orbit turns both views together).
       const eye = cameraDirection().scale(8);
       placeCamera(sphereView.camera, [eye.x, eye.y, eye.z]);
       placeCamera(modelView.camera, [eye.x, eye.y, eye.z]);
@@ -314,13 +312,14 @@ export const { mount } = defineDemo({
       if (!showsTurn) outward.group.visible = back.group.visible = false;
       // The ends' words sit beside the line (towards the screen's right), clear of the arrowheads.
       const across = sideways(a);
-      toInfinity.position.copy(v3(a.scale(DRAW_RADIUS - 0.15).add(across.scale(toInfinity.scale.x / 2 + 0.1))));
-      fromInfinity.position.copy(v3(a.scale(-DRAW_RADIUS + 0.15).add(across.scale(fromInfinity.scale.x / 2 + 0.1))));
+      toInfinity.position.copy(v3(a.scale(DRAW_RADIUS - 0.15).add(across.scale(0.12))));
+      fromInfinity.position.copy(v3(a.scale(-DRAW_RADIUS + 0.15).add(across.scale(0.12))));
 
+      const lift = new Vec3(0, 0.1, 0);
       place(qDot, showsTurn ? r.p : null);
-      place(qLabel, r.p === null || !showsTurn ? null : r.p.add(new Vec3(0, 0.2, 0)));
+      place(qLabel, r.p === null || !showsTurn ? null : r.p.add(across.scale(0.12)).add(lift));
       place(minusDot, showsTurn ? r.pMinus : null);
-      place(minusLabel, r.pMinus === null || !showsTurn ? null : r.pMinus.add(new Vec3(0, 0.2, 0)));
+      place(minusLabel, r.pMinus === null || !showsTurn ? null : r.pMinus.add(across.scale(-0.12)).add(lift));
       oneLabel.position.set(0.12, -0.16, 0);
 
       // Off the picture: say so over the view.
