@@ -16,7 +16,7 @@ import type { DemoHandle } from './types';
 import { VISIBILITY_MARGIN, watchVisibility } from '../scene/visibility';
 import { DRAWING_TEXT } from '../scene/drawing-note';
 import { h } from '../ui/dom';
-import { afterFirstPaint, afterNextPaint } from '../ui/next-task';
+import { afterFirstPaint, afterNextPaint, afterPainted } from '../ui/next-task';
 import './element.css';
 
 /** Attributes that are HTML's own, never demo state. */
@@ -114,6 +114,12 @@ class RotationDemoElement extends HTMLElement {
     this.replaceChildren();
   }
 
+  /** Whether some of the element is in the viewport now (not only within the margin around it). */
+  #isOnScreen(): boolean {
+    const r = this.getBoundingClientRect();
+    return r.height > 0 && r.bottom > 0 && r.top < window.innerHeight;
+  }
+
   /** Whether the element is now within VISIBILITY_MARGIN of the viewport (the observer's entry may be stale). */
   #isNearViewport(): boolean {
     const r = this.getBoundingClientRect();
@@ -145,7 +151,7 @@ class RotationDemoElement extends HTMLElement {
     const box = h(
       'div',
       { class: 'rotation-demo-placeholder', role: 'status', 'aria-label': `${DEMO_TITLES[name]}: loading the demo` },
-      h('p', { class: 'demo-drawing-title' }, DEMO_TITLES[name]),
+      h('p', { class: 'demo-drawing-title', elementtiming: 'demo-placeholder' }, DEMO_TITLES[name]),
       h('p', { class: 'demo-drawing-text' }, DRAWING_TEXT),
     );
     // Keep the height the demo had (here, or earlier at this width), so the text around it never moves.
@@ -166,8 +172,14 @@ class RotationDemoElement extends HTMLElement {
       // The slide's text and math first: the demo's code (three.js), and the GPU after it, are asked
       // for once the page has painted, so they share neither the network nor the main thread with
       // that paint (Lighthouse's mobile preset counts requests started before a paint towards it).
+      // On the screen, the placeholder's title is painted in the same frame as the slide's text, and
+      // Element Timing says when that paint happened (a frame begun is not yet a frame shown: with a
+      // software compositor the code was asked for 25 ms before the slide's title was on the screen).
+      // Within the margin below the screen, nothing of it is painted: the next frame is enough there.
       await afterFirstPaint();
-      await afterNextPaint();
+      const title = this.querySelector('.rotation-demo-placeholder [elementtiming]');
+      if (title && this.#isOnScreen()) await afterPainted(title);
+      else await afterNextPaint();
       if (mine !== this.#generation) return;
       const mount = await loadDemo(name);
       if (mine !== this.#generation) return;
