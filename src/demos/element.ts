@@ -16,7 +16,7 @@ import type { DemoHandle } from './types';
 import { VISIBILITY_MARGIN, watchVisibility } from '../scene/visibility';
 import { DRAWING_TEXT } from '../scene/drawing-note';
 import { h } from '../ui/dom';
-import { afterFirstPaint, afterNextPaint, afterPainted } from '../ui/next-task';
+import { afterFirstPaint, afterNextPaint, afterPainted, nextTask } from '../ui/next-task';
 import './element.css';
 
 /** Attributes that are HTML's own, never demo state. */
@@ -185,6 +185,8 @@ class RotationDemoElement extends HTMLElement {
       if (mine !== this.#generation) return;
       // Mount off to the side first, then swap, so the placeholder stays until the demo has content.
       const handle = await mount(host, { embedded: true, state: stateFromAttributes(this) });
+      // The swap lays the demo out: in a task of its own, not the one that built it.
+      await nextTask();
       if (mine !== this.#generation) {
         handle.dispose();
         return;

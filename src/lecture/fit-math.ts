@@ -36,18 +36,25 @@ export function smallestTextPx(root: Element): number {
   return smallest;
 }
 
-/** Scales each too-wide display formula under `root` to fit (see the module comment). */
+/**
+ * Scales each too-wide display formula under `root` to fit (see the module comment). All sizes are
+ * read before any is written: a write between two reads makes the browser lay the page out again for
+ * the second, and on a phone's slide with a dozen formulas that was 230 ms of layouts in one task.
+ */
 export function fitDisplayMath(root: ParentNode): void {
+  const displays: { box: HTMLElement; display: HTMLElement }[] = [];
   for (const box of root.querySelectorAll<HTMLElement>('.math-display')) {
     const display = box.querySelector<HTMLElement>('.katex-display');
-    if (!display) continue;
-    display.style.fontSize = '';
-    const available = box.clientWidth;
-    const needed = box.scrollWidth;
-    if (needed <= available + 1) continue;
-    const factor = fitFactor(needed, available, smallestTextPx(display));
-    if (factor < 1) display.style.fontSize = `${(factor * 100).toFixed(1)}%`;
+    if (display) displays.push({ box, display });
   }
+  for (const { display } of displays) display.style.fontSize = '';
+  const tooWide = displays
+    .map(({ box, display }) => ({ display, available: box.clientWidth, needed: box.scrollWidth }))
+    .filter(({ available, needed }) => needed > available + 1);
+  const factors = tooWide.map(({ display, available, needed }) => fitFactor(needed, available, smallestTextPx(display)));
+  tooWide.forEach(({ display }, i) => {
+    if (factors[i]! < 1) display.style.fontSize = `${(factors[i]! * 100).toFixed(1)}%`;
+  });
 }
 
 /**

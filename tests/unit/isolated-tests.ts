@@ -7,6 +7,7 @@
 export const ISOLATED_TESTS = [
   'tests/unit/demos/element.test.ts',
   'tests/unit/demos/playground/view.test.ts',
+  'tests/unit/lecture/fit-math-layout.test.ts',
   'tests/unit/scene/gpu-warmup.test.ts',
   'tests/unit/scene/stage.test.ts',
   'tests/unit/ui/next-task.test.ts',
