@@ -56,7 +56,7 @@ export const WORKER_MODES = ['active', 'blocked'];
 /**
  * Runs Lighthouse `runs` times per route, preset and worker mode; returns one row per (route, preset,
  * worker) with the median of each number: scores 0–100, TBT/LCP/FCP in ms, CLS, the main thread's
- * script time and the bytes transferred (KB). `workers: ['blocked']` refuses `sw.js` (Lighthouse's
+ * script time, the bytes transferred (KB) and Lighthouse's benchmark index of the host's CPU. `workers: ['blocked']` refuses `sw.js` (Lighthouse's
  * blockedUrlPatterns), which shows what the worker's own work costs a first visit.
  * `extraArgs` go to Chromium (e.g. `--disable-3d-apis` to see what WebGL costs).
  */
@@ -83,6 +83,9 @@ export async function lighthouseRoutes({ executablePath, base, routes, presets =
               cls: audit('cumulative-layout-shift'),
               script: audit('bootup-time'),
               kb: audit('total-byte-weight') / 1024,
+              // Lighthouse's own yardstick of the host's CPU (it warns under 1000: its 4× slowdown then
+              // simulates a slower phone than the preset's): a score is read together with it.
+              benchmarkIndex: lhr.environment?.benchmarkIndex ?? NaN,
               lcpElement: lhr.audits['largest-contentful-paint-element']?.details?.items?.[0]?.items?.[0]?.node?.snippet ?? '',
             });
           }
@@ -101,10 +104,10 @@ export async function lighthouseRoutes({ executablePath, base, routes, presets =
 /** The rows as an aligned table for the terminal. */
 export function formatLighthouse(rows) {
   const ms = (v) => (Number.isFinite(v) ? `${Math.round(v)} ms` : 'n/a');
-  const lines = ['  route                    preset   worker    perf  a11y  best  seo     TBT       LCP       FCP     CLS    script   transfer'];
+  const lines = ['  route                    preset   worker    perf  a11y  best  seo     TBT       LCP       FCP     CLS    script   transfer  bench'];
   for (const r of rows) {
     lines.push(
-      `  ${r.route.padEnd(24)} ${r.preset.padEnd(8)} ${(r.worker ?? 'active').padEnd(8)} ${String(r.performance).padStart(5)} ${String(r.accessibility).padStart(5)} ${String(r['best-practices']).padStart(5)} ${String(r.seo).padStart(4)} ${ms(r.tbt).padStart(9)} ${ms(r.lcp).padStart(9)} ${ms(r.fcp).padStart(9)} ${r.cls.toFixed(3).padStart(7)} ${ms(r.script).padStart(9)} ${(Number.isFinite(r.kb) ? `${Math.round(r.kb)} KB` : 'n/a').padStart(10)}`,
+      `  ${r.route.padEnd(24)} ${r.preset.padEnd(8)} ${(r.worker ?? 'active').padEnd(8)} ${String(r.performance).padStart(5)} ${String(r.accessibility).padStart(5)} ${String(r['best-practices']).padStart(5)} ${String(r.seo).padStart(4)} ${ms(r.tbt).padStart(9)} ${ms(r.lcp).padStart(9)} ${ms(r.fcp).padStart(9)} ${r.cls.toFixed(3).padStart(7)} ${ms(r.script).padStart(9)} ${(Number.isFinite(r.kb) ? `${Math.round(r.kb)} KB` : 'n/a').padStart(10)} ${(Number.isFinite(r.benchmarkIndex) ? String(Math.round(r.benchmarkIndex)) : 'n/a').padStart(6)}`,
     );
   }
   return lines.join('\n');

@@ -100,7 +100,10 @@ export function createPlot(options: PlotOptions): Plot {
     grid.replaceChildren();
     for (const x of options.xTicks) {
       grid.append(svg('line', { x1: px(x), x2: px(x), y1: PAD.top, y2: height - PAD.bottom, class: 'plot-gridline' }));
-      grid.append(svg('text', { x: px(x), y: height - PAD.bottom + 12, 'text-anchor': 'middle', class: 'plot-tick' }, fx(x)));
+      // The end ticks' labels start at the left edge and end at the right one: centred, "720°" ran
+      // past a phone's plot, and "0°" crowded the y axis's lowest label.
+      const anchor = x === options.xMin ? 'start' : x === options.xMax ? 'end' : 'middle';
+      grid.append(svg('text', { x: px(x), y: height - PAD.bottom + 12, 'text-anchor': anchor, class: 'plot-tick' }, fx(x)));
     }
     for (const y of yTicks) {
       grid.append(svg('line', { x1: PAD.left, x2: WIDTH - PAD.right, y1: py(y), y2: py(y), class: y === 0 ? 'plot-gridline plot-zero' : 'plot-gridline' }));

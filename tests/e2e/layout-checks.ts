@@ -84,3 +84,27 @@ export async function outsideViewport(page: Page, selector: string): Promise<str
     return problems;
   }, selector);
 }
+
+/**
+ * Problems if a chart's text (ticks, axis labels, notes) reaches past the sides of its SVG. The SVG
+ * draws outside its box (overflow: visible; a note above the top is by design), but a chart is as wide
+ * as a phone's panel: past its sides the text runs into the screen's edge ("720°", a tick label
+ * centred on the last gridline, was cut there).
+ */
+export async function clippedChartText(page: Page): Promise<string[]> {
+  return page.evaluate(() => {
+    const problems: string[] = [];
+    for (const chart of document.querySelectorAll<SVGSVGElement>('svg.plot-svg')) {
+      if (!chart.checkVisibility()) continue;
+      const box = chart.getBoundingClientRect();
+      for (const text of chart.querySelectorAll('text')) {
+        const r = text.getBoundingClientRect();
+        if (r.width === 0) continue;
+        if (r.left < box.left - 0.5 || r.right > box.right + 0.5) {
+          problems.push(`"${text.textContent}" spans x ${Math.round(r.left - box.left)}…${Math.round(r.right - box.left)} of a ${Math.round(box.width)}px chart "${chart.getAttribute('aria-label')}"`);
+        }
+      }
+    }
+    return problems;
+  });
+}

@@ -1,12 +1,13 @@
 /**
  * Every route on a 375×812 touch phone: the page never scrolls sideways, no visible text is smaller
- * than 12 CSS px (KaTeX and SVG charts included), and the Demos menu opens inside the screen.
+ * than 12 CSS px (KaTeX and SVG charts included), no chart's text is cut at its edge, and the Demos
+ * menu opens inside the screen.
  */
 import type { Page } from '@playwright/test';
 import { demoFolderNames } from '../../build/demo-folders';
 import { test, expect, openRoute, goToRoute } from './fixtures';
 import { waitForVisibleDemos } from './demo-pixels';
-import { outsideViewport, pageOverflow, smallText } from './layout-checks';
+import { clippedChartText, outsideViewport, pageOverflow, smallText } from './layout-checks';
 import { exerciseIds, slideNumbers } from './site-routes';
 
 const DEMO_NAMES = demoFolderNames();
@@ -77,6 +78,7 @@ for (const group of GROUPS) {
         expect.soft(await pageOverflow(page), `${route}: the page scrolls sideways`).toEqual([]);
         if (route.startsWith('#/slide/')) expect.soft(await slideOverflow(page), `${route}: slide content wider than the phone`).toEqual([]);
         expect.soft(await smallText(page), `${route}: visible text under 12 px`).toEqual([]);
+        expect.soft(await clippedChartText(page), `${route}: a chart's text cut at its edge`).toEqual([]);
         // The menu is the shell's, the same on every page: check it where each kind of page starts.
         if (i === 0 || route === '#/exercises' || route === '#/no-such-page') await checkMenu(page, route);
       });
