@@ -5,7 +5,7 @@
 import { DEMO_TITLES, demoMeta, isDemoName } from './names';
 import { loadDemo } from './registry';
 import { h } from '../ui/dom';
-import { afterPainted, nextTask } from '../ui/next-task';
+import { afterPainted } from '../ui/next-task';
 import type { MountView } from '../ui/view';
 
 /** Shows one demo alone. A new query re-mounts the demo with the new state. */
@@ -31,16 +31,13 @@ export const mountView: MountView = async (host, route, app) => {
     // frame or two.
     await afterPainted(description);
     const mount = await loadDemo(name);
-    // Built off the page, as an embedded demo is (element.ts): reading a size while building then lays
-    // nothing out. The built demo takes the loading text's place in a task of its own, which lays it
-    // out once (50 ms on a 2-core machine at a phone's size, four times that on Lighthouse's phone).
-    const built = h('div', { class: 'demo-page-stage' });
-    if (!disposed) handle = await mount(built, { embedded: false, state: route.query });
-    await nextTask();
+    if (!disposed) handle = await mount(stage, { embedded: false, state: route.query });
     // Left while it was being built: nothing disposes it later.
     if (disposed) handle?.dispose();
-    // One swap, so that no frame shows both.
-    else stage.replaceWith(built);
+    // In the task that built the demo, so that no frame shows both. (Building it off the page and
+    // swapping it in, as an embedded demo is, left its first frames to settle in view: Lighthouse's
+    // layout shift went from 0 to 0.09–0.10 on the demo pages.)
+    loading.remove();
   } catch (error) {
     stage.replaceChildren(h('p', { role: 'alert' }, 'This demo could not be loaded. Reload the page to try again.'));
     console.warn('demo failed to load', error);

@@ -101,3 +101,33 @@ test('a demo slide paints its text before it asks for the demo\'s code and three
   expect(timings.demoRequested, "the demo's code is asked for after the slide's title is painted").toBeGreaterThan(timings.titlePainted);
   expect(timings.threeRequested, 'three.js is asked for after the slide\'s title is painted').toBeGreaterThan(timings.titlePainted);
 });
+
+test.describe('the page’s foot on a phone', () => {
+  test.use({ viewport: { width: 390, height: 844 } });
+
+  /** Where the first screen ends, and where the main area ends, in page px (scrolled to the top). */
+  const footOfMain = (page: import('@playwright/test').Page) =>
+    page.evaluate(() => ({ screen: window.innerHeight, main: document.querySelector('main')!.getBoundingClientRect().bottom + window.scrollY }));
+
+  test('it starts below the first screen while a demo loads and on a short page, so the demo coming in never pushes it', async ({ page }) => {
+    // The foot (the "Make the whole course available offline" control, shown where a worker runs) sat
+    // on a phone's first screen under a demo page's loading text and was pushed off when the demo came:
+    // a layout shift of 0.09–0.10 in Lighthouse. Hold the demo's code back to look at the loading page.
+    let release!: () => void;
+    const held = new Promise<void>((done) => (release = done));
+    await page.route('**/assets/double-cover-*.js', async (route) => {
+      await held;
+      await route.continue();
+    });
+    await page.goto('./#/demo/double-cover');
+    await expect(page.getByText('Loading the demo…')).toBeVisible();
+    const loading = await footOfMain(page);
+    expect(loading.main, 'while the demo loads').toBeGreaterThanOrEqual(loading.screen);
+    release();
+    await expect(page.locator('main section.demo .demo-figure').first()).toHaveAttribute('data-picture', 'drawn');
+
+    await openRoute(page, '#/no-such-page');
+    const short = await footOfMain(page);
+    expect(short.main, 'on the not-found page').toBeGreaterThanOrEqual(short.screen);
+  });
+});
