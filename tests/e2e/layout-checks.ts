@@ -108,3 +108,20 @@ export async function clippedChartText(page: Page): Promise<string[]> {
     return problems;
   });
 }
+
+/** A rectangle on the screen with the text it holds (a 3D label as the stage placed it, a caption, a chip). */
+export interface TextBox {
+  text: string;
+  x: number;
+  y: number;
+  w: number;
+  h: number;
+}
+
+/** Each pair of `boxes` that overlaps by more than 1 px both ways, as `"a" overlaps "b"`. */
+export function overlappingPairs(boxes: readonly TextBox[]): string[] {
+  const apart = (a: TextBox, b: TextBox) => a.x + a.w <= b.x + 1 || b.x + b.w <= a.x + 1 || a.y + a.h <= b.y + 1 || b.y + b.h <= a.y + 1;
+  const hits: string[] = [];
+  for (let i = 0; i < boxes.length; i++) for (let j = 0; j < i; j++) if (!apart(boxes[i]!, boxes[j]!)) hits.push(`"${boxes[i]!.text}" overlaps "${boxes[j]!.text}"`);
+  return hits;
+}

@@ -94,6 +94,18 @@ async function watchedContext(browser: Browser, baseURL: string, problems: strin
   return context;
 }
 
+/**
+ * A page in a fresh context that lets the worker run, opened at `route` once the site's worker (its
+ * scope `url`) controls it: where most tests here start.
+ */
+async function controlledPage(browser: Browser, url: string, problems: string[], route: string, saveData = false): Promise<{ context: BrowserContext; page: Page }> {
+  const context = await watchedContext(browser, url, problems, saveData);
+  const page = await context.newPage();
+  await openRoute(page, route);
+  expect(await waitForServiceWorker(page)).toBe(url);
+  return { context, page };
+}
+
 async function checkOffline(page: Page, context: BrowserContext, expectedScope: string): Promise<void> {
   await openRoute(page, '#/slide/40');
   // Fails here when a precached file is a 404: the install rejects, the worker never activates.
@@ -182,11 +194,8 @@ test.describe('offline on a strict static host', () => {
 
   test('a visited slide, exercise and demo reload offline without "Make available offline"; nothing else was fetched', async ({ browser, baseURL }) => {
     const problems: string[] = [];
-    const context = await watchedContext(browser, baseURL!, problems, true);
-    const page = await context.newPage();
     // The first route loads before the worker controls the page: the page hands its files over.
-    await openRoute(page, '#/slide/47');
-    expect(await waitForServiceWorker(page)).toBe(baseURL);
+    const { context, page } = await controlledPage(browser, baseURL!, problems, '#/slide/47', true);
     await expect(control(page)).toHaveAttribute('data-auto', 'save-data');
     await expectRouteWorks(page, '#/exercise/left-90');
     await expectRouteWorks(page, '#/demo/hypersphere');
@@ -208,10 +217,7 @@ test.describe('offline on a strict static host', () => {
 
   test('after "Make available offline", every route kind loads offline, none visited before', async ({ browser, baseURL }) => {
     const problems: string[] = [];
-    const context = await watchedContext(browser, baseURL!, problems, true);
-    const page = await context.newPage();
-    await openRoute(page, '#/slide/40');
-    expect(await waitForServiceWorker(page)).toBe(baseURL);
+    const { context, page } = await controlledPage(browser, baseURL!, problems, '#/slide/40', true);
     await makeAvailableOffline(page);
     // Workbox keys an unhashed precached file by its revision (index.html?__WB_REVISION__=…).
     const cached = Object.values(await cacheContents(page))
@@ -227,10 +233,7 @@ test.describe('offline on a strict static host', () => {
 
   test('a saveData browser precaches the shell only; elsewhere the course follows by itself after the first step', async ({ browser, baseURL }) => {
     const problems: string[] = [];
-    const saving = await watchedContext(browser, baseURL!, problems, true);
-    const page = await saving.newPage();
-    await openRoute(page, '#/slide/47');
-    expect(await waitForServiceWorker(page)).toBe(baseURL);
+    const { context: saving, page } = await controlledPage(browser, baseURL!, problems, '#/slide/47', true);
     await expect(control(page)).toHaveAttribute('data-auto', 'save-data');
     await expectRouteWorks(page, '#/slide/48'); // a first step: would start the download elsewhere
     const caches = await cacheContents(page);
@@ -271,10 +274,7 @@ test.describe('offline on a strict static host', () => {
     });
     try {
       const problems: string[] = [];
-      const context = await watchedContext(browser, host.url, problems);
-      const page = await context.newPage();
-      await openRoute(page, '#/slide/47');
-      expect(await waitForServiceWorker(page)).toBe(host.url);
+      const { context, page } = await controlledPage(browser, host.url, problems, '#/slide/47');
       // The control shows once the worker has cached what the page loaded before it took over.
       await expect(control(page)).toHaveAttribute('data-auto', 'first-step');
       await page.waitForLoadState('networkidle');
@@ -341,10 +341,7 @@ test.describe('offline on a strict static host', () => {
 
     test('keeps every route working after "Make available offline", shows the reload note, and Reload gets the new version', async ({ browser }) => {
       const problems: string[] = [];
-      const context = await watchedContext(browser, host.url, problems, true);
-      const page = await context.newPage();
-      await openRoute(page, '#/slide/40');
-      expect(await waitForServiceWorker(page)).toBe(host.url);
+      const { context, page } = await controlledPage(browser, host.url, problems, '#/slide/40', true);
       await makeAvailableOffline(page);
       const scriptA = await entryScript(page);
       swapToB();
@@ -373,10 +370,7 @@ test.describe('offline on a strict static host', () => {
 
     test('offers the new version instead of an error for a route whose files the host no longer has', async ({ browser }) => {
       const problems: string[] = [];
-      const context = await watchedContext(browser, host.url, problems, true);
-      const page = await context.newPage();
-      await openRoute(page, '#/slide/47');
-      expect(await waitForServiceWorker(page)).toBe(host.url);
+      const { context, page } = await controlledPage(browser, host.url, problems, '#/slide/47', true);
       await expect(control(page)).toBeVisible();
       swapToB();
       await page.evaluate(() => (location.hash = '#/exercise/left-90'));
@@ -431,10 +425,7 @@ test.describe('offline on a strict static host', () => {
         res.on('pipe', () => (bytes += Number(res.getHeader('content-length') ?? 0)));
       });
       const problems: string[] = [];
-      const context = await watchedContext(browser, host.url, problems, true);
-      const page = await context.newPage();
-      await openRoute(page, '#/slide/40');
-      expect(await waitForServiceWorker(page)).toBe(host.url);
+      const { context, page } = await controlledPage(browser, host.url, problems, '#/slide/40', true);
       await makeAvailableOffline(page);
       swapToB();
       bytes = 0;

@@ -9,6 +9,7 @@
 import type { Locator, Page } from '@playwright/test';
 import { test, expect, showRoute } from './fixtures';
 import { pictureSettled } from './demo-pixels';
+import { overlappingPairs, type TextBox } from './layout-checks';
 import { picture, touchDrag } from './demos/open-demo';
 
 /** Where a 3D demo is shown: its page, or its place in a slide (the n-th demo of the slide). */
@@ -55,12 +56,7 @@ async function openPlace(page: Page, place: Place): Promise<Locator> {
   return demo;
 }
 
-interface Box {
-  text: string;
-  x: number;
-  y: number;
-  w: number;
-  h: number;
+interface Box extends TextBox {
   font?: number;
   moved?: number;
 }
@@ -81,19 +77,11 @@ function viewBoxes(demo: Locator): Promise<{ w: number; h: number; labels: Box[]
   );
 }
 
-/** Pairs of boxes of one view that overlap by more than 1 px each way. */
-function overlaps(boxes: readonly Box[]): string[] {
-  const apart = (a: Box, b: Box) => a.x + a.w <= b.x + 1 || b.x + b.w <= a.x + 1 || a.y + a.h <= b.y + 1 || b.y + b.h <= a.y + 1;
-  const hits: string[] = [];
-  for (let i = 0; i < boxes.length; i++) for (let j = 0; j < i; j++) if (!apart(boxes[i]!, boxes[j]!)) hits.push(`"${boxes[i]!.text}" overlaps "${boxes[j]!.text}"`);
-  return hits;
-}
-
 /** What is wrong with the labels of a demo's views: overlaps, pushed off their points, on the edge, too small. */
 async function labelProblems(demo: Locator, atHome: boolean): Promise<string[]> {
   const problems: string[] = [];
   for (const [i, view] of (await viewBoxes(demo)).entries()) {
-    problems.push(...overlaps([...view.labels, ...view.chips]).map((p) => `view ${i + 1}: ${p}`));
+    problems.push(...overlappingPairs([...view.labels, ...view.chips]).map((p) => `view ${i + 1}: ${p}`));
     for (const label of view.labels) {
       if ((label.font ?? 0) < MIN_LABEL_PX - 0.05) problems.push(`view ${i + 1}: "${label.text}" is ${label.font} px`);
       if (!atHome) continue;

@@ -5,17 +5,13 @@
  */
 import type { Page } from '@playwright/test';
 import { demoFolderNames } from '../../../build/demo-folders';
+import { pageSharingTest as test, expect, showRoute } from '../fixtures';
+import { pictureSettled } from '../demo-pixels';
+import { overlappingPairs, type TextBox } from '../layout-checks';
 
 const DEMO_NAMES = demoFolderNames();
-import { pageSharingTest as test, expect, showRoute } from '../fixtures';
 
-interface Box {
-  text: string;
-  x: number;
-  y: number;
-  w: number;
-  h: number;
-}
+type Box = TextBox;
 
 /** Every visible label and caption of every 3D view on the page, in viewport coordinates. */
 async function labelBoxes(page: Page): Promise<Box[][]> {
@@ -43,23 +39,13 @@ async function labelBoxes(page: Page): Promise<Box[][]> {
   ]);
 }
 
-function collisions(views: Box[][]): string[] {
-  const hits: string[] = [];
-  const apart = (a: Box, b: Box) => a.x + a.w <= b.x + 1 || b.x + b.w <= a.x + 1 || a.y + a.h <= b.y + 1 || b.y + b.h <= a.y + 1;
-  for (const boxes of views) {
-    for (let i = 0; i < boxes.length; i++) {
-      for (let j = 0; j < i; j++) if (!apart(boxes[i]!, boxes[j]!)) hits.push(`"${boxes[i]!.text}" overlaps "${boxes[j]!.text}"`);
-    }
-  }
-  return hits;
-}
+/** Overlapping pairs within each view. */
+const collisions = (views: Box[][]): string[] => views.flatMap((boxes) => overlappingPairs(boxes));
 
-/** Waits until the demo's views have drawn (and so placed their labels). */
+/** Waits until every demo on the page has drawn and stopped drawing (its labels placed for that frame). */
 async function settled(page: Page): Promise<void> {
-  await expect(page.locator('.demo').first()).toBeVisible();
-  // A WebGL figure has drawn at least once (and so placed its labels); the SVG complex plane draws at once.
-  await page.waitForFunction(() => [...document.querySelectorAll<HTMLElement>('.demo-figure:has(canvas)')].every((f) => Number(f.dataset.frames ?? 0) > 0));
-  await page.waitForTimeout(300);
+  await expect(page.locator('section.demo').first()).toBeVisible();
+  for (const demo of await page.locator('section.demo').all()) await pictureSettled(demo);
 }
 
 for (const [label, viewport] of [

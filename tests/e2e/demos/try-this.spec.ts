@@ -128,6 +128,18 @@ const FIELD_BOXES: readonly (readonly [field: string, box: number])[] = [
   ['rpy', 2],
 ];
 
+/** Types into one box of each field of the playground inside `scope`; the 3D view stays in the viewport each time. */
+async function editEachField(page: Page, scope: Page | Locator, where: string): Promise<void> {
+  for (const [field, box] of FIELD_BOXES) {
+    const input = scope.locator(`fieldset[data-field="${field}"] input`).nth(box);
+    await input.focus();
+    await expect(input).toBeInViewport();
+    await page.keyboard.press('End');
+    await page.keyboard.type('1');
+    await expectCanvasInView(page, `${where}editing ${field}`);
+  }
+}
+
 for (const [size, viewport] of [['laptop', LAPTOP], ['phone', PHONE]] as const) {
   test(`playground on a ${size} (${viewport.width}×${viewport.height}): the 3D view stays on screen after "Go to" and while each field is edited`, async ({ page }) => {
     await page.setViewportSize(viewport);
@@ -140,14 +152,7 @@ for (const [size, viewport] of [['laptop', LAPTOP], ['phone', PHONE]] as const) 
     await expect(angle).toBeInViewport();
     await page.keyboard.type('90');
     await expectCanvasInView(page, 'typing the angle');
-    for (const [field, box] of FIELD_BOXES) {
-      const input = page.locator(`fieldset[data-field="${field}"] input`).nth(box);
-      await input.focus();
-      await expect(input).toBeInViewport();
-      await page.keyboard.press('End');
-      await page.keyboard.type('1');
-      await expectCanvasInView(page, `editing ${field}`);
-    }
+    await editEachField(page, page, '');
   });
 }
 
@@ -159,14 +164,7 @@ for (const [size, viewport] of [['laptop', LAPTOP], ['phone', PHONE]] as const) 
     await element.scrollIntoViewIfNeeded();
     await expect(element).toHaveAttribute('data-state', 'mounted');
     await expect(element.locator('.demo-figure canvas')).toBeVisible();
-    for (const [field, box] of FIELD_BOXES) {
-      const input = element.locator(`fieldset[data-field="${field}"] input`).nth(box);
-      await input.focus();
-      await expect(input).toBeInViewport();
-      await page.keyboard.press('End');
-      await page.keyboard.type('1');
-      await expectCanvasInView(page, `slide 63, editing ${field}`);
-    }
+    await editEachField(page, element, 'slide 63, ');
   });
 }
 
