@@ -2,12 +2,13 @@ import { defineConfig } from 'vitest/config';
 import { lecturePlugin } from './build/lecture-plugin.ts';
 import { exercisesPlugin } from './build/exercises-plugin.ts';
 import { offlinePlugin } from './build/offline-plugin.ts';
+import { compileHintsPlugin } from './build/compile-hints.ts';
 import { ISOLATED_TESTS } from './tests/unit/isolated-tests.ts';
 
 // Relative base: the built site works from any static host and any sub-path (e.g. GitHub Pages).
 export default defineConfig({
   base: './',
-  plugins: [lecturePlugin(), exercisesPlugin(), offlinePlugin()],
+  plugins: [lecturePlugin(), exercisesPlugin(), compileHintsPlugin(), offlinePlugin()],
   build: {
     target: 'es2022',
     outDir: 'dist',

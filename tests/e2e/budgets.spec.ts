@@ -10,6 +10,7 @@ const DEMO_NAMES = demoFolderNames();
 import { test, expect, openRoute } from './fixtures';
 import { SERVICE_WORKERS } from './site-url';
 import { demoMetaOf } from './site-routes';
+import { COMPILE_HINT } from '../../build/compile-hints';
 
 const KB = 1024;
 const BUDGET = { textSlideJs: 50 * KB, demoPage: 250 * KB, css: 40 * KB };
@@ -20,10 +21,14 @@ interface Loaded {
   fonts: number;
   threeJs: boolean;
   foreign: string[];
+  /** Scripts other than the page's entry (and workers) that do not start with V8's compile hint (build/compile-hints.ts). */
+  unhinted: string[];
 }
 
 async function measure(page: Page, baseURL: string, hash: string, settle: () => Promise<void>): Promise<Loaded> {
-  const loaded: Loaded = { js: 0, css: 0, fonts: 0, threeJs: false, foreign: [] };
+  const loaded: Loaded = { js: 0, css: 0, fonts: 0, threeJs: false, foreign: [], unhinted: [] };
+  const scripts: { file: string; hinted: boolean }[] = [];
+  let entry = '';
   const pending: Promise<void>[] = [];
   const site = new URL(baseURL).origin;
   page.on('response', (response) => {
@@ -34,8 +39,10 @@ async function measure(page: Page, baseURL: string, hash: string, settle: () => 
         .body()
         .then((body) => {
           const gz = gzipSync(body).length;
+          if (response.request().resourceType() === 'document') entry = /<script type="module"[^>]*src="\.\/([^"]+)"/.exec(body.toString())?.[1] ?? '';
           if (/\.m?js$/.test(url.pathname)) {
             loaded.js += gz;
+            if (!/\.worker-|\/sw\.js$/.test(url.pathname)) scripts.push({ file: url.pathname.slice(1), hinted: body.toString('utf8', 0, COMPILE_HINT.length) === COMPILE_HINT });
             if (body.includes('WebGLRenderer')) loaded.threeJs = true;
           } else if (url.pathname.endsWith('.css')) loaded.css += gz;
           else if (/\.(woff2?|ttf)$/.test(url.pathname)) loaded.fonts += body.length;
@@ -47,6 +54,7 @@ async function measure(page: Page, baseURL: string, hash: string, settle: () => 
   await settle();
   await page.waitForLoadState('networkidle');
   await Promise.all(pending);
+  loaded.unhinted = scripts.filter((s) => !s.hinted && !s.file.endsWith(entry || 'no entry found')).map((s) => s.file);
   return loaded;
 }
 
@@ -63,6 +71,7 @@ test('a text slide loads at most 50 KB of JavaScript gzipped, without three.js',
     console.log(`budget: slide ${slide}: JS ${kb(loaded.js)} gzipped, CSS ${kb(loaded.css)}, fonts ${kb(loaded.fonts)}`);
     expect(loaded.foreign, 'everything is served by the site itself').toEqual([]);
     expect(loaded.threeJs, 'three.js is not loaded by a text slide').toBe(false);
+    expect(loaded.unhinted, 'scripts loaded after the entry that V8 compiles lazily on the main thread').toEqual([]);
     expect(loaded.js).toBeLessThanOrEqual(BUDGET.textSlideJs);
     expect(loaded.css).toBeLessThanOrEqual(BUDGET.css);
     await context.close();
@@ -76,6 +85,7 @@ for (const name of DEMO_NAMES) {
     });
     console.log(`budget: demo ${name}: JS ${kb(loaded.js)} + CSS ${kb(loaded.css)} gzipped = ${kb(loaded.js + loaded.css)}`);
     expect(loaded.foreign).toEqual([]);
+    expect(loaded.unhinted, 'scripts loaded after the entry that V8 compiles lazily on the main thread').toEqual([]);
     expect(loaded.js + loaded.css).toBeLessThanOrEqual(BUDGET.demoPage);
     expect(loaded.css).toBeLessThanOrEqual(BUDGET.css);
     // An SVG demo (meta draws: 'svg') has no use for three.js: it loads only the 3D demos' chunks.
