@@ -43,4 +43,30 @@ describe('design tokens', () => {
     }
     expect(tooSmall).toEqual([]);
   });
+
+  // Each size of text is one more font the browser looks up (on Linux a round trip to the browser
+  // process, 1-4 ms each, in the layout that first shows it); ad hoc sizes (0.78rem, 0.88rem, ...) had
+  // put 39 faces on the playground's page, and some under the 13 px floor. Slides are left out: their
+  // text is set in em of the slide's own scaled font (lecture.css).
+  test('component stylesheets take font sizes from the type scale only', () => {
+    const cssFiles = (dir: string): string[] =>
+      readdirSync(dir, { withFileTypes: true }).flatMap((e) => (e.isDirectory() ? cssFiles(join(dir, e.name)) : e.name.endsWith('.css') ? [join(dir, e.name)] : []));
+    const allowed = new Set([
+      'font-size: 100%', // the root: the reader's own default size
+      'font-size: max(12px, 1em)', // KaTeX's script glyphs, relative to their formula
+      'font-size: max(var(--text-xs), 0.92em)', // code in running text (slides scale it), relative to that text
+      'font-size: calc(12.5px / var(--plot-unit, 1))', // SVG user units, scaled with the drawing
+    ]);
+    const adHoc: string[] = [];
+    for (const dir of ['src/demos', 'src/scene', 'src/exercises', 'src/ui']) {
+      for (const file of cssFiles(join(ROOT, dir))) {
+        const screen = readFileSync(file, 'utf8').replace(/@media print\s*\{[\s\S]*?\n\}/g, '');
+        for (const m of screen.matchAll(/font-size:\s*([^;]+)/g)) {
+          const value = m[1]!.trim();
+          if (!/^var\(--text-(xs|sm|md|lg|xl|2xl|3xl)\)$/.test(value) && !allowed.has(`font-size: ${value}`)) adHoc.push(`${file.slice(ROOT.length)}: ${m[0]}`);
+        }
+      }
+    }
+    expect(adHoc).toEqual([]);
+  });
 });
