@@ -38,12 +38,23 @@ export interface DemoContext<S> {
   describe(text: string): void;
   /** A 3D stage on the layout's figure, disposed with the demo (after the demo's own clean-ups). */
   createStage(options: StageOptions): Stage;
-  /** Calls `callback` when `element` (default: the figure) changes size. */
+  /**
+   * Calls `callback` when `element` (default: the figure) changes size, and once after the first layout
+   * (ResizeObserver's first report): the place to read a view's size, since the page is laid out then.
+   * A build that reads sizes itself lays the page out inside its own task.
+   */
   onResize(callback: () => void, element?: Element): void;
   /** A play/pause timeline, stopped first on dispose; its frames come from the demo's stage when it has one. */
   timeline(options: TimelineOptions): Timeline;
   /** Runs `cleanup` on dispose (before the stages are freed). */
   onDispose(cleanup: () => void): void;
+  /**
+   * Ends the build's current task: what the build does after `await ctx.step()` runs in a task of its
+   * own, so that a long build is not one long task (the browser paints and handles input between the
+   * two). An async build's demo takes no input until the build has ended (its layout is inert), so no
+   * handler runs on a half-built demo.
+   */
+  step(): Promise<void>;
   /**
    * Shows the Try-this line of `meta.tryThisBy` for `value` (e.g. when gizmos changes mode); a line the
    * slide gave (`try="…"`) stays.
@@ -71,7 +82,8 @@ export interface DemoDefinition<S> {
    * it so that three.js is in the 3D demos' chunks only, not in the contract every demo loads.
    */
   readonly createStage?: typeof createStage;
-  build(context: DemoContext<S>): void;
+  /** Builds the scene and panel; may be async, yielding between parts with `ctx.step()`. */
+  build(context: DemoContext<S>): void | Promise<void>;
 }
 
 /** A demo's module: its metadata and its `mount`. */
@@ -131,11 +143,14 @@ export function defineDemo<S>(definition: DemoDefinition<S>): DemoModule {
     if (spec.classes?.length) layout.root.classList.add(...spec.classes);
     const problemsText = parsed.problems.length ? problemsNote(parsed.problems) : '';
     if (problemsText) layout.panel.append(h('p', { class: 'demo-note demo-link-problems', role: 'note' }, problemsText));
+    options.onLayout?.();
 
     const timelines: Timeline[] = [];
     const observers: ResizeObserver[] = [];
     const cleanups: (() => void)[] = [];
     const stages: Stage[] = [];
+    let buildEnded!: () => void;
+    const built = new Promise<void>((resolve) => (buildEnded = resolve));
     const context: DemoContext<S> = {
       state: parsed.state,
       problems: parsed.problems,
@@ -149,10 +164,16 @@ export function defineDemo<S>(definition: DemoDefinition<S>): DemoModule {
         }
         const stage = definition.createStage(layout.figure, stageOptions);
         stages.push(stage);
+        // A 3D figure shows the demo's title and "drawing…" from its first stage on, until the build has
+        // ended and every stage has drawn its first frame.
+        if (stages.length === 1) {
+          cleanups.push(showDrawingNote(layout.figure, definition.meta.title, built.then(() => Promise.all(stages.map((s) => s.firstFrame)))));
+        }
         return stage;
       },
       onResize(callback, element = layout.figure) {
-        if (typeof ResizeObserver !== 'function') return;
+        // Without ResizeObserver the callback runs once, now: demos fit their views there, not in the build.
+        if (typeof ResizeObserver !== 'function') return void callback();
         const observer = new ResizeObserver(() => callback());
         observer.observe(element);
         observers.push(observer);
@@ -169,10 +190,8 @@ export function defineDemo<S>(definition: DemoDefinition<S>): DemoModule {
       showTryFor(value) {
         if (ownLine === undefined) tryLine.set(tryThisFor(definition.meta, value));
       },
+      step: nextTask,
     };
-    definition.build(context);
-    // A 3D figure shows the demo's title and "drawing…" until every stage has drawn its first frame.
-    if (stages.length > 0) cleanups.push(showDrawingNote(layout.figure, definition.meta.title, Promise.all(stages.map((stage) => stage.firstFrame))));
 
     let disposed = false;
     const handle: DemoHandle = {
@@ -187,7 +206,28 @@ export function defineDemo<S>(definition: DemoDefinition<S>): DemoModule {
         else layout.remove();
       },
     };
-    return handle;
+    const building = definition.build(context);
+    if (!building) {
+      buildEnded();
+      return handle;
+    }
+    // Until an async build has ended its demo takes no input, and its panel, filled in part by part, is
+    // not shown: the parts would push the panel's last rows down on the screen (a layout shift).
+    layout.root.inert = true;
+    layout.root.classList.add('demo--building');
+    return building.then(
+      () => {
+        layout.root.inert = false;
+        layout.root.classList.remove('demo--building');
+        buildEnded();
+        return handle;
+      },
+      (error: unknown) => {
+        // A build that fails half-way leaves nothing behind: its stages, observers and layout go.
+        handle.dispose();
+        throw error;
+      },
+    );
   };
   // A 3D demo opens its WebGL context in one task, its renderer in the next and builds its scene in a
   // third, so that none of them is one long task (see prepareStage in scene/stage.ts).

@@ -31,12 +31,13 @@ export const mountView: MountView = async (host, route, app) => {
     // frame or two.
     await afterPainted(description);
     const mount = await loadDemo(name);
-    if (!disposed) handle = await mount(stage, { embedded: false, state: route.query });
+    // The loading text goes in the task that puts the demo's layout in its place (onLayout), so that no
+    // frame shows both, even while an async build goes on. (Building it off the page and swapping it
+    // in, as an embedded demo is, left its first frames to settle in view: Lighthouse's layout shift
+    // went from 0 to 0.09–0.10 on the demo pages.)
+    if (!disposed) handle = await mount(stage, { embedded: false, state: route.query, onLayout: () => loading.remove() });
     // Left while it was being built: nothing disposes it later.
     if (disposed) handle?.dispose();
-    // In the task that built the demo, so that no frame shows both. (Building it off the page and
-    // swapping it in, as an embedded demo is, left its first frames to settle in view: Lighthouse's
-    // layout shift went from 0 to 0.09–0.10 on the demo pages.)
     loading.remove();
   } catch (error) {
     stage.replaceChildren(h('p', { role: 'alert' }, 'This demo could not be loaded. Reload the page to try again.'));

@@ -19,7 +19,11 @@ const viewModules = import.meta.glob<DemoModule>('./*/view.ts');
 export async function loadDemo(name: DemoName): Promise<MountDemo> {
   const load = viewModules[`./${name}/view.ts`];
   if (!load) throw new Error(`The demo "${name}" has no view.ts in its folder`);
-  const [module] = await Promise.all([load(), demoMeta(name).draws === 'webgl' ? warmUpGpu() : undefined]);
+  const loading = load();
+  // The warm-up's worker starts in a task after the one that asks for the code (asking for a chunk puts
+  // a link in the page for each file it imports: 12–22 ms, and the worker another 7–11 ms at a phone's size).
+  const warming = demoMeta(name).draws === 'webgl' ? nextTask().then(warmUpGpu) : undefined;
+  const [module] = await Promise.all([loading, warming]);
   // Running three.js's modules is one task; building the demo starts a new one, so neither blocks long.
   await nextTask();
   return module.mount;

@@ -12,6 +12,11 @@ export interface DemoOptions {
    * for "verify it in the demo" links. Each demo documents the keys it reads and ignores the rest.
    */
   readonly state: Readonly<Record<string, string>>;
+  /**
+   * Called once the demo's layout is in `host`, in the same task (before the rest of an async build):
+   * the demo page takes its loading text away there, so that no frame shows both.
+   */
+  readonly onLayout?: () => void;
 }
 
 /** A mounted demo. */

@@ -147,19 +147,25 @@ export const { mount } = defineDemo({
   // plane instead of blank bands) and the content: z, c, z·c and the trail, in steps of 0.5 so that
   // dragging does not make the picture breathe. Text keeps its screen size (--cp-scale).
   let extent = VIEW;
+  // The figure's size, read in the resize callback only (the page is laid out then): read in fitView,
+  // which runs after each render's writes, it laid the page out again on every drag step.
+  let figureWidth = 0, figureHeight = 0;
   function fitView(): void {
     const points = [state.z, productFacts(state).product, productFacts(state).c, ...trail];
     const far = Math.max(...points.map((p) => Math.max(Math.abs(p.re), Math.abs(p.im))));
     extent = Math.max(VIEW, Math.ceil((far + 0.45) * 2) / 2);
-    const w = figureView.clientWidth, h = figureView.clientHeight;
-    const aspect = w > 0 && h > 0 ? w / h : 1;
+    const aspect = figureWidth > 0 && figureHeight > 0 ? figureWidth / figureHeight : 1;
     const hw = aspect >= 1 ? extent * aspect : extent, hh = aspect >= 1 ? extent : extent / aspect;
     picture.setAttribute('viewBox', `${-hw} ${-hh} ${2 * hw} ${2 * hh}`);
     picture.style.setProperty('--cp-scale', String(extent / VIEW));
     set(reLabel, { x: hw - 0.1 * (extent / VIEW), y: -0.12 });
     set(imLabel, { x: 0.12, y: -hh + 0.3 * (extent / VIEW) });
   }
-  ctx.onResize(() => fitView(), figureView);
+  ctx.onResize(() => {
+    figureWidth = figureView.clientWidth;
+    figureHeight = figureView.clientHeight;
+    fitView();
+  }, figureView);
 
   // --- Controls.
   const update = (): void => render();

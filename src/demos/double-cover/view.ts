@@ -237,6 +237,9 @@ export const { mount } = defineDemo({
       return d.cross(right).normalize();
     }
 
+    // The view's shape, read in the resize callback only (the page is laid out then), not in placeView:
+    // at the end of the build that read laid the whole page out inside the build's task.
+    let viewAspect = 1.2;
     function placeView(): void {
       const a = axis();
       // Frame a sphere holding the plate, the belt, the model and its axis arrow (and the copy), so
@@ -244,8 +247,7 @@ export const { mount } = defineDemo({
       // included (at 2.5 from the centre), so that a caption over a phone's view keeps clear of it.
       const centre = a.scale(-0.55).add(showCopy ? copyOffset().scale(0.5) : Vec3.zero());
       const radius = showCopy ? 3.7 : 2.75;
-      const el = layout.views[0]!;
-      const aspect = el.clientWidth > 0 && el.clientHeight > 0 ? el.clientWidth / el.clientHeight : 1.2;
+      const aspect = viewAspect;
       const vertical = degToRad(view.camera.fov);
       const horizontal = 2 * Math.atan(Math.tan(vertical / 2) * aspect);
       const distance = radius / Math.sin(Math.min(vertical, horizontal) / 2);
@@ -403,6 +405,8 @@ export const { mount } = defineDemo({
     rebuildCurves();
     update();
     ctx.onResize(() => {
+      const el = layout.views[0]!;
+      if (el.clientWidth > 0 && el.clientHeight > 0) viewAspect = el.clientWidth / el.clientHeight;
       placeView();
       stage.requestRender();
     }, layout.views[0]!);

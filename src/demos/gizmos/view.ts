@@ -52,7 +52,7 @@ export const { mount } = defineDemo({
   createStage,
   meta, state: gizmosState,
   layout: { viewCaptions: ['3D editor view'], classes: ['demo-gizmos'] },
-  build(ctx) {
+  async build(ctx) {
     const layout = ctx.layout;
     let { mode, space, sequence } = ctx.state;
     let transform: Transform = identityTransform();
@@ -78,6 +78,9 @@ export const { mount } = defineDemo({
     orbit.enablePan = false;
     orbit.minDistance = 2.5;
     orbit.maxDistance = 14;
+    // The gizmo's handles for all three modes are made at once (three.js's TransformControls, 50–80 ms at
+    // a phone's size): a task of their own, apart from the scene's and the panel's.
+    await ctx.step();
     const gizmo = stage.track(new TransformControls(view.camera, viewElement));
     gizmo.setSize(GIZMO_SIZE);
     gizmo.attach(model);
@@ -91,6 +94,7 @@ export const { mount } = defineDemo({
       z: createLabel('Z', AXIS_COLORS.z.css, 0.3),
     };
     view.scene.add(letters.x, letters.y, letters.z);
+    await ctx.step();
 
     // --- panel -------------------------------------------------------------------------------------
     const modeButtons = new Map<GizmoMode, HTMLButtonElement>();
@@ -386,7 +390,8 @@ export const { mount } = defineDemo({
     applyGizmoSettings();
     buildNudgeButtons();
     writeTransform();
-    fitCamera();
+    // No fitCamera() here: reading the view's size would lay the page out inside the build (30 ms at a
+    // phone's size); the resize callback fits the camera once the page is laid out, before the first picture.
     update();
     ctx.onDispose(() => gizmo.detach());
   },

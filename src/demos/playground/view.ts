@@ -71,7 +71,7 @@ export const { mount } = defineDemo({
   meta, state: playgroundState,
   createStage,
   layout: (_state, embedded) => ({ wrapper: `playground ${embedded ? 'playground--embedded' : ''}` }),
-  build(ctx) {
+  async build(ctx) {
     let state: PlaygroundState = ctx.state;
     const embedded = ctx.embedded;
     const root = ctx.container;
@@ -88,6 +88,8 @@ export const { mount } = defineDemo({
     view = createPlaygroundView((options) => ctx.createStage(options), layout.views[0]!, (delta) => {
       setRotation(delta.mul(state.q).normalize(), null, 'Turned by dragging the model.', { dragging: true });
     });
+    // The 3D view in one task, the panel's fields in the next: together they were one task of 35–50 ms.
+    await ctx.step();
 
     const presetButtons = PRESETS.map((p) =>
       h('button', { type: 'button', class: 'demo-button', title: p.title, 'data-preset': p.label }, p.label),

@@ -91,6 +91,8 @@ interface MethodView {
   readonly ghostTicks: InstancedMesh;
   /** Words over the view: how far this method is behind or ahead of the other at this t. */
   readonly gapBadge: HTMLElement;
+  /** The view's size in CSS px, as the last resize callback read it (0 × 0 before the first layout). */
+  size: { width: number; height: number };
 }
 
 /** The method each view is compared with: SLERP for LERP and NLERP, NLERP for SLERP. */
@@ -100,7 +102,7 @@ export const { mount } = defineDemo({
   createStage,
   meta, state: slerpNlerpState,
   layout: { viewCaptions: METHODS.map((m) => METHOD_LABELS[m]), classes: ['demo-slerp'] },
-  build(ctx) {
+  async build(ctx) {
     let presetName: PresetName | 'custom' = ctx.state.preset;
     let pair: KeyPair = PRESETS[ctx.state.preset].pair;
     let { t, shortest } = ctx.state;
@@ -151,11 +153,13 @@ export const { mount } = defineDemo({
       view.scene.add(model, sphere, tickMesh, current, pathLine, keyA, keyB, labelA, labelB, ghost, ghostTicks);
       return {
         method, view, model, tickMesh, current, pathGeometry, pathPositions, pathLine, keyA, keyB, labelA, labelB,
-        ghost, ghostTicks, gapBadge,
+        ghost, ghostTicks, gapBadge, size: { width: 0, height: 0 },
       };
     });
     // The tick geometry is shared by three meshes: dispose it once, with the stage.
     stage.track(tickGeometry);
+    // The three views in one task, the panel and its plots in the next.
+    await ctx.step();
 
     // --- panel -------------------------------------------------------------------------------------
     const pathLine = lineReadout('Keys');
@@ -262,10 +266,13 @@ export const { mount } = defineDemo({
     // Each narrow view gets a camera distance that fits the sphere and its labels in both directions.
     const FIT_RADIUS = 1.6;
     const VIEW_DIRECTION = new Vector3(2.6, 2.2, 4.6).normalize();
+    // Called by the resize callback, when the page is laid out: every view's size is read first, then
+    // the cameras and gap badges are written (a read after a badge's new text laid the page out again).
     function fitCameras(): void {
+      for (const mv of views) mv.size = { width: mv.view.element.clientWidth, height: mv.view.element.clientHeight };
       for (const mv of views) {
-        const el = mv.view.element;
-        const aspect = el.clientWidth > 0 && el.clientHeight > 0 ? el.clientWidth / el.clientHeight : 1;
+        const { width, height } = mv.size;
+        const aspect = width > 0 && height > 0 ? width / height : 1;
         const tanHalf = Math.tan(degToRad(mv.view.camera.fov / 2));
         const distance = FIT_RADIUS / (tanHalf * Math.min(1, aspect));
         const eye = VIEW_DIRECTION.clone().multiplyScalar(distance);
@@ -337,7 +344,7 @@ export const { mount } = defineDemo({
       mv.view.camera.updateMatrixWorld();
       const screen = (v: Vector3): [number, number] => {
         const p = v.clone().project(mv.view.camera);
-        return [((p.x + 1) / 2) * el.clientWidth, ((1 - p.y) / 2) * el.clientHeight];
+        return [((p.x + 1) / 2) * mv.size.width, ((1 - p.y) / 2) * mv.size.height];
       };
       const [ax, ay] = screen(mv.current.position), [bx, by] = screen(mv.ghost.position);
       el.dataset.gapPx = String(Math.round(Math.hypot(ax - bx, ay - by)));
@@ -413,7 +420,8 @@ export const { mount } = defineDemo({
     const stopAnimation = (): void => playback.stop();
 
     syncKeySliders();
-    fitCameras();
+    // No fitCameras() here: the resize callback fits them once the page is laid out (reading the views'
+    // sizes in the build laid the page out inside its task, 26 ms at a phone's size).
     update();
   },
 });

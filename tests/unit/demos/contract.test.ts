@@ -140,6 +140,77 @@ describe('defineDemo and the 3D stage', () => {
     handle.dispose();
   });
 
+  test('an async build runs each part after ctx.step() in a task of its own, and its demo takes no input until it has ended', async () => {
+    let root: HTMLElement | null = null;
+    const demo = defineDemo({
+      meta, state,
+      async build(ctx) {
+        root = ctx.layout.root;
+        const button = document.createElement('button');
+        button.addEventListener('click', () => log.push('clicked'));
+        ctx.layout.controls.append(button);
+        log.push('part 1');
+        await ctx.step();
+        log.push('part 2');
+      },
+    });
+    const host = document.body.appendChild(document.createElement('div'));
+    setTimeout(() => log.push('a task between the parts'), 0);
+    const mounting = demo.mount(host, { embedded: false, state: {}, onLayout: () => log.push(`layout in the host: ${host.querySelector('.demo') !== null}`) });
+    expect(log).toEqual(['layout in the host: true', 'part 1']);
+    expect(root!.inert).toBe(true); // a click on the half-built demo reaches no handler
+    expect(root!.classList.contains('demo--building')).toBe(true); // its panel is not shown
+    const handle = await mounting;
+    expect(log).toEqual(['layout in the host: true', 'part 1', 'a task between the parts', 'part 2']);
+    expect(root!.inert).toBe(false);
+    expect(root!.classList.contains('demo--building')).toBe(false);
+    host.querySelector('button:not(.demo-describe)')!.dispatchEvent(new Event('click'));
+    expect(log).toContain('clicked');
+    handle.dispose();
+  });
+
+  test('a 3D figure says "drawing" from its first stage on, until the build has ended and the stage has drawn', async () => {
+    let drawn!: () => void;
+    const firstFrame = new Promise<void>((resolve) => (drawn = resolve));
+    const createStage = (() => ({ firstFrame, dispose: () => {} })) as never;
+    let figure: HTMLElement | null = null;
+    const pictureDuringBuild: string[] = [];
+    const demo = defineDemo({
+      meta, state, createStage,
+      async build(ctx) {
+        figure = ctx.layout.figure;
+        ctx.createStage({ label: 'x' });
+        pictureDuringBuild.push(figure.dataset.picture ?? 'none');
+        drawn(); // a frame drawn before the build has ended does not end the note
+        await ctx.step();
+        await Promise.resolve();
+        pictureDuringBuild.push(figure.dataset.picture ?? 'none');
+      },
+    });
+    const host = document.body.appendChild(document.createElement('div'));
+    const handle = await demo.mount(host, { embedded: false, state: {} });
+    expect(pictureDuringBuild).toEqual(['drawing', 'drawing']);
+    await new Promise((resolve) => setTimeout(resolve, 0));
+    expect(figure!.dataset.picture).toBe('drawn');
+    handle.dispose();
+  });
+
+  test('a build that fails half-way leaves nothing behind: its stage is freed and its layout removed', async () => {
+    const createStage = (() => ({ firstFrame: Promise.resolve(), dispose: () => log.push('stage disposed') })) as never;
+    const demo = defineDemo({
+      meta, state, createStage,
+      async build(ctx) {
+        ctx.createStage({ label: 'x' });
+        await ctx.step();
+        throw new Error('the scene could not be made');
+      },
+    });
+    const host = document.body.appendChild(document.createElement('div'));
+    await expect(demo.mount(host, { embedded: false, state: {} })).rejects.toThrow('the scene could not be made');
+    expect(log).toEqual(['stage disposed']);
+    expect(host.children).toHaveLength(0);
+  });
+
   test('a demo that asks for a stage without handing over createStage gets a message that says what to add', async () => {
     const demo = defineDemo({ meta, state, build: (ctx) => void ctx.createStage({ label: 'x' }) });
     const host = document.body.appendChild(document.createElement('div'));
