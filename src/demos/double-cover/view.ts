@@ -65,7 +65,7 @@ export const { mount } = defineDemo({
   createStage,
   meta, state: doubleCoverState,
   layout: { viewCaptions: ['A belt ties the model to a fixed plate'], classes: ['demo-double-cover'] },
-  build(ctx) {
+  async build(ctx) {
     let { alphaDeg, untangle, showCopy } = ctx.state;
     let axisName: AxisPreset = ctx.state.axis;
     const layout = ctx.layout;
@@ -111,6 +111,9 @@ export const { mount } = defineDemo({
     // A short stub marks where the belt is fixed to the model (it turns with it).
     const stub = new Mesh(new CylinderGeometry(0.05, 0.05, 0.3, 10), new MeshStandardMaterial({ color: 0x111827 }));
     scene.add(stub);
+
+    // The 3D views in one task, the panel in the next (contract.ts: ctx.step).
+    await ctx.step();
 
     // --- panel: readouts -------------------------------------------------------------------------
     const status = h('p', { class: 'demo-sign-status', 'aria-live': 'polite', 'data-testid': 'cover-status' });

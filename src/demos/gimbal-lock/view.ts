@@ -119,7 +119,7 @@ export const { mount } = defineDemo({
   createStage,
   meta, state: gimbalLockState,
   layout: { viewCaptions: ['Euler angles (gimbal)', 'Quaternion (drag me)'], classes: ['demo-gimbal', 'demo--wide'] },
-  build(ctx) {
+  async build(ctx) {
     let state: GimbalState = ctx.state;
     let orientation: Quaternion = stateQuaternion(state);
     const layout = ctx.layout;
@@ -164,6 +164,9 @@ export const { mount } = defineDemo({
         update({ fromSliders: false });
       },
     });
+
+    // The 3D views in one task, the panel in the next (contract.ts: ctx.step).
+    await ctx.step();
 
     // --- Panel: status, sequence, sliders, buttons, readouts.
     const status = h('p', { class: 'demo-status', role: 'status' });

@@ -64,7 +64,7 @@ export const { mount } = defineDemo({
   state: hypersphereState,
   // Words of slides 55–57 on screen (the projection's name is in the description, for those who know it).
   layout: { viewCaptions: ['Every unit quaternion, drawn in 3D', 'The same rotation'], classes: ['demo--wide', 'demo-hypersphere'] },
-  build(ctx) {
+  async build(ctx) {
     let { angleDeg, axis, keys, t, model: modelShows } = ctx.state;
     // One idea per slide: the turn alone (57), the keys alone (58), or both (the demo's page).
     const { panels } = ctx.state;
@@ -148,6 +148,9 @@ export const { mount } = defineDemo({
     layout.views[0]!.append(farBadge);
     const modelBadge = h('p', { class: 'demo-badge hypersphere-badge hypersphere-badge--model' });
     layout.views[1]!.append(modelBadge);
+
+    // The 3D views in one task, the panel in the next (contract.ts: ctx.step).
+    await ctx.step();
 
     // --- panel ---------------------------------------------------------------------------------------
     const status = h('p', { class: 'demo-sign-status hypersphere-status', 'aria-live': 'polite', 'data-testid': 'hypersphere-status' });

@@ -91,7 +91,7 @@ function vecText(v: Vec3Like, digits = 2): string {
 export const { mount } = defineDemo({
   createStage,
   meta, state: rotatePointState,
-  build(ctx) {
+  async build(ctx) {
     let state: RotatePointState = ctx.state;
     const layout = ctx.layout;
     const stage = ctx.createStage({ label: 'A point p, a rotation axis and the rotated point q·p·q̄ in 3D' });
@@ -157,6 +157,9 @@ export const { mount } = defineDemo({
       for (const m of [pMarker, resultMarker, resultMarkerComposed, midMarker, ghostMarker]) if (m.mesh.visible) points.push(lift(m.mesh.position));
       return points;
     }
+
+    // The 3D views in one task, the panel in the next (contract.ts: ctx.step).
+    await ctx.step();
 
     // --- Controls.
     const setState = (patch: Partial<RotatePointState>): void => {
