@@ -102,7 +102,7 @@ export const { mount } = defineDemo({
   createStage,
   meta, state: slerpNlerpState,
   layout: { viewCaptions: METHODS.map((m) => METHOD_LABELS[m]), classes: ['demo-slerp'] },
-  async build(ctx) {
+  build(ctx) {
     let presetName: PresetName | 'custom' = ctx.state.preset;
     let pair: KeyPair = PRESETS[ctx.state.preset].pair;
     let { t, shortest } = ctx.state;
@@ -158,9 +158,6 @@ export const { mount } = defineDemo({
     });
     // The tick geometry is shared by three meshes: dispose it once, with the stage.
     stage.track(tickGeometry);
-    // The three views in one task, the panel and its plots in the next.
-    await ctx.step();
-
     // --- panel -------------------------------------------------------------------------------------
     const pathLine = lineReadout('Keys');
     const methodReadouts = METHODS.map((m) => {

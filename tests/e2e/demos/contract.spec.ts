@@ -164,22 +164,7 @@ for (const name of demoFolderNames()) {
   test(`demo ${name} on a 375 px phone: the placeholder holds its height, the controls sit below the picture, nothing overflows`, async ({ page }) => {
     await page.setViewportSize({ width: 375, height: 740 });
     await embeddedWithPlaceholder(page, name);
-    // Layout shifts while the demo's page opens (its loading text, then the demo, its picture, and
-    // the parts laid out only near the screen): a student's eyes lose their place when text jumps.
-    await page.evaluate(() => {
-      const shifts: { value: number; sources: string[] }[] = [];
-      (window as unknown as { __shifts: typeof shifts }).__shifts = shifts;
-      new PerformanceObserver((list) => {
-        for (const entry of list.getEntries() as unknown as { value: number; hadRecentInput: boolean; sources: { node: Node | null }[] }[]) {
-          if (!entry.hadRecentInput) shifts.push({ value: entry.value, sources: entry.sources.map((s) => (s.node instanceof Element ? s.node.className : String(s.node?.nodeName))) });
-        }
-      }).observe({ type: 'layout-shift' });
-    });
-    await goToRoute(page, `#/demo/${name}`);
-    const root = page.locator('main section.demo');
-    await expect(root).toBeVisible();
-    await pictureSettled(root);
-    const shifts = await page.evaluate(() => (window as unknown as { __shifts: { value: number; sources: string[] }[] }).__shifts);
+    const { root, shifts } = await openWatchingShifts(page, name);
     expect.soft(shifts.reduce((sum, s) => sum + s.value, 0), `layout shift while the page opened: ${JSON.stringify(shifts)}`).toBeLessThan(0.01);
     const figure = (await root.locator('.demo-figure').boundingBox())!;
     const panel = (await root.locator('.demo-panel').boundingBox())!;
@@ -188,6 +173,53 @@ for (const name of demoFolderNames()) {
     const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
     expect(overflow, 'the page scrolls sideways by').toBeLessThanOrEqual(0);
   });
+
+  // On a laptop the figure sits beside the panel: a panel filled in later (an async build's parts)
+  // would change the figure's size and move its views (0.04 on slerp-nlerp once).
+  test(`demo ${name} at 1280 px: nothing moves while the page opens`, async ({ page }) => {
+    await page.addInitScript(recordShifts, true);
+    await openRoute(page, `#/demo/${name}`);
+    await pictureSettled(page.locator('main section.demo'));
+    const shifts = await recordedShifts(page);
+    expect(shifts.reduce((sum, s) => sum + s.value, 0), `layout shift while the page opened: ${JSON.stringify(shifts)}`).toBeLessThan(0.01);
+  });
+}
+
+/**
+ * Opens `#/demo/<name>` from the page already open and records the layout shifts until the picture has
+ * settled (its loading text, then the demo, its picture, and the parts laid out only near the screen):
+ * a student's eyes lose their place when text jumps.
+ */
+async function openWatchingShifts(page: Page, name: string): Promise<{ root: Locator; shifts: Shift[] }> {
+  await page.evaluate(recordShifts, false);
+  await goToRoute(page, `#/demo/${name}`);
+  const root = page.locator('main section.demo');
+  await expect(root).toBeVisible();
+  await pictureSettled(root);
+  return { root, shifts: await recordedShifts(page) };
+}
+
+interface Shift {
+  value: number;
+  sources: string[];
+}
+
+/**
+ * Records the page's layout shifts without recent input on `window.__shifts` (run in the page); with
+ * `buffered`, from the page's load on (an init script), else from now (the page open before is not counted).
+ */
+function recordShifts(buffered: boolean): void {
+  const shifts: Shift[] = [];
+  (window as unknown as { __shifts: Shift[] }).__shifts = shifts;
+  new PerformanceObserver((list) => {
+    for (const entry of list.getEntries() as unknown as { value: number; hadRecentInput: boolean; sources: { node: Node | null }[] }[]) {
+      if (!entry.hadRecentInput) shifts.push({ value: entry.value, sources: entry.sources.map((s) => (s.node instanceof Element ? s.node.className : String(s.node?.nodeName))) });
+    }
+  }).observe({ type: 'layout-shift', buffered });
+}
+
+function recordedShifts(page: Page): Promise<Shift[]> {
+  return page.evaluate(() => (window as unknown as { __shifts: Shift[] }).__shifts);
 }
 
 test('a demo page says what the demo shows while its code loads, and only the demo remains once it is built', async ({ page }) => {
