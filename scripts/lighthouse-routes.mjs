@@ -9,6 +9,7 @@ import { join } from 'node:path';
 import lighthouse from 'lighthouse';
 import desktopConfig from 'lighthouse/core/config/desktop-config.js';
 import { CHROMIUM_ARGS } from './browser.mjs';
+import { unattributedBlockingMs } from './lighthouse-blocking.mjs';
 
 /** The presets, as `lighthouse --preset=desktop` and the default (mobile: Moto G Power, slow 4G, 4× CPU). */
 export const PRESETS = { desktop: desktopConfig, mobile: undefined };
@@ -78,6 +79,8 @@ export async function lighthouseRoutes({ executablePath, base, routes, presets =
             samples.push({
               ...Object.fromEntries(CATEGORIES.map((c) => [c, Math.round((lhr.categories[c]?.score ?? NaN) * 100)])),
               tbt: audit('total-blocking-time'),
+              // Of it, what no script of the page ran in (lighthouse-blocking.mjs: mostly the browser waiting for its GPU process).
+              tbtUnattributed: unattributedBlockingMs(lhr.audits['long-tasks']?.details?.items, audit('first-contentful-paint')),
               lcp: audit('largest-contentful-paint'),
               fcp: audit('first-contentful-paint'),
               cls: audit('cumulative-layout-shift'),
@@ -104,10 +107,10 @@ export async function lighthouseRoutes({ executablePath, base, routes, presets =
 /** The rows as an aligned table for the terminal. */
 export function formatLighthouse(rows) {
   const ms = (v) => (Number.isFinite(v) ? `${Math.round(v)} ms` : 'n/a');
-  const lines = ['  route                    preset   worker    perf  a11y  best  seo     TBT       LCP       FCP     CLS    script   transfer  bench'];
+  const lines = ['  route                    preset   worker    perf  a11y  best  seo     TBT  (no script)       LCP       FCP     CLS    script   transfer  bench'];
   for (const r of rows) {
     lines.push(
-      `  ${r.route.padEnd(24)} ${r.preset.padEnd(8)} ${(r.worker ?? 'active').padEnd(8)} ${String(r.performance).padStart(5)} ${String(r.accessibility).padStart(5)} ${String(r['best-practices']).padStart(5)} ${String(r.seo).padStart(4)} ${ms(r.tbt).padStart(9)} ${ms(r.lcp).padStart(9)} ${ms(r.fcp).padStart(9)} ${r.cls.toFixed(3).padStart(7)} ${ms(r.script).padStart(9)} ${(Number.isFinite(r.kb) ? `${Math.round(r.kb)} KB` : 'n/a').padStart(10)} ${(Number.isFinite(r.benchmarkIndex) ? String(Math.round(r.benchmarkIndex)) : 'n/a').padStart(6)}`,
+      `  ${r.route.padEnd(24)} ${r.preset.padEnd(8)} ${(r.worker ?? 'active').padEnd(8)} ${String(r.performance).padStart(5)} ${String(r.accessibility).padStart(5)} ${String(r['best-practices']).padStart(5)} ${String(r.seo).padStart(4)} ${ms(r.tbt).padStart(9)} ${ms(r.tbtUnattributed).padStart(12)} ${ms(r.lcp).padStart(9)} ${ms(r.fcp).padStart(9)} ${r.cls.toFixed(3).padStart(7)} ${ms(r.script).padStart(9)} ${(Number.isFinite(r.kb) ? `${Math.round(r.kb)} KB` : 'n/a').padStart(10)} ${(Number.isFinite(r.benchmarkIndex) ? String(Math.round(r.benchmarkIndex)) : 'n/a').padStart(6)}`,
     );
   }
   return lines.join('\n');
