@@ -38,7 +38,6 @@ export const mountView: MountView = async (host, route, app) => {
     if (!disposed) handle = await mount(stage, { embedded: false, state: route.query, onLayout: () => loading.remove() });
     // Left while it was being built: nothing disposes it later.
     if (disposed) handle?.dispose();
-    loading.remove();
   } catch (error) {
     stage.replaceChildren(h('p', { role: 'alert' }, 'This demo could not be loaded. Reload the page to try again.'));
     console.warn('demo failed to load', error);

@@ -54,7 +54,8 @@ async function measure(page: Page, baseURL: string, hash: string, settle: () => 
   await settle();
   await page.waitForLoadState('networkidle');
   await Promise.all(pending);
-  loaded.unhinted = scripts.filter((s) => !s.hinted && !s.file.endsWith(entry || 'no entry found')).map((s) => s.file);
+  expect(entry, "the page's entry script, read from its index.html").not.toBe('');
+  loaded.unhinted = scripts.filter((s) => !s.hinted && s.file !== entry).map((s) => s.file);
   return loaded;
 }
 

@@ -158,6 +158,7 @@ export const { mount } = defineDemo({
     });
     // The tick geometry is shared by three meshes: dispose it once, with the stage.
     stage.track(tickGeometry);
+
     // --- panel -------------------------------------------------------------------------------------
     const pathLine = lineReadout('Keys');
     const methodReadouts = METHODS.map((m) => {
