@@ -1,8 +1,8 @@
 /**
  * Vite plugin for the lecture: turns the slide content files `src/lecture/slides/<n>.md` into modules.
  *
- * - `virtual:slides-index` lists every slide (number, title, added) without its content: the shell and
- *   the overview need only this, so it stays a few hundred bytes.
+ * - `virtual:slides-index` lists every slide (number, title, added, the KaTeX fonts its math uses)
+ *   without its content: the shell and the overview need only this, so it stays a few hundred bytes.
  * - `virtual:slide/<n>` is one slide, rendered at build time (Markdown + KaTeX → HTML + MathML): its
  *   title, body HTML and speaker-notes HTML. One chunk per slide, so a text slide downloads only itself.
  * - `virtual:slides-content` maps each slide number to a lazy loader of its `virtual:slide/<n>` chunk.
@@ -172,6 +172,30 @@ export function readSlideIndex(dir = SLIDES_DIR): { n: number; title: string; ad
   return readSlideSources(dir).map(({ n, title, added, reconstructed }) => ({ n, title, added, reconstructed }));
 }
 
+/** A KaTeX font face that a slide's math is sure to use: `main` (digits, operators), `math-italic` (variables). */
+export type MathFont = 'main' | 'math-italic';
+
+/**
+ * The KaTeX fonts that rendered slide HTML uses, of the two that nearly every formula needs. The shell
+ * asks for them as soon as the slide's route is known (src/app/math-fonts.ts), so they arrive before
+ * the slide is first laid out instead of being discovered by that layout: laid out with the fallback
+ * fonts first, a slide was laid out again, and its formulas re-fitted, when they came.
+ */
+export function mathFontsOf(html: string): MathFont[] {
+  const fonts: MathFont[] = [];
+  if (/class="katex"/.test(html)) fonts.push('main');
+  if (/class="[^"]*\bmathnormal\b/.test(html)) fonts.push('math-italic');
+  return fonts;
+}
+
+/** The slide index with each slide's math fonts (renders every slide: for the index module only). */
+function readSlideIndexWithFonts(dir = SLIDES_DIR): (ReturnType<typeof readSlideIndex>[number] & { mathFonts: MathFont[] })[] {
+  return readSlideSources(dir).map((source) => {
+    const slide = renderSlide(source, join(dir, `${source.n}.md`));
+    return { n: source.n, title: source.title, added: source.added, reconstructed: source.reconstructed, mathFonts: mathFontsOf(slide.titleHtml + slide.html) };
+  });
+}
+
 /** Watches each slide file (watching the folder itself would make Vite's dev server try to import it). */
 function watchSlideFiles(add: (file: string) => void): void {
   for (const f of readdirSync(SLIDES_DIR)) if (/^\d+\.md$/.test(f)) add(join(SLIDES_DIR, f));
@@ -203,7 +227,7 @@ export function lecturePlugin(): Plugin {
       const key = id.slice(1);
       if (key === INDEX_ID) {
         watchSlideFiles((f) => this.addWatchFile(f));
-        return `export default ${JSON.stringify(readSlideIndex())};`;
+        return `export default ${JSON.stringify(readSlideIndexWithFonts())};`;
       }
       if (key === CONTENT_ID) {
         watchSlideFiles((f) => this.addWatchFile(f));

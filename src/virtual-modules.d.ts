@@ -11,6 +11,8 @@ declare module 'virtual:slides-index' {
     readonly added: boolean;
     /** True for an added slide that replaces an original whose content was lost (badge "reconstructed"). */
     readonly reconstructed: boolean;
+    /** The KaTeX fonts its title and body use, of `main` (digits, operators) and `math-italic` (variables). */
+    readonly mathFonts: readonly ('main' | 'math-italic')[];
   }
   const slides: readonly SlideInfo[];
   export default slides;

@@ -5,6 +5,7 @@
 import slideIndex from 'virtual:slides-index';
 import { DEMO_NAMES, DEMO_TITLES } from '../demos/names';
 import { h } from '../ui/dom';
+import { ALL_MATH_FONTS, preloadMathFonts } from './math-fonts';
 import { renderNotFound } from './not-found';
 import { newVersionReady, reloadToNewVersion } from './offline';
 import { parseRoute } from './router';
@@ -76,6 +77,9 @@ export function startApp(root: HTMLElement): void {
       main.removeAttribute('aria-busy');
     };
     markCurrentNav(route);
+    // The math fonts are asked for before the view's code, so that they are in by its first layout.
+    if (route.kind === 'slide') preloadMathFonts(slideIndex.find((s) => s.n === route.slide)?.mathFonts ?? []);
+    else if (route.kind === 'exercise') preloadMathFonts(ALL_MATH_FONTS);
     // The view's kind is known before its code arrives: main takes that view's width at once (the page
     // does not shift sideways when the view replaces "Loading…"), and a not-found page drops the deck's.
     main.dataset.view = route.kind;

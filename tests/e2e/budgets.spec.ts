@@ -79,6 +79,31 @@ test('a text slide loads at most 50 KB of JavaScript gzipped, without three.js',
   }
 });
 
+test('a page with math asks for its KaTeX fonts before its own code, once each; a slide without math for none', async ({ browser }) => {
+  const KATEX_FONT = /\/KaTeX_([\w-]+?)-[\w-]{8}\.(woff2?|ttf)$/;
+  for (const { hash, chunk, fonts } of [
+    { hash: '#/slide/47', chunk: /\/47-[\w-]{8}\.js$/, fonts: ['Main-Regular', 'Math-Italic'] },
+    { hash: '#/exercise/left-45', chunk: /\/exercise-view-[\w-]{8}\.js$/, fonts: ['Main-Regular', 'Math-Italic'] },
+    { hash: '#/slide/40', chunk: /\/40-[\w-]{8}\.js$/, fonts: [] },
+  ]) {
+    const context = await browser.newContext({ serviceWorkers: 'block' });
+    const page = await context.newPage();
+    const requests: string[] = [];
+    page.on('request', (request) => requests.push(new URL(request.url()).pathname));
+    await openRoute(page, hash);
+    await page.waitForLoadState('networkidle');
+    const fontsAsked = requests.map((path) => KATEX_FONT.exec(path)?.[1]).filter((face): face is string => face !== undefined);
+    const chunkAt = requests.findIndex((path) => chunk.test(path));
+    expect(chunkAt, `${hash}: its chunk was requested`).toBeGreaterThanOrEqual(0);
+    for (const face of fonts) {
+      expect(fontsAsked.filter((f) => f === face), `${hash}: KaTeX_${face} fetched once (the preload and the stylesheet are one request)`).toHaveLength(1);
+      expect(requests.findIndex((path) => KATEX_FONT.exec(path)?.[1] === face), `${hash}: KaTeX_${face} asked for before the page's code`).toBeLessThan(chunkAt);
+    }
+    if (fonts.length === 0) expect(fontsAsked, `${hash} has no math`).toEqual([]);
+    await context.close();
+  }
+});
+
 for (const name of DEMO_NAMES) {
   test(`the demo page ${name} loads at most 250 KB gzipped in all`, async ({ page, baseURL }) => {
     const loaded = await measure(page, baseURL!, `#/demo/${name}`, async () => {

@@ -1,7 +1,7 @@
 import { readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, test } from 'vitest';
-import { parseSlideFile, readSlideSources, renderSlide } from '../../../build/lecture-plugin';
+import { mathFontsOf, parseSlideFile, readSlideSources, renderSlide } from '../../../build/lecture-plugin';
 import { renderTex } from '../../../build/markdown';
 import { DEMO_NAMES } from '../../../src/demos/names';
 import { REPO_ROOT, SEED_NUMBERS, SEED_PATH, parseSeed, readSeed } from './seed';
@@ -203,4 +203,28 @@ describe('slide file format errors are clear', () => {
 test('the slides directory holds only <n>.md slide files (anything else would be silently ignored)', () => {
   const stray = readdirSync(SLIDES_DIR).filter((f) => !/^\d+\.md$/.test(f));
   expect(stray).toEqual([]);
+});
+
+describe('the KaTeX fonts a slide is listed with (mathFontsOf)', () => {
+  const rendered = (body: string) => {
+    const slide = renderSlide(parseSlideFile(`---\ntitle: T\n---\n${body}\n`, '99.md'));
+    return mathFontsOf(slide.titleHtml + slide.html);
+  };
+
+  test('prose without math needs neither face', () => {
+    expect(rendered('Rotations compose; **order** matters.')).toEqual([]);
+  });
+
+  test('digits and operators need the main face only; a variable needs the math italic too', () => {
+    expect(rendered('Half a turn is $180 + 0$ degrees.')).toEqual(['main']);
+    expect(rendered('A unit quaternion has $|q| = 1$.')).toEqual(['main', 'math-italic']);
+  });
+
+  test('every slide with a formula is listed with the main face; slides without none', () => {
+    for (const source of sources) {
+      const slide = renderSlide(source);
+      const fonts = mathFontsOf(slide.titleHtml + slide.html);
+      expect(fonts.includes('main'), `slide ${source.n}`).toBe(formulas(source.body).length > 0 || /\$/.test(source.title));
+    }
+  });
 });
