@@ -51,6 +51,24 @@ const median = (xs) => {
   return s.length ? (s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2) : NaN;
 };
 
+/**
+ * One row from a route's runs: the median of each number, the first run's LCP element, and the range
+ * (lowest, highest) of the performance score and of Lighthouse's benchmark index. On a shared 2-core
+ * host one route's mobile score moved 72–98 over nine runs in one browser, with the benchmark index at
+ * 1,008–1,604: a median is read with its range.
+ */
+export function summarizeRuns(samples) {
+  const row = {};
+  for (const key of Object.keys(samples[0])) row[key] = key === 'lcpElement' ? samples[0][key] : median(samples.map((s) => s[key]));
+  const range = (key) => {
+    const values = samples.map((s) => s[key]).filter(Number.isFinite);
+    return values.length ? [Math.min(...values), Math.max(...values)] : [NaN, NaN];
+  };
+  row.performanceRange = range('performance');
+  row.benchmarkRange = range('benchmarkIndex');
+  return row;
+}
+
 /** How each run treats the site's service worker: `active` (a real first visit registers it) or `blocked` (sw.js is refused). */
 export const WORKER_MODES = ['active', 'blocked'];
 
@@ -92,9 +110,7 @@ export async function lighthouseRoutes({ executablePath, base, routes, presets =
               lcpElement: lhr.audits['largest-contentful-paint-element']?.details?.items?.[0]?.items?.[0]?.node?.snippet ?? '',
             });
           }
-          const row = { route, preset, worker, runs };
-          for (const key of Object.keys(samples[0])) row[key] = key === 'lcpElement' ? samples[0][key] : median(samples.map((s) => s[key]));
-          rows.push(row);
+          rows.push({ route, preset, worker, runs, ...summarizeRuns(samples) });
         }
       }
     }
@@ -107,10 +123,11 @@ export async function lighthouseRoutes({ executablePath, base, routes, presets =
 /** The rows as an aligned table for the terminal. */
 export function formatLighthouse(rows) {
   const ms = (v) => (Number.isFinite(v) ? `${Math.round(v)} ms` : 'n/a');
-  const lines = ['  route                    preset   worker    perf  a11y  best  seo     TBT  (no script)       LCP       FCP     CLS    script   transfer  bench'];
+  const spread = ([low, high] = [NaN, NaN]) => (Number.isFinite(low) && low !== high ? `${Math.round(low)}–${Math.round(high)}` : '');
+  const lines = ['  route                    preset   worker    perf  (runs)  a11y  best  seo     TBT  (no script)       LCP       FCP     CLS    script   transfer  bench  (runs)'];
   for (const r of rows) {
     lines.push(
-      `  ${r.route.padEnd(24)} ${r.preset.padEnd(8)} ${(r.worker ?? 'active').padEnd(8)} ${String(r.performance).padStart(5)} ${String(r.accessibility).padStart(5)} ${String(r['best-practices']).padStart(5)} ${String(r.seo).padStart(4)} ${ms(r.tbt).padStart(9)} ${ms(r.tbtUnattributed).padStart(12)} ${ms(r.lcp).padStart(9)} ${ms(r.fcp).padStart(9)} ${r.cls.toFixed(3).padStart(7)} ${ms(r.script).padStart(9)} ${(Number.isFinite(r.kb) ? `${Math.round(r.kb)} KB` : 'n/a').padStart(10)} ${(Number.isFinite(r.benchmarkIndex) ? String(Math.round(r.benchmarkIndex)) : 'n/a').padStart(6)}`,
+      `  ${r.route.padEnd(24)} ${r.preset.padEnd(8)} ${(r.worker ?? 'active').padEnd(8)} ${String(r.performance).padStart(5)} ${spread(r.performanceRange).padStart(7)} ${String(r.accessibility).padStart(5)} ${String(r['best-practices']).padStart(5)} ${String(r.seo).padStart(4)} ${ms(r.tbt).padStart(9)} ${ms(r.tbtUnattributed).padStart(12)} ${ms(r.lcp).padStart(9)} ${ms(r.fcp).padStart(9)} ${r.cls.toFixed(3).padStart(7)} ${ms(r.script).padStart(9)} ${(Number.isFinite(r.kb) ? `${Math.round(r.kb)} KB` : 'n/a').padStart(10)} ${(Number.isFinite(r.benchmarkIndex) ? String(Math.round(r.benchmarkIndex)) : 'n/a').padStart(6)} ${spread(r.benchmarkRange).padStart(11)}`,
     );
   }
   return lines.join('\n');
