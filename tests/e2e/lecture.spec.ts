@@ -228,3 +228,38 @@ test.describe('the lecture deck', () => {
     expect(source).not.toContain('KaTeX parse error');
   });
 });
+
+test('a slide page at 1350 px does not move sideways when the lecture’s stylesheet comes after the first paint', async ({ page }) => {
+  await page.setViewportSize({ width: 1350, height: 940 });
+  // Hold the lecture's stylesheets back, as a slow network would: the shell paints first.
+  let release: () => void = () => {};
+  const held = new Promise<void>((resolve) => (release = resolve));
+  await page.route(/\/assets\/(slide-view|katex)-[^/]*\.css$/, async (route) => {
+    await held;
+    await route.continue();
+  });
+  await page.addInitScript(() => {
+    const shifts: { value: number; sources: string[] }[] = [];
+    (window as unknown as { __shifts: typeof shifts }).__shifts = shifts;
+    new PerformanceObserver((list) => {
+      for (const entry of list.getEntries() as unknown as { value: number; hadRecentInput: boolean; sources: { node: Node | null }[] }[]) {
+        if (!entry.hadRecentInput) shifts.push({ value: entry.value, sources: entry.sources.map((s) => (s.node instanceof Element ? `${s.node.tagName}.${s.node.className}` : String(s.node?.nodeName))) });
+      }
+    }).observe({ type: 'layout-shift', buffered: true });
+  });
+  // Not until the load event: the held stylesheets hold it back too.
+  await page.goto('./#/slide/58', { waitUntil: 'commit' });
+  const main = page.locator('main#main');
+  await expect(main).toHaveAttribute('data-view', 'slide');
+  await expect(main.locator('.loading')).toBeVisible();
+  await page.waitForFunction(() => performance.getEntriesByName('first-contentful-paint').length > 0);
+  const before = (await main.boundingBox())!;
+  release();
+  await page.locator('main#main[data-route]:not([aria-busy])').waitFor();
+  await expect(page.getByRole('heading', { level: 1 }).last()).toBeVisible();
+  const after = (await main.boundingBox())!;
+  expect(after.x, 'the page keeps its left edge').toBe(before.x);
+  expect(after.width, 'the page keeps its width').toBe(before.width);
+  const shifts = await page.evaluate(() => (window as unknown as { __shifts: { value: number; sources: string[] }[] }).__shifts);
+  expect(shifts.reduce((sum, s) => sum + s.value, 0), `layout shifts: ${JSON.stringify(shifts)}`).toBeLessThan(0.01);
+});
