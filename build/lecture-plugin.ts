@@ -21,8 +21,9 @@ import { demoFolderNames } from './demo-folders.ts';
 const DEMO_NAMES = demoFolderNames();
 import { renderMarkdown, renderMarkdownInline, type Removal } from './markdown.ts';
 import { locateRemoval } from './sanitize.ts';
-// Declared once, for the browser and for this plugin, in src/lecture/virtual-slides.d.ts.
+// Declared once, for the browser and for this plugin, in src/lecture/virtual-slides.d.ts and src/virtual-modules.d.ts.
 import type { RenderedSlide } from 'virtual:slides-content';
+import type { SlideInfo } from 'virtual:slides-index';
 
 // import.meta.url, not __dirname: this file is also loaded as an ES module (Playwright specs import it).
 const SLIDES_DIR = resolve(fileURLToPath(new URL('.', import.meta.url)), '../src/lecture/slides');
@@ -167,13 +168,18 @@ export function readSlideSources(dir = SLIDES_DIR): SlideSource[] {
     .sort((a, b) => a.n - b.n);
 }
 
+/** A slide's entry in the index without its fonts: number, title and the `added` / `reconstructed` flags. */
+type IndexEntry = Omit<SlideInfo, 'mathFonts'>;
+
+const indexEntry = ({ n, title, added, reconstructed }: SlideSource): IndexEntry => ({ n, title, added, reconstructed });
+
 /** Reads the number, title and `added` / `reconstructed` flags of every slide file, in deck order. */
-export function readSlideIndex(dir = SLIDES_DIR): { n: number; title: string; added: boolean; reconstructed: boolean }[] {
-  return readSlideSources(dir).map(({ n, title, added, reconstructed }) => ({ n, title, added, reconstructed }));
+export function readSlideIndex(dir = SLIDES_DIR): IndexEntry[] {
+  return readSlideSources(dir).map(indexEntry);
 }
 
 /** A KaTeX font face that a slide's math is sure to use: `main` (digits, operators), `math-italic` (variables). */
-export type MathFont = 'main' | 'math-italic';
+export type MathFont = SlideInfo['mathFonts'][number];
 
 /**
  * The KaTeX fonts that rendered slide HTML uses, of the two that nearly every formula needs. The shell
@@ -189,10 +195,10 @@ export function mathFontsOf(html: string): MathFont[] {
 }
 
 /** The slide index with each slide's math fonts (renders every slide: for the index module only). */
-function readSlideIndexWithFonts(dir = SLIDES_DIR): (ReturnType<typeof readSlideIndex>[number] & { mathFonts: MathFont[] })[] {
+function readSlideIndexWithFonts(dir = SLIDES_DIR): SlideInfo[] {
   return readSlideSources(dir).map((source) => {
     const slide = renderSlide(source, join(dir, `${source.n}.md`));
-    return { n: source.n, title: source.title, added: source.added, reconstructed: source.reconstructed, mathFonts: mathFontsOf(slide.titleHtml + slide.html) };
+    return { ...indexEntry(source), mathFonts: mathFontsOf(slide.titleHtml + slide.html) };
   });
 }
 

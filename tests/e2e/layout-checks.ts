@@ -125,3 +125,28 @@ export function overlappingPairs(boxes: readonly TextBox[]): string[] {
   for (let i = 0; i < boxes.length; i++) for (let j = 0; j < i; j++) if (!apart(boxes[i]!, boxes[j]!)) hits.push(`"${boxes[i]!.text}" overlaps "${boxes[j]!.text}"`);
   return hits;
 }
+
+/** A layout shift the page recorded: its score and the class names of the elements that moved. */
+export interface Shift {
+  value: number;
+  sources: string[];
+}
+
+/**
+ * Records the page's layout shifts without recent input on `window.__shifts` (run in the page); with
+ * `buffered`, from the page's load on (an init script), else from now (the page open before is not counted).
+ */
+export function recordShifts(buffered: boolean): void {
+  const shifts: Shift[] = [];
+  (window as unknown as { __shifts: Shift[] }).__shifts = shifts;
+  new PerformanceObserver((list) => {
+    for (const entry of list.getEntries() as unknown as { value: number; hadRecentInput: boolean; sources: { node: Node | null }[] }[]) {
+      if (!entry.hadRecentInput) shifts.push({ value: entry.value, sources: entry.sources.map((s) => (s.node instanceof Element ? s.node.className : String(s.node?.nodeName))) });
+    }
+  }).observe({ type: 'layout-shift', buffered });
+}
+
+/** The shifts `recordShifts` has recorded in `page` so far. */
+export function recordedShifts(page: Page): Promise<Shift[]> {
+  return page.evaluate(() => (window as unknown as { __shifts: Shift[] }).__shifts);
+}

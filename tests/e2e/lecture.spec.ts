@@ -10,6 +10,7 @@ import { readSlideIndex, readSlideSources, renderSlide } from '../../build/lectu
 import { demoFolderNames } from '../../build/demo-folders';
 import { expect, openRoute, test } from './fixtures';
 import { axeViolations } from './axe';
+import { recordShifts, recordedShifts } from './layout-checks';
 
 const SLIDES = readSlideIndex();
 const FIRST = SLIDES[0];
@@ -238,15 +239,7 @@ test('a slide page at 1350 px does not move sideways when the lecture’s styles
     await held;
     await route.continue();
   });
-  await page.addInitScript(() => {
-    const shifts: { value: number; sources: string[] }[] = [];
-    (window as unknown as { __shifts: typeof shifts }).__shifts = shifts;
-    new PerformanceObserver((list) => {
-      for (const entry of list.getEntries() as unknown as { value: number; hadRecentInput: boolean; sources: { node: Node | null }[] }[]) {
-        if (!entry.hadRecentInput) shifts.push({ value: entry.value, sources: entry.sources.map((s) => (s.node instanceof Element ? `${s.node.tagName}.${s.node.className}` : String(s.node?.nodeName))) });
-      }
-    }).observe({ type: 'layout-shift', buffered: true });
-  });
+  await page.addInitScript(recordShifts, true);
   // Not until the load event: the held stylesheets hold it back too.
   await page.goto('./#/slide/58', { waitUntil: 'commit' });
   const main = page.locator('main#main');
@@ -260,6 +253,6 @@ test('a slide page at 1350 px does not move sideways when the lecture’s styles
   const after = (await main.boundingBox())!;
   expect(after.x, 'the page keeps its left edge').toBe(before.x);
   expect(after.width, 'the page keeps its width').toBe(before.width);
-  const shifts = await page.evaluate(() => (window as unknown as { __shifts: { value: number; sources: string[] }[] }).__shifts);
+  const shifts = await recordedShifts(page);
   expect(shifts.reduce((sum, s) => sum + s.value, 0), `layout shifts: ${JSON.stringify(shifts)}`).toBeLessThan(0.01);
 });

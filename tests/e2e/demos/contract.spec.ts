@@ -11,6 +11,7 @@ import { demoFolderNames, slidesWithDemo } from '../../../build/demo-folders';
 import { test, expect, openRoute, goToRoute } from '../fixtures';
 import { demoNumbers, demoStats, pictureSettled, pixelStats } from '../demo-pixels';
 import { demoMetaOf } from '../site-routes';
+import { recordShifts, recordedShifts, type Shift } from '../layout-checks';
 
 /** Holds the demo's code back until `release()`, so its placeholder can be measured. */
 async function holdDemoChunk(page: Page, name: string): Promise<() => void> {
@@ -197,29 +198,6 @@ async function openWatchingShifts(page: Page, name: string): Promise<{ root: Loc
   await expect(root).toBeVisible();
   await pictureSettled(root);
   return { root, shifts: await recordedShifts(page) };
-}
-
-interface Shift {
-  value: number;
-  sources: string[];
-}
-
-/**
- * Records the page's layout shifts without recent input on `window.__shifts` (run in the page); with
- * `buffered`, from the page's load on (an init script), else from now (the page open before is not counted).
- */
-function recordShifts(buffered: boolean): void {
-  const shifts: Shift[] = [];
-  (window as unknown as { __shifts: Shift[] }).__shifts = shifts;
-  new PerformanceObserver((list) => {
-    for (const entry of list.getEntries() as unknown as { value: number; hadRecentInput: boolean; sources: { node: Node | null }[] }[]) {
-      if (!entry.hadRecentInput) shifts.push({ value: entry.value, sources: entry.sources.map((s) => (s.node instanceof Element ? s.node.className : String(s.node?.nodeName))) });
-    }
-  }).observe({ type: 'layout-shift', buffered });
-}
-
-function recordedShifts(page: Page): Promise<Shift[]> {
-  return page.evaluate(() => (window as unknown as { __shifts: Shift[] }).__shifts);
 }
 
 test('a demo page says what the demo shows while its code loads, and only the demo remains once it is built', async ({ page }) => {
